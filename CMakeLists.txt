@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.18)
+project(sinc VERSION 0.1.0 LANGUAGES CXX)
+
+# Layout: native/src (Eigen-only core, fast to compile), native/src/model (LibTorch
+# model + training), native/tools/<tool>/ (one executable each), python/bindings
+# (pybind11 module sinc._native), tests/native (one GoogleTest program per unit).
+# Sources are globbed so adding a file never means editing this list.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SINC_BUILD_TESTS "Build GoogleTest programs" ON)
+option(SINC_BUILD_PYTHON "Build the pybind11 extension" ON)
+option(SINC_BUILD_TOOLS "Build native tools" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(Torch REQUIRED)
+find_package(Threads REQUIRED)
+
+# --- core: motion maths, io, retargeting, labeler, compositor (no LibTorch) ---
+file(GLOB SINC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/*.cpp)
+add_library(sinc_core STATIC ${SINC_CORE_SOURCES})
+target_include_directories(sinc_core PUBLIC ${CMAKE_SOURCE_DIR}/native/include
+                                     PRIVATE ${CMAKE_SOURCE_DIR}/native/src)
+target_link_libraries(sinc_core PUBLIC Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
+target_compile_options(sinc_core PRIVATE -Wall -Wextra)
+target_compile_definitions(sinc_core PRIVATE SINC_DEFAULT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+
+# --- model: LibTorch VAE, training, generation ---
+file(GLOB SINC_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/model/*.cpp)
+if(SINC_MODEL_SOURCES)
+  add_library(sinc_model STATIC ${SINC_MODEL_SOURCES})
+  target_include_directories(sinc_model PUBLIC ${CMAKE_SOURCE_DIR}/native/include
+                                        PRIVATE ${CMAKE_SOURCE_DIR}/native/src)
+  target_link_libraries(sinc_model PUBLIC sinc_core ${TORCH_LIBRARIES})
+  target_compile_options(sinc_model PRIVATE -Wall)
+else()
+  add_library(sinc_model INTERFACE)
+  target_link_libraries(sinc_model INTERFACE sinc_core ${TORCH_LIBRARIES})
+endif()
+
+# Programs link only sinc_core unless a source includes a LibTorch-side header, so core
+# tests and tools build without compiling or linking LibTorch.
+function(sinc_link_for_sources target)
+  set(needs_model OFF)
+  foreach(src ${ARGN})
+    file(READ ${src} text)
+    if(text MATCHES "#include \"sinc/(model|generate|train|eval)[a-z_]*\\.h\"")
+      set(needs_model ON)
+    endif()
+  endforeach()
+  if(needs_model)
+    target_link_libraries(${target} PRIVATE sinc_model)
+  else()
+    target_link_libraries(${target} PRIVATE sinc_core)
+  endif()
+endfunction()
+
+# --- tools: native/tools/<name>/*.cpp -> sinc-<name> ---
+if(SINC_BUILD_TOOLS)
+  file(GLOB SINC_TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/native/tools/*)
+  foreach(dir ${SINC_TOOL_DIRS})
+    if(IS_DIRECTORY ${dir})
+      get_filename_component(tool ${dir} NAME)
+      file(GLOB tool_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+      if(tool_sources)
+        add_executable(sinc-${tool} ${tool_sources})
+        sinc_link_for_sources(sinc-${tool} ${tool_sources})
+        if(EXISTS ${dir}/NEEDS_BENCHMARK)
+          find_package(benchmark REQUIRED)
+          target_link_libraries(sinc-${tool} PRIVATE benchmark::benchmark)
+        endif()
+      endif()
+    endif()
+  endforeach()
+endif()
+
+# --- tests: tests/native/test_<unit>.cpp -> one program each, labelled ---
+if(SINC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB SINC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/native/test_*.cpp)
+  foreach(src ${SINC_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/native ${CMAKE_SOURCE_DIR}/native/src)
+    sinc_link_for_sources(${name} ${src})
+    target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+      SINC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      SINC_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS native ENVIRONMENT "SINC_DATA_CACHE=$ENV{SINC_DATA_CACHE}")
+  endforeach()
+endif()
+
+# --- python extension sinc._native, placed in python/sinc for in-tree use ---
+if(SINC_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB SINC_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/bindings/*.cpp)
+  if(SINC_BINDING_SOURCES)
+    pybind11_add_module(_native ${SINC_BINDING_SOURCES})
+    target_link_libraries(_native PRIVATE sinc_model)
+    if(NOT SINC_PYTHON_OUTPUT_DIR)
+      set(SINC_PYTHON_OUTPUT_DIR ${CMAKE_SOURCE_DIR}/python/sinc)
+    endif()
+    set_target_properties(_native PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SINC_PYTHON_OUTPUT_DIR})
+  endif()
+endif()

@@ -1,0 +1,41 @@
+# SINC for Blender: short commands for the README.
+#   make demo   - build, then generate a motion with the shipped default model (.npz/.bvh/.png/.blend)
+#   make test   - build, then run every test tier (GoogleTest, pytest, tests inside Blender)
+PYTHON ?= /usr/bin/python3
+BUILD ?= build
+JOBS ?= 2
+SHARED_DATA ?= $(abspath ../shared/data)
+export SINC_DATA_CACHE ?= $(abspath $(BUILD)/data-cache)
+OUT ?= out
+
+.PHONY: deps build test test-native test-python test-blender demo data clean bench addon
+
+deps:
+	bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=$(PYTHON)
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	@bash scripts/run-tests.sh $(BUILD) $(PYTHON)
+
+test-native: build
+	cd $(BUILD) && ctest --output-on-failure
+
+test-python: build
+	PYTHONPATH=python $(PYTHON) -m pytest -q tests/python
+
+test-blender: build
+	bash scripts/run-blender-tests.sh
+
+data: build
+	PYTHONPATH=python $(PYTHON) -m sinc data build --shared $(SHARED_DATA)
+
+demo: build
+	bash scripts/demo.sh $(OUT)
+
+clean:
+	rm -rf $(BUILD)

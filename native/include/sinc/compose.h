@@ -1,0 +1,26 @@
+// Spatial composition of two motions by body parts (SPEC §2, the reference algorithm).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "sinc/motion.h"
+#include "sinc/parts.h"
+
+namespace sinc {
+
+enum TrimMode { TRIM_FROM_START = 0, TRIM_CENTERED = 1 };
+
+struct ComposeResult {
+  Motion motion;                 // canonicalised composite
+  std::vector<int> joint_source; // per body joint: 0 = from A (base), 1 = from B (overlay) after ordering
+  bool swapped = false;          // true when A and B were swapped so the overlay has fewer parts
+  PartSet base_parts, overlay_parts;
+};
+
+// Composes A and B (both resampled to A's fps first if needed).
+ComposeResult compose_motions(const Motion& a, PartSet parts_a, const Motion& b, PartSet parts_b,
+                              TrimMode trim = TRIM_FROM_START);
+// Training-data compatibility: disjoint, non-empty part sets.
+bool parts_compatible(PartSet a, PartSet b);
+
+}  // namespace sinc

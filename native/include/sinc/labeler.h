@@ -1,0 +1,31 @@
+// Action text -> which of the six body parts it involves (our offline replacement for
+// the paper's GPT-3 step). Deterministic; a lexicon of body-part words, side words and
+// action verbs, generalised to unknown words by nearest labelled neighbours in word-vector space.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sinc/parts.h"
+#include "sinc/word_vectors.h"
+
+namespace sinc {
+
+class Labeler {
+ public:
+  // vectors may be null (lexicon only; unknown verbs then get no parts from similarity).
+  explicit Labeler(std::shared_ptr<const WordVectors> vectors);
+  PartScores score(const std::string& text) const;
+  PartSet parts(const std::string& text) const { return part_set_from_scores(score(text)); }
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+// Process-wide labeler over the default word-vector store (loaded once, thread-safe).
+const Labeler& default_labeler();
+
+// Every word the labeler's lexicon knows (the word-vector builder keeps them all in the store).
+std::vector<std::string> labeler_lexicon_words();
+
+}  // namespace sinc
