@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Builds the installable add-on zip: addon/ + blender_manifest.toml + the `sinc` package with
+# its native module and the default model under vendor/ (the add-on puts vendor/ on sys.path).
+#   scripts/build-addon.sh [OUT_ZIP]     (default out/sinc_blender.zip)
+# Needs the native module built in-tree first (python/sinc/_native*.so: `make build`).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="${1:-$ROOT/out/sinc_blender.zip}"
+case "$OUT" in /*) ;; *) OUT="$PWD/$OUT" ;; esac
+shopt -s nullglob
+native=("$ROOT"/python/sinc/_native*.so)
+if [ ${#native[@]} -eq 0 ]; then
+  echo "build-addon: python/sinc/_native*.so is missing; run 'make build' first" >&2
+  exit 1
+fi
+STAGE="$(mktemp -d)"
+trap 'rm -rf "$STAGE"' EXIT
+PKG="$STAGE/sinc_blender"
+mkdir -p "$PKG/vendor/sinc/models"
+cp "$ROOT"/addon/*.py "$PKG/"
+cp "$ROOT/blender_manifest.toml" "$PKG/"
+cp "$ROOT"/python/sinc/*.py "${native[@]}" "$PKG/vendor/sinc/"
+models=0
+for f in word-vectors-100d.bin default/model.sinc default/README.md default/config.txt; do
+  if [ -f "$ROOT/models/$f" ]; then
+    mkdir -p "$(dirname "$PKG/vendor/sinc/models/$f")"
+    cp "$ROOT/models/$f" "$PKG/vendor/sinc/models/$f"
+    models=$((models + 1))
+  fi
+done
+[ -f "$ROOT/models/default/model.sinc" ] || echo "build-addon: warning: no models/default/model.sinc yet; Generate will say so" >&2
+mkdir -p "$(dirname "$OUT")"
+rm -f "$OUT"
+(cd "$STAGE" && /usr/bin/python3 -m zipfile -c "$OUT" sinc_blender)
+echo "build-addon: wrote $OUT ($(du -h "$OUT" | cut -f1), $models model file(s))"
