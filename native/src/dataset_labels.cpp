@@ -1,0 +1,376 @@
+// Label tables of the training datasets: sentences and ground-truth body parts.
+// Part sets follow the SINC convention (what GPT was asked): locomotion = legs + global
+// (pelvis/"buttocks"), bending at the waist adds global, one-handed gestures = that arm.
+#include "sinc/dataset_labels.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "sinc/error.h"
+
+namespace sinc {
+namespace {
+
+PartSet parts_of(std::initializer_list<BodyPart> ps) {
+  PartSet s;
+  for (BodyPart p : ps) s.set(p);
+  return s;
+}
+const PartSet kLocomotion = parts_of({PART_GLOBAL, PART_LEFT_LEG, PART_RIGHT_LEG});
+const PartSet kBothArms = parts_of({PART_LEFT_ARM, PART_RIGHT_ARM});
+const PartSet kAllParts = parts_of({PART_GLOBAL, PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM, PART_LEFT_LEG, PART_RIGHT_LEG});
+
+struct ContentEntry {
+  std::vector<std::string> phrases;  // [0] canonical
+  PartSet parts;
+};
+
+// Bandai contents of sets 1 and 2 (one table: "walk" and "run" are shared).
+const std::map<std::string, ContentEntry>& bandai_contents() {
+  static const std::map<std::string, ContentEntry> table = {
+      {"walk", {{"walk forward", "walk", "walk straight ahead"}, kLocomotion}},
+      {"run", {{"run forward", "run", "run straight ahead"}, kLocomotion}},
+      {"dash", {{"sprint forward", "dash forward", "run forward very fast"}, kLocomotion}},
+      {"walk-back", {{"walk backwards", "step backwards", "walk backward"}, kLocomotion}},
+      {"walk-left", {{"walk to the left", "walk towards the left", "walk leftwards"}, kLocomotion}},
+      {"walk-right", {{"walk to the right", "walk towards the right", "walk rightwards"}, kLocomotion}},
+      {"walk-turn-left", {{"walk and turn left", "walk forward and turn to the left", "walk in a left turn"}, kLocomotion}},
+      {"walk-turn-right", {{"walk and turn right", "walk forward and turn to the right", "walk in a right turn"}, kLocomotion}},
+      // Bowing pivots at the hips: torso + global (the paper maps "waist" to global).
+      {"bow", {{"bow", "take a bow", "bow forward politely"}, parts_of({PART_GLOBAL, PART_TORSO})}},
+      {"bye", {{"wave goodbye with the right hand", "wave goodbye", "say goodbye with a wave of the hand"},
+               parts_of({PART_RIGHT_ARM})}},
+      {"byebye", {{"wave goodbye with both hands", "wave both hands goodbye", "say goodbye waving both hands"},
+                  kBothArms}},
+      {"guide", {{"show the way with the right hand", "guide someone with a hand gesture", "point the way with the right arm"},
+                 parts_of({PART_RIGHT_ARM})}},
+      // Measured on the takes: "respond" raises the LEFT hand (left-arm speed 54 deg/s, right 10).
+      {"respond", {{"raise the left hand to respond", "respond by raising the left hand", "answer with a raised hand"},
+                   parts_of({PART_LEFT_ARM})}},
+      {"call", {{"call out with both hands around the mouth", "call someone", "shout to someone with hands at the mouth"},
+                kBothArms}},
+      {"punch", {{"punch", "throw a punch", "punch forward"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"kick", {{"kick", "kick forward", "do a kick"}, kLocomotion}},
+      {"slash", {{"slash with a sword", "swing a sword", "make a slashing motion"}, kAllParts}},
+      {"dance-long", {{"dance", "do a dance", "perform a dance"}, kAllParts}},
+      {"dance-short", {{"dance", "do a short dance", "perform a dance"}, kAllParts}},
+      {"wave-both-hands", {{"wave with both hands", "wave both hands", "wave both arms"}, kBothArms}},
+      {"wave-left-hand", {{"wave with the left hand", "wave the left hand", "wave with the left arm"}, parts_of({PART_LEFT_ARM})}},
+      {"wave-right-hand", {{"wave with the right hand", "wave the right hand", "wave with the right arm"}, parts_of({PART_RIGHT_ARM})}},
+      {"raise-up-both-hands", {{"raise both hands", "raise both hands up", "lift both arms up"}, kBothArms}},
+      {"raise-up-left-hand", {{"raise the left hand", "raise the left hand up", "lift the left arm up"}, parts_of({PART_LEFT_ARM})}},
+      {"raise-up-right-hand", {{"raise the right hand", "raise the right hand up", "lift the right arm up"}, parts_of({PART_RIGHT_ARM})}},
+  };
+  return table;
+}
+
+// Styles as adverbial phrases ([0] canonical); "normal" has none.
+const std::map<std::string, std::vector<std::string>>& bandai_styles() {
+  static const std::map<std::string, std::vector<std::string>> table = {
+      {"normal", {}},
+      {"happy", {"happily", "in a happy way"}},
+      {"sad", {"sadly", "in a sad way"}},
+      {"angry", {"angrily", "in an angry way"}},
+      {"proud", {"proudly", "in a proud way"}},
+      {"not-confident", {"without confidence", "timidly"}},
+      {"masculinity", {"in a masculine way", "like a man"}},
+      {"masculine", {"in a masculine way", "like a man"}},
+      {"feminine", {"in a feminine way", "like a woman"}},
+      {"childish", {"like a child", "in a childish way"}},
+      {"children", {"like a child", "in a childish way"}},
+      {"old", {"like an old person", "in an elderly way"}},
+      {"elderly", {"like an elderly person", "like an old person"}},
+      {"tired", {"in a tired way", "wearily"}},
+      {"exhausted", {"in an exhausted way", "wearily"}},
+      {"active", {"energetically", "in an active way"}},
+      {"youthful", {"in a youthful way", "like a young person"}},
+      {"musical", {"like in a musical", "theatrically"}},
+      {"giant", {"like a giant", "heavily like a giant"}},
+      {"chimpira", {"like a thug", "like a street punk"}},
+  };
+  return table;
+}
+
+struct Hdm05Entry {
+  std::vector<std::string> phrases;
+  PartSet parts;
+};
+
+const std::map<std::string, Hdm05Entry>& hdm05_classes() {
+  static const std::map<std::string, Hdm05Entry> table = {
+      {"squat1Reps", {{"do a squat", "squat down and stand up", "squat once"}, kLocomotion}},
+      {"hopBothLegs1hops", {{"hop on both legs", "hop forward with both feet", "jump once on both feet"}, kLocomotion}},
+      // Bending down to the floor: the arm, the torso and the hips (global).
+      {"depositFloorR", {{"put something on the floor with the right hand", "bend down and place an object on the floor",
+                          "set something down on the floor with the right hand"},
+                         parts_of({PART_GLOBAL, PART_TORSO, PART_RIGHT_ARM})}},
+      {"grabHighR", {{"reach up and grab something with the right hand", "grab something high up with the right hand",
+                      "reach up high with the right arm"},
+                     parts_of({PART_RIGHT_ARM})}},
+      {"kickLFront1Reps", {{"kick forward with the left leg", "do a front kick with the left leg", "kick with the left foot"},
+                           parts_of({PART_LEFT_LEG})}},
+      {"elbowToKnee1RepsLelbowStart", {{"touch the knee with the opposite elbow", "bring each elbow to the opposite knee",
+                                        "touch the left elbow to the right knee"},
+                                       parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM, PART_LEFT_LEG, PART_RIGHT_LEG})}},
+      {"lieDownFloor", {{"lie down on the floor", "lie down on the ground", "get down and lie on the floor"}, kAllParts}},
+      {"jogLeftCircle4StepsRstart", {{"jog in a circle to the left", "jog around in a left circle", "jog in a small circle turning left"},
+                                     kLocomotion}},
+      {"rotateArmsBothBackward1Reps", {{"rotate both arms backwards", "circle both arms backwards", "swing both arms around backwards"},
+                                       kBothArms}},
+      {"sneak2StepsLStart", {{"sneak forward", "sneak forward two steps", "tiptoe forward quietly"}, kLocomotion}},
+      {"throwBasketball", {{"throw a basketball", "throw a ball with both hands", "shoot a basketball"},
+                           parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+  };
+  return table;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim(const std::string& s) {
+  size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
+
+std::vector<std::string> split_on(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(trim(cur));
+  out.erase(std::remove(out.begin(), out.end(), std::string()), out.end());
+  return out;
+}
+
+std::string join_natural(const std::vector<std::string>& items) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += (i + 1 == items.size()) ? " and " : ", ";
+    out += items[i];
+  }
+  return out;
+}
+
+// CMU keywords: (keyword, content, parts), searched in the lower-cased description; the
+// first by position gives the content.
+struct CmuKeyword {
+  const char* keyword;
+  const char* content;
+  PartSet parts;
+};
+const std::vector<CmuKeyword>& cmu_keywords() {
+  static const std::vector<CmuKeyword> table = {
+      {"walk", "walk", kLocomotion},       {"stride", "walk", kLocomotion},
+      {"wander", "walk", kLocomotion},     {"terrain", "walk", kLocomotion},
+      {"step", "walk", kLocomotion},       {"run", "run", kLocomotion},
+      {"jog", "run", kLocomotion},         {"jump", "jump", kLocomotion},
+      {"hop", "jump", kLocomotion},        {"climb", "climb", kAllParts},
+      {"dance", "dance", kAllParts},       {"pirouette", "dance", kAllParts},
+      {"arabesque", "dance", kAllParts},   {"jete", "dance", kAllParts},
+      {"punch", "punch", parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"strike", "punch", parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"box", "punch", parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"sword", "swordplay", kAllParts},   {"basketball", "dribble", kAllParts},
+      {"dribble", "dribble", kAllParts},   {"shoot", "shoot", kAllParts},
+      {"wash", "wash", parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"bend", "bend over", parts_of({PART_GLOBAL, PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"scoop", "bend over", parts_of({PART_GLOBAL, PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})},
+      {"sit", "sit", kLocomotion},         {"turn", "turn", parts_of({PART_GLOBAL})},
+      {"balance", "balance", kAllParts},   {"dangle", "sit", kLocomotion},
+      {"lift arm", "lift arm", kBothArms}, {"wave", "wave", kBothArms},
+      {"kick", "kick", kLocomotion},       {"swing", "swing", kAllParts},
+      {"hang", "hang", kAllParts},
+  };
+  return table;
+}
+
+// Item rewrites for CMU descriptions ("forward jumps" is a noun phrase; we want verbs).
+const std::map<std::string, std::string>& cmu_item_rewrites() {
+  static const std::map<std::string, std::string> table = {
+      {"forward jumps", "jump forward"},
+      {"forward jump", "jump forward"},
+      {"lower self to ground", "lower yourself to the ground"},
+      {"dangle legs", "dangle the legs"},
+      {"dangle", "dangle the legs"},
+      {"legs push off against", "push off with the legs"},
+      {"rock back", "rock backwards"},
+      {"run/jog", "run"},
+      {"punch/strike", "punch"},
+      {"swordplay", "fight with a sword"},
+      {"wash self", "wash yourself"},
+      {"lift arm", "lift an arm"},
+      {"slow walk", "walk slowly"},
+      {"brisk walk", "walk briskly"},
+      {"expressive arms", "move the arms expressively"},
+      {"forward dribble", "dribble a basketball forward"},
+      {"backward dribble", "dribble a basketball backwards"},
+      {"sideways dribble", "dribble a basketball sideways"},
+      {"crossover dribble", "do a crossover dribble"},
+      {"90-degree left turns", "turn 90 degrees to the left"},
+      {"90-degree right turns", "turn 90 degrees to the right"},
+      {"low", "dribble low"},
+      {"fast free style dribble", "dribble fast freestyle"},
+      {"dribble", "dribble a basketball"},
+      {"shoot", "shoot the ball"},
+      {"pirouette", "do a pirouette"},
+      {"pirouettes", "do pirouettes"},
+      {"folding arms", "fold the arms"},
+      {"bending back", "bend backwards"},
+      {"turn step", "do a turn step"},
+      {"turn", "turn around"},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string bandai_strip_prefix(const std::string& label) {
+  std::string s = trim(label);
+  // "dataset-2_walk" -> "walk"
+  if (s.rfind("dataset-", 0) == 0) {
+    size_t us = s.find('_');
+    if (us != std::string::npos) s = s.substr(us + 1);
+  }
+  return s;
+}
+
+ActionLabels bandai_labels(const std::string& content_in, const std::string& style_in) {
+  const std::string content = bandai_strip_prefix(content_in);
+  const std::string style = bandai_strip_prefix(style_in);
+  auto c = bandai_contents().find(content);
+  check(c != bandai_contents().end(), "Bandai-Namco: unknown content label '" + content_in + "'");
+  auto s = bandai_styles().find(style);
+  check(s != bandai_styles().end(), "Bandai-Namco: unknown style label '" + style_in + "'");
+  ActionLabels out;
+  out.content = content;
+  out.style = style;
+  out.parts = c->second.parts;
+  const auto& phrases = c->second.phrases;
+  const auto& adverbs = s->second;
+  if (!adverbs.empty()) out.texts.push_back(phrases[0] + " " + adverbs[0]);
+  out.texts.push_back(phrases[0]);
+  for (size_t i = 1; i < phrases.size(); ++i) {
+    if (!adverbs.empty()) out.texts.push_back(phrases[i] + " " + adverbs[i % adverbs.size()]);
+    out.texts.push_back(phrases[i]);
+  }
+  return out;
+}
+
+std::vector<std::string> bandai_known_contents() {
+  std::vector<std::string> v;
+  for (const auto& kv : bandai_contents()) v.push_back(kv.first);
+  return v;
+}
+std::vector<std::string> bandai_known_styles() {
+  std::vector<std::string> v;
+  for (const auto& kv : bandai_styles()) v.push_back(kv.first);
+  return v;
+}
+
+namespace {
+// HDM_<actor>_<class>_<number>_<fps>.amc -> the four fields, or throws.
+std::vector<std::string> hdm05_fields(const std::string& filename) {
+  std::string base = filename.substr(filename.find_last_of('/') == std::string::npos ? 0 : filename.find_last_of('/') + 1);
+  const std::string ext = ".amc";
+  if (base.size() > ext.size() && base.compare(base.size() - ext.size(), ext.size(), ext) == 0)
+    base = base.substr(0, base.size() - ext.size());
+  std::vector<std::string> parts = split_on(base, '_');
+  check(parts.size() == 5 && parts[0] == "HDM",
+        "HDM05: file name '" + filename + "' does not follow HDM_<actor>_<class>_<number>_<fps>.amc");
+  return parts;
+}
+}  // namespace
+
+std::string hdm05_class_from_filename(const std::string& filename) { return hdm05_fields(filename)[2]; }
+std::string hdm05_actor_from_filename(const std::string& filename) { return hdm05_fields(filename)[1]; }
+
+ActionLabels hdm05_labels(const std::string& hdm05_class) {
+  auto it = hdm05_classes().find(hdm05_class);
+  check(it != hdm05_classes().end(), "HDM05: unknown class '" + hdm05_class + "'");
+  ActionLabels out;
+  out.content = hdm05_class;
+  out.texts = it->second.phrases;
+  out.parts = it->second.parts;
+  return out;
+}
+
+std::vector<std::string> hdm05_known_classes() {
+  std::vector<std::string> v;
+  for (const auto& kv : hdm05_classes()) v.push_back(kv.first);
+  return v;
+}
+
+ActionLabels cmu_labels(const std::string& description_in, const std::vector<std::string>& kit_sentences) {
+  // Drop "(2 subjects - subject A)" style remarks.
+  std::string description;
+  int depth = 0;
+  for (char c : description_in) {
+    if (c == '(') ++depth;
+    else if (c == ')') depth = std::max(0, depth - 1);
+    else if (depth == 0) description += c;
+  }
+  description = trim(description);
+  const std::string low = lower(description);
+
+  ActionLabels out;
+  size_t first_pos = std::string::npos;
+  for (const CmuKeyword& k : cmu_keywords()) {
+    size_t pos = low.find(k.keyword);
+    if (pos == std::string::npos) continue;
+    out.parts.bits = static_cast<uint8_t>(out.parts.bits | k.parts.bits);
+    if (first_pos == std::string::npos || pos < first_pos) {
+      first_pos = pos;
+      out.content = k.content;
+    }
+  }
+  if (out.content.empty()) {
+    out.content = "other";
+    out.parts = kAllParts;
+  }
+
+  // Sentences: description groups ("a; b") of "context - item, item" turned into verb phrases.
+  std::vector<std::string> clauses;
+  for (const std::string& group : split_on(low, ';')) {
+    std::string context, items_text = group;
+    size_t dash = group.find(" - ");
+    if (dash != std::string::npos) {
+      context = trim(group.substr(0, dash));
+      items_text = group.substr(dash + 3);
+    }
+    std::vector<std::string> items;
+    for (const std::string& raw : split_on(items_text, ',')) {
+      auto rw = cmu_item_rewrites().find(raw);
+      std::string item = rw != cmu_item_rewrites().end() ? rw->second : raw;
+      size_t slash;
+      while ((slash = item.find('/')) != std::string::npos) item.replace(slash, 1, " or ");
+      items.push_back(item);
+    }
+    if (items.empty()) continue;
+    if (context == "dance") items.insert(items.begin(), "dance");
+    std::string clause = join_natural(items);
+    if (context == "playground") clause += " on the playground";
+    clauses.push_back(clause);
+  }
+  if (!clauses.empty()) out.texts.push_back(join_natural(clauses));
+  if (clauses.empty()) out.texts.push_back(description);
+  for (const std::string& s : kit_sentences) {
+    std::string t = trim(s);
+    if (!t.empty()) out.texts.push_back(t);
+  }
+  out.texts.erase(std::remove(out.texts.begin(), out.texts.end(), std::string()), out.texts.end());
+  check(!out.texts.empty(), "CMU: empty description");
+  return out;
+}
+
+}  // namespace sinc
