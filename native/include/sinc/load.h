@@ -1,0 +1,27 @@
+// One entry point for motion files: format by extension, skeleton by joint names.
+//
+//   Motion m = load_motion_file("take.bvh");     // any known mocap skeleton -> SMPL-22
+//   Motion a = load_motion_file("clip.npz");     // AMASS-style npz
+//   Motion h = load_motion_file("HDM_bd_squat1Reps_001_120.amc");  // finds HDM_bd.asf beside it
+#pragma once
+#include <string>
+
+#include "sinc/motion.h"
+#include "sinc/retarget.h"
+
+namespace sinc {
+
+// BVH -> SMPL: our own SMPL-skeleton BVH converts directly; any other skeleton is detected
+// (detect_joint_map) and retargeted. target_fps > 0 resamples; 0 keeps the file's rate.
+Motion load_bvh_smpl(const std::string& path, double target_fps = 0.0);
+// ASF/AMC -> SMPL (HDM05 skeleton), 120 fps source unless `source_fps` says otherwise.
+Motion load_amc_smpl(const std::string& asf_path, const std::string& amc_path, double target_fps = 0.0,
+                     double source_fps = 120.0);
+// The Acclaim skeleton for an AMC file: <dir>/HDM_<actor>.asf for HDM05 names
+// (HDM_<actor>_..._<fps>.amc), else the only .asf in the AMC's folder. Throws if none.
+std::string find_asf_for_amc(const std::string& amc_path);
+// Dispatch on the extension (case-insensitive): .bvh, .npz, .amc (rate from an HDM05-style
+// name ending in _<fps>, else 120). Throws sinc::Error for anything else.
+Motion load_motion_file(const std::string& path);
+
+}  // namespace sinc
