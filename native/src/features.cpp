@@ -71,7 +71,7 @@ Motion features_to_motion(const float* features, int frames, double fps) {
   for (int t = 0; t < frames; ++t) {
     const float* row = &features[static_cast<size_t>(t) * kFeatureDim];
     for (int k = 0; k < kFeatureDim; ++k)
-      check(std::isfinite(row[k]), "features_to_motion: non-finite feature at frame " + std::to_string(t));
+      if (!std::isfinite(row[k])) throw Error("features_to_motion: non-finite feature at frame " + std::to_string(t));
     if (t > 0) {
       x += row[1];
       y += row[2];

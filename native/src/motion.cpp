@@ -44,8 +44,11 @@ void Motion::validate(const std::string& what) const {
   check(poses.size() == static_cast<size_t>(frames()) * num_joints * 3,
         what + ": poses hold " + std::to_string(poses.size()) + " values, expected frames*joints*3 = " +
             std::to_string(static_cast<size_t>(frames()) * num_joints * 3));
-  for (double v : poses) check(std::isfinite(v), what + ": poses contain NaN or infinity");
-  for (double v : trans) check(std::isfinite(v), what + ": translation contains NaN or infinity");
+  // Plain loops: building the message per value would dominate compose/featurise time.
+  for (double v : poses)
+    if (!std::isfinite(v)) throw Error(what + ": poses contain NaN or infinity");
+  for (double v : trans)
+    if (!std::isfinite(v)) throw Error(what + ": translation contains NaN or infinity");
 }
 
 Motion Motion::slice(int begin, int end) const {

@@ -1,6 +1,8 @@
 // Spatial composition of two motions by body parts (SPEC §2, the reference algorithm).
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <random>
 #include <vector>
 
 #include "sinc/motion.h"
@@ -22,5 +24,11 @@ ComposeResult compose_motions(const Motion& a, PartSet parts_a, const Motion& b,
                               TrimMode trim = TRIM_FROM_START);
 // Training-data compatibility: disjoint, non-empty part sets.
 bool parts_compatible(PartSet a, PartSet b);
+
+// Synthetic-pair sampler for training: a partner j != i drawn uniformly among the clips whose
+// parts are compatible with parts[i] and that `exclude(i, j)` (optional; e.g. same content
+// label) does not rule out. Returns -1 when there is none. Deterministic for a given rng state.
+int sample_compatible_partner(const std::vector<PartSet>& parts, int i, std::mt19937_64& rng,
+                              const std::function<bool(int, int)>& exclude = nullptr);
 
 }  // namespace sinc

@@ -25,7 +25,8 @@ class Labeler {
 // Process-wide labeler over the default word-vector store (loaded once, thread-safe).
 const Labeler& default_labeler();
 
-// Every word the labeler's lexicon knows (the word-vector builder keeps them all in the store).
+// The content words of the labeler's lexicon: actions, objects, body parts, irregular forms
+// (the word-vector builder keeps them all, and their near neighbours, in the store).
 std::vector<std::string> labeler_lexicon_words();
 
 }  // namespace sinc
