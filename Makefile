@@ -39,3 +39,8 @@ demo: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Installable Blender add-on zip (add-on + sinc package + native module + default model).
+addon: build
+	bash scripts/build-addon.sh $(OUT)/sinc_blender.zip
+	bash scripts/test-addon-zip.sh $(OUT)/sinc_blender.zip

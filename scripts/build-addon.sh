@@ -2,13 +2,14 @@
 # Builds the installable add-on zip: addon/ + blender_manifest.toml + the `sinc` package with
 # its native module and the default model under vendor/ (the add-on puts vendor/ on sys.path).
 #   scripts/build-addon.sh [OUT_ZIP]     (default out/sinc_blender.zip)
-# Needs the native module built in-tree first (python/sinc/_native*.so: `make build`).
+# Needs the native module built in-tree first (python/sinc/_native*.so: `make build`), or
+# SINC_NATIVE_MODULE=/path/to/_native*.so from another build folder.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="${1:-$ROOT/out/sinc_blender.zip}"
 case "$OUT" in /*) ;; *) OUT="$PWD/$OUT" ;; esac
 shopt -s nullglob
-native=("$ROOT"/python/sinc/_native*.so)
+if [ -n "${SINC_NATIVE_MODULE:-}" ]; then native=("$SINC_NATIVE_MODULE"); else native=("$ROOT"/python/sinc/_native*.so); fi
 if [ ${#native[@]} -eq 0 ]; then
   echo "build-addon: python/sinc/_native*.so is missing; run 'make build' first" >&2
   exit 1

@@ -1,0 +1,323 @@
+"""Operators: thin wrappers that read properties, call a module-level function, report.
+
+The functions (generate_to_scene, import_to_scene, compose_to_scene, export_armature) work
+without the operators, so scripts, batch.py and the tests call them directly.
+"""
+
+import threading
+import time
+
+import bpy
+from bpy.props import EnumProperty, FloatProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper
+
+from . import prefs
+
+METHOD_IDS = {'SINC': "sinc", 'COMPOSE': "compose", 'SINGLE': "single"}
+EXPORT_EXTENSIONS = {'NPZ': ".npz", 'BVH': ".bvh", 'FBX': ".fbx", 'GLTF': ".glb"}
+
+
+# ---- plain functions ----------------------------------------------------------------------
+
+def generate_settings(context) -> dict:
+    """The panel's settings as keywords of generation.generate_motions."""
+    s = context.scene.sinc
+    p = prefs.preferences(context)
+    rows = [a for a in s.actions if a.text.strip()]
+    return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
+                samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method],
+                model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
+                threads=(p.threads if p else None))
+
+
+def generate_to_scene(context, *, actions, parts=None, seconds=5.0, samples=1, seed=0, method="sinc",
+                      model_path=None, threads=None, spacing=1.5, with_mesh=True):
+    """Generates and adds one keyed SMPL armature per sample. Returns the armatures."""
+    from . import armature, generation
+    text, motions = generation.generate_motions(actions, parts, seconds=seconds, samples=samples, seed=seed,
+                                                method=method, model_path=model_path, threads=threads)
+    return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh)
+
+
+def import_to_scene(context, filepath: str, *, fps: float = 0.0, with_mesh: bool = True):
+    """Loads a motion file (.npz, .bvh, .amc) onto a new SMPL armature. Returns the armature."""
+    import os
+    import sinc
+    from . import armature
+    path = bpy.path.abspath(filepath)
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".bvh":
+        motion = sinc.load_bvh(path, fps or None)
+    elif ext == ".amc":
+        motion = sinc.load_amc(path, fps=fps or None)
+    elif ext == ".npz":
+        motion = sinc.load_npz(path)
+        if fps:
+            motion = motion.resample(fps)
+    else:
+        raise sinc.SincError(f"{path}: unsupported motion file (use .npz, .bvh or .amc)")
+    name = os.path.splitext(os.path.basename(path))[0]
+    return armature.add_motions(context, [motion], name, with_mesh=with_mesh)[0]
+
+
+def compose_to_scene(context, base, overlay, parts_base, parts_overlay, *, with_mesh=True):
+    """Composites the motions keyed on two SMPL armatures by body parts into a new armature."""
+    import sinc
+    from . import armature, keyframes
+    for obj, what in ((base, "base"), (overlay, "overlay")):
+        if not armature.is_smpl_armature(obj):
+            raise sinc.SincError(f"{what}: pick an SMPL armature made by SINC")
+    motion_a = keyframes.read_motion(base, float(base.get("sinc_fps", context.scene.render.fps)))
+    motion_b = keyframes.read_motion(overlay, float(overlay.get("sinc_fps", context.scene.render.fps)))
+    named = lambda flags: {n: bool(v) for n, v in zip(sinc.PART_NAMES, flags)}  # noqa: E731
+    result = sinc.compose(motion_a, motion_b, named(parts_base), named(parts_overlay))
+    text = f"{base.get('sinc_text', base.name)} + {overlay.get('sinc_text', overlay.name)}"
+    return armature.add_motions(context, [result], text, with_mesh=with_mesh)[0]
+
+
+def export_armature(context, obj, filepath: str, file_format: str) -> str:
+    """Writes an SMPL armature's motion: NPZ/BVH by sinc, FBX/glTF by Blender. Returns the path."""
+    import sinc
+    from . import armature, keyframes
+    if not armature.is_smpl_armature(obj):
+        raise sinc.SincError("export: select an SMPL armature made by SINC")
+    path = bpy.path.abspath(filepath)
+    ext = EXPORT_EXTENSIONS[file_format]
+    if not path.lower().endswith(ext):
+        path += ext
+    if file_format in ('NPZ', 'BVH'):
+        motion = keyframes.read_motion(obj, float(obj.get("sinc_fps", context.scene.render.fps)))
+        (motion.save_npz if file_format == 'NPZ' else motion.save_bvh)(path)
+        return path
+    for other in context.view_layer.objects:
+        other.select_set(False)
+    obj.select_set(True)
+    for child in obj.children:
+        child.select_set(True)
+    context.view_layer.objects.active = obj
+    if file_format == 'FBX':
+        result = bpy.ops.export_scene.fbx(filepath=path, use_selection=True, add_leaf_bones=False,
+                                          bake_anim=True, object_types={'ARMATURE', 'MESH'})
+    else:
+        result = bpy.ops.export_scene.gltf(filepath=path, use_selection=True, export_format='GLB')
+    if 'FINISHED' not in result:
+        raise sinc.SincError(f"export to {path} failed")
+    return path
+
+
+def _error_text(exc: Exception) -> str:
+    return str(exc) or exc.__class__.__name__
+
+
+# ---- operators ----------------------------------------------------------------------------
+
+class SINC_OT_action_add(bpy.types.Operator):
+    """Add an action row"""
+    bl_idname = "sinc.action_add"
+    bl_label = "Add Action"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    text: StringProperty(name="Text", default="")
+
+    def execute(self, context):
+        s = context.scene.sinc
+        item = s.actions.add()
+        item.text = self.text
+        s.active_action = len(s.actions) - 1
+        return {'FINISHED'}
+
+
+class SINC_OT_action_remove(bpy.types.Operator):
+    """Remove the selected action row"""
+    bl_idname = "sinc.action_remove"
+    bl_label = "Remove Action"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        return len(context.scene.sinc.actions) > 0
+
+    def execute(self, context):
+        s = context.scene.sinc
+        s.actions.remove(s.active_action)
+        s.active_action = max(0, min(s.active_action, len(s.actions) - 1))
+        return {'FINISHED'}
+
+
+class SINC_OT_action_relabel(bpy.types.Operator):
+    """Let the labeler pick the body parts of the selected action again"""
+    bl_idname = "sinc.action_relabel"
+    bl_label = "Label Parts"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        s = context.scene.sinc
+        return 0 <= s.active_action < len(s.actions)
+
+    def execute(self, context):
+        from .props import label_action
+        item = context.scene.sinc.actions[context.scene.sinc.active_action]
+        item.use_auto_parts = True
+        label_action(item)
+        return {'FINISHED'}
+
+
+class SINC_OT_generate(bpy.types.Operator):
+    """Generate motions for the listed actions onto new SMPL armatures"""
+    bl_idname = "sinc.generate"
+    bl_label = "Generate"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    _thread = None
+    _timer = None
+
+    def execute(self, context):
+        import sinc
+        try:
+            settings = generate_settings(context)
+            s = context.scene.sinc
+            armatures = generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin, **settings)
+        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: {len(armatures)} motion(s) generated")
+        return {'FINISHED'}
+
+    def invoke(self, context, event):
+        # The UI stays responsive: the native work (GIL released) runs in a thread; scene
+        # changes happen here, on the main thread, once it is done.
+        if bpy.app.background:
+            return self.execute(context)
+        from . import generation
+        try:
+            self._settings = generate_settings(context)
+        except Exception as exc:  # noqa: BLE001 - reported to the user
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self._result = {}
+        self._started = time.monotonic()
+
+        def work(settings=self._settings, out=self._result):
+            try:
+                out["value"] = generation.generate_motions(**settings)
+            except Exception as exc:  # noqa: BLE001 - handed to the main thread
+                out["error"] = exc
+
+        self._thread = threading.Thread(target=work, name="sinc-generate", daemon=True)
+        self._thread.start()
+        wm = context.window_manager
+        self._timer = wm.event_timer_add(0.1, window=context.window)
+        wm.modal_handler_add(self)
+        return {'RUNNING_MODAL'}
+
+    def _finish(self, context):
+        context.window_manager.event_timer_remove(self._timer)
+        context.workspace.status_text_set(None)
+
+    def modal(self, context, event):
+        if event.type == 'ESC':
+            self._finish(context)
+            self.report({'WARNING'}, "SINC: generation cancelled (the result will be dropped)")
+            return {'CANCELLED'}
+        if event.type != 'TIMER':
+            return {'PASS_THROUGH'}
+        if self._thread.is_alive():
+            context.workspace.status_text_set(
+                f"SINC: generating {self._settings['samples']} x {self._settings['seconds']:.1f} s ... "
+                f"{time.monotonic() - self._started:.1f} s (Esc to cancel)")
+            return {'RUNNING_MODAL'}
+        self._finish(context)
+        if "error" in self._result:
+            self.report({'ERROR'}, _error_text(self._result["error"]))
+            return {'CANCELLED'}
+        from . import armature
+        text, motions = self._result["value"]
+        s = context.scene.sinc
+        try:
+            armature.add_motions(context, motions, text, spacing=s.spacing, with_mesh=s.use_mannequin)
+        except Exception as exc:  # noqa: BLE001 - add_motions already cleaned up
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: {len(motions)} motion(s) in {time.monotonic() - self._started:.1f} s")
+        return {'FINISHED'}
+
+
+class SINC_OT_import_motion(bpy.types.Operator, ImportHelper):
+    """Load a motion file (.npz, .bvh, .amc) onto a new SMPL armature"""
+    bl_idname = "sinc.import_motion"
+    bl_label = "Import Motion"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    filter_glob: StringProperty(default="*.npz;*.bvh;*.amc", options={'HIDDEN'})
+    fps: FloatProperty(name="Frame rate", description="Resample to this rate (0 keeps the file's)",
+                       default=0.0, min=0.0, max=240.0)
+
+    def execute(self, context):
+        import sinc
+        try:
+            obj = import_to_scene(context, self.filepath, fps=self.fps,
+                                  with_mesh=context.scene.sinc.use_mannequin)
+        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: imported '{obj.name}'")
+        return {'FINISHED'}
+
+
+class SINC_OT_compose(bpy.types.Operator):
+    """Composite the motions of two SMPL armatures by body parts into a new armature"""
+    bl_idname = "sinc.compose"
+    bl_label = "Compose"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        import sinc
+        s = context.scene.sinc
+        try:
+            obj = compose_to_scene(context, s.armature_a, s.armature_b, tuple(s.parts_a), tuple(s.parts_b),
+                                   with_mesh=s.use_mannequin)
+        except (sinc.SincError, ValueError, RuntimeError) as exc:
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: composed '{obj.name}'")
+        return {'FINISHED'}
+
+
+class SINC_OT_export(bpy.types.Operator):
+    """Export the active SMPL armature's motion"""
+    bl_idname = "sinc.export"
+    bl_label = "Export Motion"
+
+    filepath: StringProperty(subtype='FILE_PATH', default="")
+    file_format: EnumProperty(name="Format", items=(
+        ('NPZ', "AMASS .npz", "SMPL poses + trans (sinc writer)"),
+        ('BVH', "BVH", "SMPL skeleton, root translation only (sinc writer)"),
+        ('FBX', "FBX", "Blender's FBX exporter (armature + mannequin)"),
+        ('GLTF', "glTF (.glb)", "Blender's glTF exporter (armature + mannequin)"),
+    ), default='NPZ')
+
+    @classmethod
+    def poll(cls, context):
+        from .armature import is_smpl_armature
+        return is_smpl_armature(context.active_object)
+
+    def invoke(self, context, event):
+        if not self.filepath:
+            self.filepath = bpy.path.clean_name(context.active_object.name) + EXPORT_EXTENSIONS[self.file_format]
+        context.window_manager.fileselect_add(self)
+        return {'RUNNING_MODAL'}
+
+    def execute(self, context):
+        import sinc
+        try:
+            path = export_armature(context, context.active_object, self.filepath, self.file_format)
+        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: wrote {path}")
+        return {'FINISHED'}
+
+
+CLASSES = (SINC_OT_action_add, SINC_OT_action_remove, SINC_OT_action_relabel, SINC_OT_generate,
+           SINC_OT_import_motion, SINC_OT_compose, SINC_OT_export)

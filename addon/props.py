@@ -1,0 +1,111 @@
+"""Scene properties of the SINC panel: the action list, generation settings, Compose inputs."""
+
+import bpy
+from bpy.props import (BoolProperty, BoolVectorProperty, CollectionProperty, EnumProperty, FloatProperty,
+                       IntProperty, PointerProperty, StringProperty)
+
+PART_LABELS = ("Global", "Torso", "L Arm", "R Arm", "L Leg", "R Leg")  # sinc.PART_NAMES order
+
+METHOD_ITEMS = (
+    ('SINC', "SINC", "All actions in one text into the model (the paper's method)"),
+    ('COMPOSE', "Compose", "Each action alone, then composited by the body parts below"),
+    ('SINGLE', "Single text", "Actions joined with 'while' into one text"),
+)
+
+
+def label_action(item) -> None:
+    """Fills an action row's parts from the labeler (errors leave them unchanged)."""
+    import sinc
+    text = item.text.strip()
+    if not text:
+        return
+    try:
+        parts = sinc.label_parts(text)
+    except sinc.SincError:
+        return
+    item.parts = [bool(parts[name]) for name in sinc.PART_NAMES]
+
+
+def _on_text_changed(self, context):
+    if self.use_auto_parts:
+        label_action(self)
+
+
+def _on_auto_changed(self, context):
+    if self.use_auto_parts:
+        label_action(self)
+
+
+class SINC_PG_action(bpy.types.PropertyGroup):
+    text: StringProperty(name="Action", description="One action in plain English, e.g. 'wave with the right hand'",
+                         default="", update=_on_text_changed)
+    parts: BoolVectorProperty(name="Body parts", description="Body parts this action uses (Compose method)",
+                              size=6, default=(False,) * 6)
+    use_auto_parts: BoolProperty(name="Auto parts", description="Let the labeler pick the body parts from the text",
+                                 default=True, update=_on_auto_changed)
+
+
+def _parts_from_armature_text(obj):
+    """The labeler's parts for the text an armature was generated from (None when unknown)."""
+    import sinc
+    text = obj.get("sinc_text") if obj is not None else None
+    if not text or " + " in text or " at the same time" in text:
+        return None  # composites and joint texts name several actions: keep the user's choice
+    try:
+        parts = sinc.label_parts(text)
+    except sinc.SincError:
+        return None
+    return [bool(parts[name]) for name in sinc.PART_NAMES]
+
+
+def _on_armature_a(self, context):
+    parts = _parts_from_armature_text(self.armature_a)
+    if parts is not None and any(parts):
+        self.parts_a = parts
+
+
+def _on_armature_b(self, context):
+    parts = _parts_from_armature_text(self.armature_b)
+    if parts is not None and any(parts):
+        self.parts_b = parts
+
+
+def _is_smpl_armature(self, obj):
+    from .armature import is_smpl_armature
+    return is_smpl_armature(obj)
+
+
+class SINC_PG_settings(bpy.types.PropertyGroup):
+    actions: CollectionProperty(type=SINC_PG_action)
+    active_action: IntProperty(name="Active action", default=0, min=0)
+    seconds: FloatProperty(name="Duration", description="Length of the generated motion", default=5.0,
+                           min=0.5, max=20.0, soft_max=10.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+    samples: IntProperty(name="Samples", description="How many different motions to generate (side by side)",
+                         default=1, min=1, max=16, soft_max=8)
+    seed: IntProperty(name="Seed", description="Sampling seed (same seed, same motions)", default=0, min=0)
+    method: EnumProperty(name="Method", items=METHOD_ITEMS, default='SINC')
+    spacing: FloatProperty(name="Spacing", description="Distance between samples along X", default=1.5,
+                           min=0.0, max=20.0, unit='LENGTH')
+    use_mannequin: BoolProperty(name="Mannequin", description="Add a skinned mannequin mesh coloured by body part",
+                                default=True)
+    # Compose panel
+    armature_a: PointerProperty(name="Base", description="SMPL armature that provides the base motion",
+                                type=bpy.types.Object, poll=_is_smpl_armature, update=_on_armature_a)
+    armature_b: PointerProperty(name="Overlay", description="SMPL armature whose body parts are laid over the base",
+                                type=bpy.types.Object, poll=_is_smpl_armature, update=_on_armature_b)
+    parts_a: BoolVectorProperty(name="Base parts", description="Body parts the base motion provides",
+                                size=6, default=(True, True, False, False, True, True))
+    parts_b: BoolVectorProperty(name="Overlay parts", description="Body parts taken from the overlay motion",
+                                size=6, default=(False, False, False, True, False, False))
+
+
+CLASSES = (SINC_PG_action, SINC_PG_settings)
+
+
+def register_properties() -> None:
+    bpy.types.Scene.sinc = PointerProperty(type=SINC_PG_settings)
+
+
+def unregister_properties() -> None:
+    if hasattr(bpy.types.Scene, "sinc"):
+        del bpy.types.Scene.sinc

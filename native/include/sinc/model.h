@@ -1,0 +1,160 @@
+// The SINC / TEMOS text-to-motion VAE (SPEC §4) in LibTorch: configs, training, checkpoints,
+// generation.
+//
+// Usage:
+//   sinc::Model model = sinc::Model::load("models/default/model.sinc");
+//   sinc::GenerateParams p = sinc::generate_params_default();
+//   p.actions = {"walk in a circle", "wave with the right hand"};
+//   std::vector<sinc::Motion> motions = model.generate(p);   // p.samples motions at model fps
+//
+// Text: tokens from WordVectors::tokenize; words missing from the store are skipped; a text
+// with no known word at all is encoded as one learned <unk> token (so it never crashes and
+// gives a generic motion).
+//
+// Threads: the library never changes LibTorch's thread count; tools call
+// at::set_num_threads(1) (SPEC §7: one thread is fastest on this machine).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sinc/dataset.h"
+#include "sinc/features.h"
+#include "sinc/motion.h"
+#include "sinc/text.h"
+#include "sinc/word_vectors.h"
+
+namespace sinc {
+
+// Architecture and data-rate settings stored in every checkpoint.
+struct ModelConfig {
+  std::string name = "default";        // free label ("default", "reference", ...)
+  int latent_dim = 128;                // d: token width and size of z
+  int ff_size = 512;                   // feed-forward width inside every transformer layer
+  int num_heads = 4;                   // attention heads
+  int text_layers = 4;                 // text encoder depth
+  int motion_layers = 3;               // motion encoder depth
+  int decoder_layers = 3;              // decoder depth
+  double dropout = 0.1;                // dropout in attention, feed-forward and positional encoding
+  bool text_positional_encoding = false;  // SINC code: none on the text side; TEMOS: yes
+  double fps = 20.0;                   // model frame rate (training data is resampled to it)
+  int max_frames = 400;                // longest sequence the model generates (20 s at 20 fps)
+};
+// CPU default (chosen by measured throughput, see models/default/README.md).
+ModelConfig model_config_default();
+// Reference size: d 256, ff 1024, 6 layers, 4 heads (about 16M parameters).
+ModelConfig model_config_reference();
+// Reads "key value" lines (keys as the fields above, '#' comments); unknown keys -> Error.
+ModelConfig model_config_from_file(const std::string& path);
+// Same from text; `where` names the source in error messages. Validates every field.
+ModelConfig model_config_from_text(const std::string& text, const std::string& where);
+std::string model_config_to_text(const ModelConfig& c);
+
+// Training settings. Defaults live here only; the sinc-train tool reads them.
+struct TrainParams {
+  std::string out_dir;                 // checkpoints, train.jsonl, loss-curve.png go here
+  double p_synthetic = 0.5;            // probability of pairing a real clip with a compatible partner
+  bool random_compose = false;         // random part sets instead of the labeler's (ablation)
+  bool single_only = false;            // no synthetic pairs at all (p treated as 0)
+  std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels never paired
+  int epochs = 1000;                   // upper bound; max_minutes usually stops first
+  double max_minutes = 0.0;            // wall-clock budget (0 = none); stops cleanly and saves
+  int batch_size = 32;                 // SPEC §4: 32-64
+  double learning_rate = 3e-4;         // AdamW (SINC code)
+  double weight_decay = 0.01;          // AdamW default
+  double min_crop_seconds = 1.5;       // one crop length per batch, uniform in [min, max] seconds
+  double max_crop_seconds = 7.0;       //   (longer clips are cropped, shorter kept whole)
+  double checkpoint_minutes = 10.0;    // checkpoint (model + resume state) at most this often,
+                                       //   at the end always; <= 0: after every epoch
+  bool save_best = true;               // model-best.sinc whenever the validation loss improves
+  int log_every_steps = 20;            // JSONL line every N steps
+  uint64_t seed = 0;                   // data order, crops, pairing, text templates, torch init
+  bool resume = false;                 // continue from out_dir/resume.* when present
+  std::string device = "cpu";          // "cpu" or "cuda" (only when torch::cuda::is_available())
+  int max_val_clips = 256;             // validation subset (deterministic) per epoch
+};
+TrainParams train_params_default();
+
+// Loss terms of one step (SPEC §4 weights applied in `total`).
+struct LossTerms {
+  double total = 0, recons_text = 0, recons_motion = 0;
+  double kl_text = 0, kl_motion = 0, kl_text_motion = 0, kl_motion_text = 0, latent = 0;
+};
+
+struct TrainProgress {
+  int epoch = 0, epochs = 0;
+  int64_t step = 0, steps_per_epoch = 0;
+  double elapsed_s = 0, eta_s = -1;    // eta < 0 when unknown
+  double clips_per_s = 0;
+  LossTerms loss;                      // running mean over the current epoch
+  bool epoch_end = false;              // val_loss set when true
+  LossTerms val_loss;
+};
+// Return false to stop training (a checkpoint is still written).
+using TrainCallback = std::function<bool(const TrainProgress&)>;
+
+enum GenerateMethod {
+  GENERATE_SINC = 0,     // all actions in one text ("A and B at the same time") -> model
+  GENERATE_COMPOSE = 1,  // each action alone, then compose_motions with the labeler's parts
+  GENERATE_SINGLE = 2,   // actions joined with "while" (TEXT_WHILE) -> model
+};
+GenerateMethod generate_method_from_name(const std::string& name);  // "sinc"|"compose"|"single"
+
+constexpr double kMaxGenerateSeconds = 20.0;
+constexpr int kMaxGenerateSamples = 64;
+
+struct GenerateParams {
+  std::vector<std::string> actions;    // one free-form text, or several action texts
+  double seconds = 5.0;                // (0, kMaxGenerateSeconds]
+  int samples = 1;                     // [1, kMaxGenerateSamples]
+  uint64_t seed = 0;                   // sampling noise (same seed -> same motions)
+  bool mean = false;                   // true: use mu (deterministic, samples identical)
+  GenerateMethod method = GENERATE_SINC;
+  bool fast = true;                    // exact speed-ups (single-token cross-attention, cached block)
+};
+GenerateParams generate_params_default();
+
+class Model {
+ public:
+  // A fresh, randomly initialised model (seeded) over a word-vector store.
+  Model(const ModelConfig& config, std::shared_ptr<const WordVectors> vectors, uint64_t seed = 0);
+  ~Model();
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+
+  // Loads a checkpoint; the word-vector store is found next to the checkpoint, else at
+  // WordVectors::default_path(), and must match the stored checksum. Throws sinc::Error
+  // naming the file on a missing, truncated, corrupt or foreign file, or a shape mismatch.
+  static Model load(const std::string& path, std::shared_ptr<const WordVectors> vectors = nullptr);
+  // Writes the checkpoint atomically (temp file + rename).
+  void save(const std::string& path) const;
+
+  std::vector<Motion> generate(const GenerateParams& params) const;
+  // Text -> latent mean (samples x latent_dim floats) and decoding a latent; for tests/eval.
+  std::vector<float> encode_text_mean(const std::vector<std::string>& texts) const;
+  std::vector<float> encode_motion_mean(const std::vector<Motion>& motions) const;
+  std::vector<Motion> decode(const std::vector<float>& z, int frames, bool fast = true) const;
+
+  const ModelConfig& config() const;
+  const Normalizer& normalizer() const;
+  void set_normalizer(const Normalizer& n);
+  int64_t parameter_count() const;
+  std::string word_vectors_name() const;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit Model(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// Trains on the dataset's "train" split (validation on "val"); writes checkpoints to
+// params.out_dir (model.sinc + resume.state + resume.optim) and train.jsonl. Returns the model.
+Model train_model(const Dataset& data, const ModelConfig& config, const TrainParams& params,
+                  std::shared_ptr<const WordVectors> vectors, const TrainCallback& callback = {});
+
+}  // namespace sinc

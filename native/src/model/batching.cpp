@@ -1,0 +1,185 @@
+// Sample making (crops, synthetic pairs, texts) and collation into padded tensors.
+#include <algorithm>
+#include <set>
+
+#include "sinc/compose.h"
+#include "sinc/error.h"
+#include "sinc/resample.h"
+#include "sinc/text.h"
+#include "training_data.h"
+
+namespace sinc {
+namespace detail {
+
+std::vector<std::vector<float>> text_word_vectors(const WordVectors& v, const std::string& text) {
+  std::vector<std::vector<float>> out;
+  for (const auto& w : WordVectors::tokenize(text)) {
+    int i = v.index(w);
+    if (i < 0) continue;  // out of vocabulary: skipped (an all-unknown text becomes <unk>)
+    out.emplace_back(v.vector(i), v.vector(i) + WordVectors::kDim);
+  }
+  return out;
+}
+
+namespace {
+void fill_words(Batch& b, const std::vector<std::string>& texts, const WordVectors& v, torch::Device device) {
+  std::vector<std::vector<std::vector<float>>> words;
+  size_t longest = 1;
+  for (const auto& t : texts) {
+    words.push_back(text_word_vectors(v, t));
+    longest = std::max(longest, words.back().size());
+  }
+  const int64_t B = static_cast<int64_t>(texts.size()), L = static_cast<int64_t>(longest);
+  auto w = torch::zeros({B, L, WordVectors::kDim});
+  auto valid = torch::zeros({B, L}, torch::kBool);
+  auto wa = w.accessor<float, 3>();
+  auto va = valid.accessor<bool, 2>();
+  for (int64_t i = 0; i < B; ++i)
+    for (size_t j = 0; j < words[i].size(); ++j) {
+      for (int k = 0; k < WordVectors::kDim; ++k) wa[i][j][k] = words[i][j][k];
+      va[i][j] = true;
+    }
+  b.words = w.to(device);
+  b.word_valid = valid.to(device);
+}
+}  // namespace
+
+Batch collate_texts(const std::vector<std::string>& texts, const WordVectors& v, torch::Device device) {
+  Batch b;
+  fill_words(b, texts, v, device);
+  return b;
+}
+
+Batch collate(const std::vector<Sample>& samples, const WordVectors& v, torch::Device device) {
+  check(!samples.empty(), "collate: empty batch");
+  Batch b;
+  int longest = 1;
+  std::vector<std::string> texts;
+  for (const auto& s : samples) {
+    longest = std::max(longest, s.frames);
+    texts.push_back(s.text);
+  }
+  const int64_t B = static_cast<int64_t>(samples.size());
+  auto f = torch::zeros({B, longest, kFeatureDim});
+  auto valid = torch::zeros({B, longest}, torch::kBool);
+  for (int64_t i = 0; i < B; ++i) {
+    const auto& s = samples[i];
+    std::memcpy(f[i].data_ptr<float>(), s.features.data(), s.features.size() * sizeof(float));
+    valid[i].narrow(0, 0, s.frames).fill_(true);
+  }
+  b.features = f.to(device);
+  b.valid = valid.to(device);
+  fill_words(b, texts, v, device);
+  return b;
+}
+
+SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSettings& settings,
+                         const Labeler& labeler)
+    : clips_(clips), settings_(settings) {
+  check(!clips.empty(), "training: no clips in the split");
+  std::set<std::pair<std::string, std::string>> excluded;
+  for (const auto& [a, b] : settings.exclude_pairs) {
+    excluded.insert({a, b});
+    excluded.insert({b, a});
+  }
+  for (const Clip* c : clips_) {
+    check(!c->texts.empty(), "training: clip " + c->id + " has no text");
+    Motion m = std::abs(c->motion.fps - settings.fps) < 1e-9 ? c->motion : resample(c->motion, settings.fps);
+    motions_.push_back(std::move(m));
+    parts_.push_back(labeler.parts(c->texts[0]));
+  }
+  const int n = size();
+  partners_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    if (settings.random_compose) continue;  // partners drawn freely at sample time
+    for (int j = 0; j < n; ++j) {
+      if (i == j || !parts_compatible(parts_[i], parts_[j])) continue;
+      if (clips_[i]->content == clips_[j]->content) continue;
+      if (excluded.count({clips_[i]->content, clips_[j]->content})) continue;
+      partners_[i].push_back(j);
+    }
+  }
+  if (settings.random_compose) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (i != j && clips_[i]->content != clips_[j]->content &&
+            !excluded.count({clips_[i]->content, clips_[j]->content}))
+          partners_[i].push_back(j);
+  }
+}
+
+int SampleMaker::clips_with_partners() const {
+  int k = 0;
+  for (const auto& p : partners_) k += p.empty() ? 0 : 1;
+  return k;
+}
+
+int SampleMaker::draw_crop_frames(std::mt19937_64& rng) const {
+  return std::uniform_int_distribution<int>(settings_.min_crop_frames, settings_.max_crop_frames)(rng);
+}
+
+Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames) const {
+  const Motion& m = motions_[index];
+  const int frames = m.frames();
+  int len;
+  if (crop_frames > 0) {
+    len = std::min(frames, crop_frames);
+  } else {
+    const int lo = std::min(frames, settings_.min_crop_frames);
+    const int hi = std::min(frames, settings_.max_crop_frames);
+    len = std::uniform_int_distribution<int>(lo, hi)(rng);
+  }
+  const int start = std::uniform_int_distribution<int>(0, frames - len)(rng);
+  return m.slice(start, start + len);
+}
+
+std::vector<std::vector<float>> SampleMaker::all_features() const {
+  std::vector<std::vector<float>> out;
+  for (const auto& m : motions_) out.push_back(motion_to_features(m));
+  return out;
+}
+
+namespace {
+// Random disjoint non-empty part sets (the "random composition" ablation).
+std::pair<PartSet, PartSet> random_disjoint_parts(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> who(0, 2);
+  for (;;) {
+    PartSet a, b;
+    for (int p = 0; p < kNumParts; ++p) {
+      int w = who(rng);  // 0 neither, 1 A, 2 B
+      if (w == 1) a.set(static_cast<BodyPart>(p));
+      if (w == 2) b.set(static_cast<BodyPart>(p));
+    }
+    if (!a.empty() && !b.empty()) return {a, b};
+  }
+}
+}  // namespace
+
+Sample SampleMaker::make(int index, std::mt19937_64& rng, const Normalizer& norm, int crop_frames) const {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto pick_text = [&](int i) {
+    const auto& t = clips_[i]->texts;
+    return t[std::uniform_int_distribution<size_t>(0, t.size() - 1)(rng)];
+  };
+  Sample s;
+  Motion motion = random_crop(index, rng, crop_frames);
+  s.text = pick_text(index);
+  const bool pair = unit(rng) < settings_.p_synthetic && !partners_[index].empty();
+  if (pair) {
+    const auto& cand = partners_[index];
+    const int j = cand[std::uniform_int_distribution<size_t>(0, cand.size() - 1)(rng)];
+    PartSet pa = parts_[index], pb = parts_[j];
+    if (settings_.random_compose) std::tie(pa, pb) = random_disjoint_parts(rng);
+    Motion other = random_crop(j, rng, crop_frames);
+    motion = compose_motions(motion, pa, other, pb, TRIM_FROM_START).motion;
+    s.text = join_actions_random({s.text, pick_text(j)}, rng);
+    s.synthetic = true;
+  }
+  s.frames = motion.frames();
+  s.features = motion_to_features(motion);
+  if (norm.valid()) norm.apply(s.features.data(), s.frames);
+  return s;
+}
+
+}  // namespace detail
+}  // namespace sinc

@@ -1,0 +1,121 @@
+// Model configs (default / reference / file), parameter defaults and their text form.
+#include <fstream>
+#include <sstream>
+
+#include "sinc/error.h"
+#include "sinc/model.h"
+
+namespace sinc {
+
+ModelConfig model_config_default() {
+  // Chosen by measured training throughput on the 2-core CPU (models/default/README.md).
+  ModelConfig c;
+  c.name = "default";
+  c.latent_dim = 128;
+  c.ff_size = 512;
+  c.num_heads = 4;
+  c.text_layers = 4;
+  c.motion_layers = 3;
+  c.decoder_layers = 3;
+  return c;
+}
+
+ModelConfig model_config_reference() {
+  ModelConfig c;
+  c.name = "reference";
+  c.latent_dim = 256;
+  c.ff_size = 1024;
+  c.num_heads = 4;  // the reference configs say 6, the code used 4 (SPEC §4)
+  c.text_layers = 6;
+  c.motion_layers = 6;
+  c.decoder_layers = 6;
+  return c;
+}
+
+std::string model_config_to_text(const ModelConfig& c) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "name " << c.name << "\n"
+    << "latent_dim " << c.latent_dim << "\n"
+    << "ff_size " << c.ff_size << "\n"
+    << "num_heads " << c.num_heads << "\n"
+    << "text_layers " << c.text_layers << "\n"
+    << "motion_layers " << c.motion_layers << "\n"
+    << "decoder_layers " << c.decoder_layers << "\n"
+    << "dropout " << c.dropout << "\n"
+    << "text_positional_encoding " << (c.text_positional_encoding ? 1 : 0) << "\n"
+    << "fps " << c.fps << "\n"
+    << "max_frames " << c.max_frames << "\n";
+  return s.str();
+}
+
+namespace {
+void config_validate(const ModelConfig& c, const std::string& where) {
+  auto bad = [&](const std::string& field, const std::string& why) {
+    throw Error(where + ": field '" + field + "' " + why);
+  };
+  if (c.latent_dim < 8 || c.latent_dim > 4096) bad("latent_dim", "must be in [8, 4096]");
+  if (c.num_heads < 1 || c.latent_dim % c.num_heads != 0) bad("num_heads", "must divide latent_dim");
+  if (c.ff_size < 1 || c.ff_size > 65536) bad("ff_size", "must be in [1, 65536]");
+  for (auto [n, v] : {std::pair<const char*, int>{"text_layers", c.text_layers},
+                      {"motion_layers", c.motion_layers}, {"decoder_layers", c.decoder_layers}})
+    if (v < 1 || v > 64) bad(n, "must be in [1, 64]");
+  if (!(c.dropout >= 0 && c.dropout < 1)) bad("dropout", "must be in [0, 1)");
+  if (!(c.fps > 0 && c.fps <= 240)) bad("fps", "must be in (0, 240]");
+  if (c.max_frames < 2 || c.max_frames > 100000) bad("max_frames", "must be in [2, 100000]");
+}
+}  // namespace
+
+ModelConfig model_config_from_text(const std::string& text, const std::string& where) {
+  ModelConfig c = model_config_default();
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    std::string key, value;
+    if (!(ls >> key)) continue;
+    if (!(ls >> value)) throw Error(where + ":" + std::to_string(line_no) + ": key '" + key + "' has no value");
+    try {
+      if (key == "name") c.name = value;
+      else if (key == "latent_dim") c.latent_dim = std::stoi(value);
+      else if (key == "ff_size") c.ff_size = std::stoi(value);
+      else if (key == "num_heads") c.num_heads = std::stoi(value);
+      else if (key == "text_layers") c.text_layers = std::stoi(value);
+      else if (key == "motion_layers") c.motion_layers = std::stoi(value);
+      else if (key == "decoder_layers") c.decoder_layers = std::stoi(value);
+      else if (key == "dropout") c.dropout = std::stod(value);
+      else if (key == "text_positional_encoding") c.text_positional_encoding = std::stoi(value) != 0;
+      else if (key == "fps") c.fps = std::stod(value);
+      else if (key == "max_frames") c.max_frames = std::stoi(value);
+      else throw Error(where + ":" + std::to_string(line_no) + ": unknown key '" + key + "'");
+    } catch (const std::logic_error&) {
+      throw Error(where + ":" + std::to_string(line_no) + ": bad value '" + value + "' for '" + key + "'");
+    }
+  }
+  config_validate(c, where);
+  return c;
+}
+
+ModelConfig model_config_from_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw Error(path + ": cannot open model config");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return model_config_from_text(ss.str(), path);
+}
+
+TrainParams train_params_default() { return TrainParams(); }
+GenerateParams generate_params_default() { return GenerateParams(); }
+
+GenerateMethod generate_method_from_name(const std::string& name) {
+  if (name == "sinc") return GENERATE_SINC;
+  if (name == "compose") return GENERATE_COMPOSE;
+  if (name == "single") return GENERATE_SINGLE;
+  throw Error("generation method '" + name + "' unknown (use sinc, compose or single)");
+}
+
+}  // namespace sinc

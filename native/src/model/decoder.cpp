@@ -1,0 +1,52 @@
+// Motion decoder: one query per frame = sinusoidal positional encoding, memory = z (one
+// token), transformer decoder, Linear(d -> 135), padded frames set to 0.
+#include "model_impl.h"
+
+namespace sinc {
+namespace detail {
+
+MotionDecoderImpl::MotionDecoderImpl(const ModelConfig& c) : dim(c.latent_dim), dropout(c.dropout) {
+  layers = register_module("layers", torch::nn::ModuleList());
+  for (int i = 0; i < c.decoder_layers; ++i)
+    layers->push_back(DecoderLayer(c.latent_dim, c.num_heads, c.ff_size, c.dropout));
+  final_layer = register_module("final_layer", torch::nn::Linear(c.latent_dim, kFeatureDim));
+}
+
+torch::Tensor MotionDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast) {
+  const int64_t B = z.size(0), T = valid.size(1);
+  auto queries = sinusoidal_encoding(T, dim).to(z.device()).unsqueeze(0).expand({B, T, dim});
+  auto x = torch::dropout(queries, dropout, is_training());
+  auto memory = z.unsqueeze(1);
+  for (auto& layer : *layers) x = layer->as<DecoderLayer>()->forward(x, valid, memory, fast);
+  auto out = final_layer(x);
+  return out * valid.unsqueeze(-1).to(out.dtype());
+}
+
+torch::Tensor MotionDecoderImpl::forward_cached(const torch::Tensor& z, int64_t frames) {
+  TORCH_CHECK(!is_training(), "forward_cached needs eval mode");
+  const int64_t B = z.size(0);
+  auto memory = z.unsqueeze(1);
+  torch::Tensor first;
+  {
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    auto it = first_block_cache.find(frames);
+    if (it == first_block_cache.end() || it->second.device() != z.device()) {
+      auto pe = sinusoidal_encoding(frames, dim).to(z.device()).unsqueeze(0);
+      auto block = (*layers)[0]->as<DecoderLayer>()->self_block(pe, torch::Tensor());
+      it = first_block_cache.insert_or_assign(frames, block.squeeze(0)).first;
+    }
+    first = it->second;
+  }
+  auto x = (*layers)[0]->as<DecoderLayer>()->rest(first.unsqueeze(0).expand({B, frames, dim}), memory, true);
+  for (size_t i = 1; i < layers->size(); ++i)
+    x = (*layers)[i]->as<DecoderLayer>()->forward(x, torch::Tensor(), memory, true);
+  return final_layer(x);
+}
+
+void MotionDecoderImpl::clear_cache() {
+  std::lock_guard<std::mutex> lock(cache_mutex);
+  first_block_cache.clear();
+}
+
+}  // namespace detail
+}  // namespace sinc

@@ -1,0 +1,122 @@
+// Text -> motion: encode the text, take z (the mean, or a seeded sample), decode at the
+// requested length, un-normalise, rebuild rotations. Methods: sinc, compose, single.
+#include <cmath>
+#include <random>
+
+#include "model_impl.h"
+#include "sinc/compose.h"
+#include "sinc/error.h"
+#include "sinc/labeler.h"
+#include "sinc/text.h"
+
+namespace sinc {
+
+namespace {
+std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normalizer& norm, double fps) {
+  auto cpu = out.to(torch::kCPU).contiguous();
+  const int64_t B = cpu.size(0), T = cpu.size(1);
+  std::vector<Motion> motions;
+  for (int64_t i = 0; i < B; ++i) {
+    std::vector<float> f(cpu[i].data_ptr<float>(), cpu[i].data_ptr<float>() + T * kFeatureDim);
+    norm.inverse(f.data(), static_cast<int>(T));
+    motions.push_back(features_to_motion(f.data(), static_cast<int>(T), fps));
+  }
+  return motions;
+}
+
+bool blank(const std::string& s) { return s.find_first_not_of(" \t\r\n") == std::string::npos; }
+}  // namespace
+
+std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool fast) const {
+  const int64_t d = impl_->config.latent_dim;
+  check(!z.empty() && z.size() % d == 0, "decode: z must hold a multiple of latent_dim floats");
+  check(frames >= 1 && frames <= impl_->config.max_frames,
+        "decode: frames must be in [1, " + std::to_string(impl_->config.max_frames) + "]");
+  check(impl_->normalizer.valid(), "decode: model has no normalisation statistics");
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  torch::NoGradGuard no_grad;
+  impl_->vae->eval();
+  const int64_t B = static_cast<int64_t>(z.size()) / d;
+  auto zt = torch::from_blob(const_cast<float*>(z.data()), {B, d}, torch::kFloat32).clone().to(impl_->device);
+  torch::Tensor out;
+  if (fast) {
+    out = impl_->vae->decoder->forward_cached(zt, frames);
+  } else {
+    auto valid = torch::ones({B, frames}, torch::TensorOptions().dtype(torch::kBool).device(impl_->device));
+    out = impl_->vae->decoder->forward(zt, valid, false);
+  }
+  return features_to_motions(out, impl_->normalizer, impl_->config.fps);
+}
+
+std::vector<Motion> Model::generate(const GenerateParams& p) const {
+  check(!p.actions.empty(), "generate: no action text given");
+  for (const auto& a : p.actions) check(!blank(a), "generate: empty action text");
+  check(std::isfinite(p.seconds) && p.seconds > 0 && p.seconds <= kMaxGenerateSeconds,
+        "generate: seconds must be in (0, " + std::to_string(static_cast<int>(kMaxGenerateSeconds)) +
+            "], got " + std::to_string(p.seconds));
+  check(p.samples >= 1 && p.samples <= kMaxGenerateSamples,
+        "generate: samples must be in [1, " + std::to_string(kMaxGenerateSamples) + "], got " +
+            std::to_string(p.samples));
+  const int frames = std::max(2, static_cast<int>(std::lround(p.seconds * impl_->config.fps)));
+  check(frames <= impl_->config.max_frames, "generate: " + std::to_string(frames) +
+                                                " frames exceed the model's max_frames");
+
+  if (p.method == GENERATE_COMPOSE && p.actions.size() > 1) {
+    // Paper baseline: each action alone (own seed stream), then composed by labeler parts.
+    const Labeler& labeler = default_labeler();
+    std::vector<std::vector<Motion>> per_action;
+    for (size_t i = 0; i < p.actions.size(); ++i) {
+      GenerateParams q = p;
+      q.actions = {p.actions[i]};
+      q.method = GENERATE_SINC;
+      q.seed = p.seed + 1000003ull * i;
+      per_action.push_back(generate(q));
+    }
+    std::vector<Motion> out;
+    for (int s = 0; s < p.samples; ++s) {
+      Motion acc = per_action[0][s];
+      PartSet acc_parts = labeler.parts(p.actions[0]);
+      for (size_t i = 1; i < p.actions.size(); ++i) {
+        PartSet parts = labeler.parts(p.actions[i]);
+        acc = compose_motions(acc, acc_parts, per_action[i][s], parts, TRIM_FROM_START).motion;
+        acc_parts.bits = static_cast<uint8_t>(acc_parts.bits | parts.bits);
+      }
+      out.push_back(std::move(acc));
+    }
+    return out;
+  }
+
+  std::string text;
+  if (p.actions.size() == 1) text = p.actions[0];
+  else text = join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE : TEXT_AT_THE_SAME_TIME);
+
+  const int64_t d = impl_->config.latent_dim;
+  std::vector<float> mu, logvar;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    torch::NoGradGuard no_grad;
+    impl_->vae->eval();
+    auto batch = detail::collate_texts({text}, *impl_->vectors, impl_->device);
+    auto dist = impl_->vae->text_encoder->forward(batch.words, batch.word_valid);
+    auto m = dist.mu.to(torch::kCPU).contiguous(), l = dist.logvar.to(torch::kCPU).contiguous();
+    mu.assign(m.data_ptr<float>(), m.data_ptr<float>() + d);
+    logvar.assign(l.data_ptr<float>(), l.data_ptr<float>() + d);
+  }
+  // Noise from our own seeded generator: identical across runs, processes and devices.
+  std::mt19937_64 rng(p.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<float> z(static_cast<size_t>(p.samples) * d);
+  for (int s = 0; s < p.samples; ++s)
+    for (int64_t k = 0; k < d; ++k) {
+      double eps = p.mean ? 0.0 : normal(rng);
+      z[s * d + k] = static_cast<float>(mu[k] + std::exp(0.5 * logvar[k]) * eps);
+    }
+  if (p.mean) {  // one decode, copied: identical samples (batched rows can differ in the last bit)
+    z.resize(d);
+    std::vector<Motion> one = decode(z, frames, p.fast);
+    return std::vector<Motion>(p.samples, one[0]);
+  }
+  return decode(z, frames, p.fast);
+}
+
+}  // namespace sinc

@@ -1,0 +1,184 @@
+// Private LibTorch modules of the SINC/TEMOS VAE (one .cpp per part) and Model::Impl.
+// Tensors are batch-first: [batch, time, d]. Padding masks are bool, true = valid.
+#pragma once
+#include <torch/torch.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sinc/model.h"
+
+namespace sinc {
+namespace detail {
+
+// --- positional_encoding.cpp ---
+// Sinusoidal encoding [length, dim] (Vaswani et al.; TEMOS PositionalEncoding).
+torch::Tensor sinusoidal_encoding(int64_t length, int64_t dim);
+
+// --- transformer.cpp ---
+// Multi-head attention with PyTorch's parameter layout (in_proj = [Wq; Wk; Wv]).
+struct AttentionImpl : torch::nn::Module {
+  AttentionImpl(int64_t dim, int64_t heads, double dropout);
+  // query [B,Tq,d], memory [B,Tk,d], key_valid [B,Tk] (undefined = all valid) -> [B,Tq,d].
+  torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& memory,
+                        const torch::Tensor& key_valid);
+  // Exact shortcut for a single memory token: softmax over one key is 1, so every query gets
+  // out_proj(v(memory)). memory [B,d] -> [B,1,d] in eval mode (broadcasts over frames),
+  // [B,frames,d] in training (attention dropout differs per frame).
+  torch::Tensor single_key(const torch::Tensor& memory, int64_t frames);
+  int64_t dim, heads;
+  double dropout;
+  torch::Tensor in_proj_weight, in_proj_bias;
+  torch::nn::Linear out_proj{nullptr};
+};
+TORCH_MODULE(Attention);
+
+// Post-LN encoder layer with GELU (nn.TransformerEncoderLayer, norm_first=False).
+struct EncoderLayerImpl : torch::nn::Module {
+  EncoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, double dropout);
+  torch::Tensor forward(torch::Tensor x, const torch::Tensor& valid);
+  Attention self_attn{nullptr};
+  torch::nn::Linear linear1{nullptr}, linear2{nullptr};
+  torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
+  double dropout;
+};
+TORCH_MODULE(EncoderLayer);
+
+// Post-LN decoder layer with GELU (nn.TransformerDecoderLayer) over a one-token memory.
+struct DecoderLayerImpl : torch::nn::Module {
+  DecoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, double dropout);
+  // x [B,T,d], valid [B,T], memory [B,1,d]; fast = single-key cross-attention shortcut.
+  torch::Tensor forward(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& memory,
+                        bool fast);
+  // The self-attention block alone: norm1(x + SA(x)).
+  torch::Tensor self_block(const torch::Tensor& x, const torch::Tensor& valid);
+  // Everything after the self-attention block.
+  torch::Tensor rest(torch::Tensor x, const torch::Tensor& memory, bool fast);
+  Attention self_attn{nullptr}, cross_attn{nullptr};
+  torch::nn::Linear linear1{nullptr}, linear2{nullptr};
+  torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr}, norm3{nullptr};
+  double dropout;
+};
+TORCH_MODULE(DecoderLayer);
+
+// A Gaussian over z: mu and logvar, [B,d] each.
+struct Distribution {
+  torch::Tensor mu, logvar;
+};
+
+// --- text_encoder.cpp ---
+// Frozen word vectors -> Linear(100 -> d) -> [mu token, logvar token, words] -> encoder.
+struct TextEncoderImpl : torch::nn::Module {
+  TextEncoderImpl(const ModelConfig& c);
+  // words [B,L,100] (frozen vectors), valid [B,L]; rows with no valid word use <unk>.
+  Distribution forward(const torch::Tensor& words, const torch::Tensor& valid);
+  torch::nn::Linear projection{nullptr};
+  torch::Tensor mu_token, logvar_token, unk_token;
+  torch::nn::ModuleList layers{nullptr};
+  bool positional_encoding;
+  double dropout;
+};
+TORCH_MODULE(TextEncoder);
+
+// --- motion_encoder.cpp ---
+struct MotionEncoderImpl : torch::nn::Module {
+  MotionEncoderImpl(const ModelConfig& c);
+  // features [B,T,135] normalised, valid [B,T].
+  Distribution forward(const torch::Tensor& features, const torch::Tensor& valid);
+  torch::nn::Linear embedding{nullptr};
+  torch::Tensor mu_token, logvar_token;
+  torch::nn::ModuleList layers{nullptr};
+  double dropout;
+};
+TORCH_MODULE(MotionEncoder);
+
+// --- decoder.cpp ---
+struct MotionDecoderImpl : torch::nn::Module {
+  MotionDecoderImpl(const ModelConfig& c);
+  // z [B,d], valid [B,T] -> features [B,T,135], padded frames 0. Reference path (training).
+  torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast = true);
+  // Inference, all samples the same length, eval mode: first self-attention block cached per
+  // length (it sees only positional encodings) plus the single-key cross-attention.
+  torch::Tensor forward_cached(const torch::Tensor& z, int64_t frames);
+  torch::nn::ModuleList layers{nullptr};
+  torch::nn::Linear final_layer{nullptr};
+  int64_t dim;
+  double dropout;
+  std::mutex cache_mutex;
+  std::map<int64_t, torch::Tensor> first_block_cache;  // length -> [T,d]
+  void clear_cache();
+};
+TORCH_MODULE(MotionDecoder);
+
+// --- losses.cpp ---
+// A training batch after collation.
+struct Batch {
+  torch::Tensor features;    // [B,T,135] normalised, zero padded
+  torch::Tensor valid;       // [B,T] bool
+  torch::Tensor words;       // [B,L,100]
+  torch::Tensor word_valid;  // [B,L] bool
+};
+struct LossOutput {
+  torch::Tensor total;
+  LossTerms terms;
+};
+struct VaeImpl;
+// SPEC §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,
+// latent smooth-L1 at 1e-5. generator may be undefined (global RNG).
+LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> generator);
+torch::Tensor kl_normal(const Distribution& q, const Distribution& p);  // elementwise
+torch::Tensor kl_standard(const Distribution& q);
+
+// --- vae.cpp ---
+struct VaeImpl : torch::nn::Module {
+  VaeImpl(const ModelConfig& c);
+  TextEncoder text_encoder{nullptr};
+  MotionEncoder motion_encoder{nullptr};
+  MotionDecoder decoder{nullptr};
+};
+TORCH_MODULE(Vae);
+
+// --- checkpoint.cpp ---
+struct CheckpointData {
+  ModelConfig config;
+  Normalizer normalizer;
+  std::string word_vectors_name;
+  uint64_t word_vectors_checksum = 0;
+  std::vector<std::pair<std::string, torch::Tensor>> tensors;  // float32, CPU
+};
+constexpr uint32_t kCheckpointVersion = 1;
+void checkpoint_write(const std::string& path, const CheckpointData& data);
+CheckpointData checkpoint_read(const std::string& path);
+// Content checksum of a word-vector store (words and vectors; file layout independent).
+uint64_t word_vectors_checksum(const WordVectors& v);
+
+// --- batching.cpp ---
+struct Sample {
+  std::vector<float> features;  // frames * 135, normalised
+  int frames = 0;
+  std::string text;
+  bool synthetic = false;
+};
+// Words of a text as frozen vectors (known words only).
+std::vector<std::vector<float>> text_word_vectors(const WordVectors& v, const std::string& text);
+Batch collate(const std::vector<Sample>& samples, const WordVectors& v, torch::Device device);
+Batch collate_texts(const std::vector<std::string>& texts, const WordVectors& v, torch::Device device);
+
+}  // namespace detail
+
+struct Model::Impl {
+  ModelConfig config;
+  Normalizer normalizer;
+  std::shared_ptr<const WordVectors> vectors;
+  uint64_t vectors_checksum = 0;
+  std::string vectors_name;
+  detail::Vae vae{nullptr};
+  torch::Device device{torch::kCPU};
+  mutable std::mutex mutex;  // generation is serialised (the decoder cache, eval mode)
+};
+
+}  // namespace sinc

@@ -1,0 +1,290 @@
+// Training loop: AdamW over the VAE, real clips + synthetic pairs, validation per epoch,
+// JSONL log, periodic checkpoints, resume, wall-clock budget.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+#include "sinc/error.h"
+#include "sinc/log.h"
+#include "training_data.h"
+
+namespace sinc {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combined key: independent streams
+  uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E5ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::string terms_json(const LossTerms& t) {
+  std::ostringstream s;
+  s.precision(7);
+  s << "{\"total\":" << t.total << ",\"recons_text\":" << t.recons_text
+    << ",\"recons_motion\":" << t.recons_motion << ",\"kl_text\":" << t.kl_text
+    << ",\"kl_motion\":" << t.kl_motion << ",\"kl_text_motion\":" << t.kl_text_motion
+    << ",\"kl_motion_text\":" << t.kl_motion_text << ",\"latent\":" << t.latent << "}";
+  return s.str();
+}
+
+void accumulate(LossTerms& sum, const LossTerms& t, double w) {
+  sum.total += w * t.total; sum.recons_text += w * t.recons_text; sum.recons_motion += w * t.recons_motion;
+  sum.kl_text += w * t.kl_text; sum.kl_motion += w * t.kl_motion; sum.kl_text_motion += w * t.kl_text_motion;
+  sum.kl_motion_text += w * t.kl_motion_text; sum.latent += w * t.latent;
+}
+
+LossTerms scaled(LossTerms t, double f) {
+  LossTerms z;
+  accumulate(z, t, f);
+  return z;
+}
+
+struct ResumeState {
+  int epoch = 0;
+  int64_t step_in_epoch = 0, global_step = 0;
+  double elapsed_s = 0, best_val = 1e30;
+};
+
+void write_state(const std::string& path, const ResumeState& s) {
+  std::ofstream f(path + ".tmp");
+  f.precision(17);
+  f << "epoch " << s.epoch << "\nstep_in_epoch " << s.step_in_epoch << "\nglobal_step " << s.global_step
+    << "\nelapsed_s " << s.elapsed_s << "\nbest_val " << s.best_val << "\n";
+  f.close();
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+ResumeState read_state(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw Error(path + ": cannot open resume state");
+  ResumeState s;
+  std::string key;
+  while (f >> key) {
+    if (key == "epoch") f >> s.epoch;
+    else if (key == "step_in_epoch") f >> s.step_in_epoch;
+    else if (key == "global_step") f >> s.global_step;
+    else if (key == "elapsed_s") f >> s.elapsed_s;
+    else if (key == "best_val") f >> s.best_val;
+    else throw Error(path + ": unknown key '" + key + "'");
+  }
+  return s;
+}
+
+LossTerms validate(detail::VaeImpl& vae, const detail::SampleMaker& val, const Normalizer& norm,
+                   const WordVectors& vectors, int batch_size, int max_clips, uint64_t seed,
+                   torch::Device device) {
+  torch::NoGradGuard no_grad;
+  vae.eval();
+  LossTerms sum;
+  const int n = std::min(val.size(), max_clips);
+  at::Generator gen = at::detail::createCPUGenerator(mix(seed, 0x7A1u));
+  std::mt19937_64 rng(mix(seed, 0x7A2u));  // same samples every epoch
+  int done = 0;
+  for (int start = 0; start < n; start += batch_size) {
+    std::vector<detail::Sample> samples;
+    const int crop = val.draw_crop_frames(rng);
+    for (int i = start; i < std::min(n, start + batch_size); ++i) samples.push_back(val.make(i, rng, norm, crop));
+    auto batch = detail::collate(samples, vectors, device);
+    c10::optional<at::Generator> g;
+    if (device.is_cpu()) g = gen;
+    auto out = detail::compute_loss(vae, batch, g);
+    accumulate(sum, out.terms, static_cast<double>(samples.size()));
+    done += static_cast<int>(samples.size());
+  }
+  vae.train();
+  return scaled(sum, done ? 1.0 / done : 0.0);
+}
+}  // namespace
+
+Model train_model(const Dataset& data, const ModelConfig& config, const TrainParams& params,
+                  std::shared_ptr<const WordVectors> vectors, const TrainCallback& callback) {
+  check(!params.out_dir.empty(), "train: out_dir is required");
+  check(params.batch_size >= 1 && params.batch_size <= 4096, "train: batch_size must be in [1, 4096]");
+  check(params.learning_rate > 0, "train: learning_rate must be > 0");
+  check(params.min_crop_seconds > 0 && params.max_crop_seconds >= params.min_crop_seconds,
+        "train: need 0 < min_crop_seconds <= max_crop_seconds");
+  torch::Device device(torch::kCPU);
+  if (params.device == "cuda") {
+    check(torch::cuda::is_available(), "train: --device cuda requested but this LibTorch has no usable CUDA");
+    device = torch::Device(torch::kCUDA);
+  } else {
+    check(params.device == "cpu", "train: device must be 'cpu' or 'cuda', got '" + params.device + "'");
+  }
+  std::filesystem::create_directories(params.out_dir);
+  const std::string model_path = params.out_dir + "/model.sinc";
+  const std::string best_path = params.out_dir + "/model-best.sinc";
+  const std::string state_path = params.out_dir + "/resume.state";
+  const std::string optim_path = params.out_dir + "/resume.optim";
+  const std::string rng_path = params.out_dir + "/resume.rng";
+
+  detail::SampleSettings settings;
+  settings.fps = config.fps;
+  settings.min_crop_frames = std::max(2, static_cast<int>(std::lround(params.min_crop_seconds * config.fps)));
+  settings.max_crop_frames = std::min(config.max_frames,
+                                      static_cast<int>(std::lround(params.max_crop_seconds * config.fps)));
+  settings.p_synthetic = params.single_only ? 0.0 : params.p_synthetic;
+  settings.random_compose = params.random_compose;
+  settings.exclude_pairs = params.exclude_pairs;
+  Labeler labeler(vectors);
+  auto train_clips = data.split("train");
+  auto val_clips = data.split("val");
+  check(!train_clips.empty(), "train: dataset has no 'train' clips");
+  detail::SampleMaker train_set(train_clips, settings, labeler);
+  std::unique_ptr<detail::SampleMaker> val_set;
+  if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
+  log_message(SINC_LOG_INFO, "train: " + std::to_string(train_set.size()) + " train clips (" +
+                                 std::to_string(train_set.clips_with_partners()) + " with compatible partners), " +
+                                 std::to_string(val_clips.size()) + " val clips");
+
+  const bool resuming = params.resume && std::filesystem::exists(model_path) &&
+                        std::filesystem::exists(state_path) && std::filesystem::exists(optim_path);
+  ResumeState state;
+  Model model = resuming ? Model::load(model_path, vectors) : Model(config, vectors, params.seed);
+  if (!resuming) model.set_normalizer(Normalizer::fit(train_set.all_features()));
+  auto& impl = model.impl();
+  impl.vae->to(device);
+  impl.device = device;
+  impl.vae->decoder->clear_cache();
+  torch::optim::AdamW optimizer(impl.vae->parameters(),
+                                torch::optim::AdamWOptions(params.learning_rate).weight_decay(params.weight_decay));
+  torch::manual_seed(mix(params.seed, 0xD0u));
+  if (resuming) {
+    state = read_state(state_path);
+    torch::load(optimizer, optim_path);
+    if (std::filesystem::exists(rng_path)) {
+      torch::Tensor rng_state;
+      torch::load(rng_state, rng_path);
+      at::Generator gen = at::detail::getDefaultCPUGenerator();
+      std::lock_guard<std::mutex> lock(gen.mutex());
+      gen.set_state(rng_state);
+    }
+    log_message(SINC_LOG_INFO, "train: resumed at epoch " + std::to_string(state.epoch) + " step " +
+                                   std::to_string(state.global_step));
+  }
+  const Normalizer& norm = impl.normalizer;
+
+  std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
+  if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
+  if (!resuming) log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
+                     << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
+                     << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
+                     << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
+
+  auto save_all = [&]() {
+    impl.vae->eval();
+    model.save(model_path);
+    torch::save(optimizer, optim_path + ".tmp");
+    std::filesystem::rename(optim_path + ".tmp", optim_path);
+    torch::save(at::detail::getDefaultCPUGenerator().get_state(), rng_path + ".tmp");
+    std::filesystem::rename(rng_path + ".tmp", rng_path);
+    write_state(state_path, state);
+    impl.vae->train();
+  };
+
+  const int n = train_set.size();
+  const int64_t steps_per_epoch = (n + params.batch_size - 1) / params.batch_size;
+  const auto t0 = Clock::now();
+  const double elapsed_before = state.elapsed_s;
+  auto session_s = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  double last_checkpoint = 0;
+  int64_t clips_this_session = 0;
+  bool stop = false;
+  impl.vae->train();
+
+  for (; state.epoch < params.epochs && !stop; ++state.epoch) {
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 order_rng(mix(params.seed, 0xE0000000ull + state.epoch));
+    std::shuffle(order.begin(), order.end(), order_rng);
+    LossTerms epoch_sum;
+    int epoch_clips = 0;
+    for (; state.step_in_epoch < steps_per_epoch; ++state.step_in_epoch, ++state.global_step) {
+      if (params.max_minutes > 0 && session_s() >= params.max_minutes * 60.0) { stop = true; break; }
+      std::mt19937_64 rng(mix(params.seed, static_cast<uint64_t>(state.global_step)));
+      std::vector<detail::Sample> samples;
+      const int64_t begin = state.step_in_epoch * params.batch_size;
+      const int crop = train_set.draw_crop_frames(rng);  // one length per batch: little padding
+      for (int64_t i = begin; i < std::min<int64_t>(n, begin + params.batch_size); ++i)
+        samples.push_back(train_set.make(order[i], rng, norm, crop));
+      auto batch = detail::collate(samples, *vectors, device);
+      optimizer.zero_grad();
+      auto out = detail::compute_loss(*impl.vae, batch, c10::nullopt);
+      if (!std::isfinite(out.terms.total))
+        throw Error("train: loss is not finite at step " + std::to_string(state.global_step));
+      out.total.backward();
+      optimizer.step();
+      accumulate(epoch_sum, out.terms, static_cast<double>(samples.size()));
+      epoch_clips += static_cast<int>(samples.size());
+      clips_this_session += static_cast<int64_t>(samples.size());
+      state.elapsed_s = elapsed_before + session_s();
+
+      TrainProgress pr;
+      pr.epoch = state.epoch; pr.epochs = params.epochs;
+      pr.step = state.step_in_epoch + 1; pr.steps_per_epoch = steps_per_epoch;
+      pr.elapsed_s = state.elapsed_s;
+      pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
+      const double remaining_steps = static_cast<double>(params.epochs - state.epoch) * steps_per_epoch - pr.step;
+      const double per_step = session_s() / std::max<int64_t>(1, clips_this_session) * params.batch_size;
+      pr.eta_s = remaining_steps * per_step;
+      if (params.max_minutes > 0) pr.eta_s = std::min(pr.eta_s, params.max_minutes * 60.0 - session_s());
+      pr.loss = scaled(epoch_sum, 1.0 / epoch_clips);
+      if (callback && !callback(pr)) stop = true;
+      if (params.log_every_steps > 0 && state.global_step % params.log_every_steps == 0)
+        log << "{\"type\":\"step\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
+            << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
+            << ",\"loss\":" << terms_json(out.terms) << "}\n" << std::flush;
+      if (params.checkpoint_minutes > 0 && session_s() - last_checkpoint >= params.checkpoint_minutes * 60.0) {
+        ++state.step_in_epoch; ++state.global_step;  // the saved state is "after this step"
+        save_all();
+        --state.step_in_epoch; --state.global_step;
+        last_checkpoint = session_s();
+      }
+      if (stop) { ++state.step_in_epoch; ++state.global_step; break; }
+    }
+    if (state.step_in_epoch < steps_per_epoch) break;  // stopped inside the epoch
+    // Epoch finished: validation, log, checkpoint.
+    TrainProgress pr;
+    pr.epoch = state.epoch; pr.epochs = params.epochs; pr.step = steps_per_epoch;
+    pr.steps_per_epoch = steps_per_epoch; pr.elapsed_s = state.elapsed_s; pr.epoch_end = true;
+    pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
+    pr.loss = scaled(epoch_sum, epoch_clips ? 1.0 / epoch_clips : 0.0);
+    if (val_set) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
+                                        params.max_val_clips, params.seed, device);
+    log << "{\"type\":\"epoch\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
+        << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
+        << ",\"train\":" << terms_json(pr.loss);
+    if (val_set) log << ",\"val\":" << terms_json(pr.val_loss);
+    log << "}\n" << std::flush;
+    state.step_in_epoch = 0;
+    const int finished = state.epoch;
+    ++state.epoch;  // the saved state starts the next epoch
+    if (val_set && pr.val_loss.total < state.best_val) {
+      state.best_val = pr.val_loss.total;
+      if (params.save_best) {
+        impl.vae->eval();
+        model.save(best_path);
+        impl.vae->train();
+      }
+    }
+    if (params.checkpoint_minutes <= 0 || session_s() - last_checkpoint >= params.checkpoint_minutes * 60.0) {
+      save_all();
+      last_checkpoint = session_s();
+    }
+    state.epoch = finished;
+    if (callback && !callback(pr)) stop = true;
+  }
+  state.elapsed_s = elapsed_before + session_s();
+  save_all();
+  impl.vae->eval();
+  impl.vae->to(torch::kCPU);
+  impl.device = torch::kCPU;
+  return model;
+}
+
+}  // namespace sinc

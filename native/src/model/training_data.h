@@ -1,0 +1,51 @@
+// Training samples: real clips, random crops, on-the-fly synthetic pairs (SPEC §2 training
+// mix) and their texts (SPEC §3 templates). Everything drawn from a caller's RNG, so a fixed
+// seed gives the same samples.
+#pragma once
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model_impl.h"
+#include "sinc/labeler.h"
+
+namespace sinc {
+namespace detail {
+
+struct SampleSettings {
+  double fps = 20.0;
+  int min_crop_frames = 20, max_crop_frames = 120;
+  double p_synthetic = 0.5;
+  bool random_compose = false;
+  std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels, unordered
+};
+
+class SampleMaker {
+ public:
+  // clips: the split to draw from (motions resampled to settings.fps here). labeler gives the
+  // parts used for pairing (never the ground-truth Clip::parts).
+  SampleMaker(const std::vector<const Clip*>& clips, const SampleSettings& settings, const Labeler& labeler);
+  int size() const { return static_cast<int>(motions_.size()); }
+  // Real clip `index`, with probability p paired with a compatible partner. Features are
+  // normalised with `norm` when it is valid. crop_frames > 0: crops are that long (clips
+  // shorter stay whole), so a batch sharing one length needs no padding; 0: random length.
+  Sample make(int index, std::mt19937_64& rng, const Normalizer& norm, int crop_frames = 0) const;
+  // A batch's shared crop length, uniform in [min_crop_frames, max_crop_frames].
+  int draw_crop_frames(std::mt19937_64& rng) const;
+  // Unnormalised features of whole real clips (for fitting the normaliser).
+  std::vector<std::vector<float>> all_features() const;
+  const std::vector<PartSet>& parts() const { return parts_; }
+  int clips_with_partners() const;
+
+ private:
+  Motion random_crop(int index, std::mt19937_64& rng, int crop_frames) const;
+  std::vector<const Clip*> clips_;
+  std::vector<Motion> motions_;                 // at settings.fps
+  std::vector<PartSet> parts_;                  // labeler parts of texts[0]
+  std::vector<std::vector<int>> partners_;      // compatible, not excluded
+  SampleSettings settings_;
+};
+
+}  // namespace detail
+}  // namespace sinc

@@ -1,0 +1,289 @@
+// sinc-eval: the paper's evaluation (SPEC §5) on our fixed test sets.
+//   sinc-eval --model M --evaluator E [--data DATASET] [--set single|pairs|unseen|all]
+//             [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]
+//             [--unseen-pairs FILE] [--sample] [--json out.json] [--strips DIR]
+//   sinc-eval --real [--data DATASET] [--set ...] [--limit N]   (animator metrics of real motions)
+//   sinc-eval --baseline reference|first-action --evaluator E ...  (scores real motions as if
+//             generated: the references themselves = the metrics' ceiling; first-action = clip A
+//             alone, without B's action, on pairs)
+// Prints one markdown table row per set (the columns of docs/RESULTS.md); progress on stderr.
+// --evaluator may be repeated: the motions are generated once and scored by each (rows "E1", "E2").
+#include <ATen/Parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sinc/error.h"
+#include "sinc/eval.h"
+#include "sinc/log.h"
+#include "sinc/paths.h"
+#include "sinc/render.h"
+
+namespace {
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: sinc-eval --model M --evaluator E [--data DATASET] [--set single|pairs|unseen|all]\n"
+               "         [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]\n"
+               "         [--unseen-pairs FILE] [--sample] [--max-seconds S] [--json out.json] [--strips DIR]\n"
+               "       sinc-eval --real [--data DATASET] [--set ...] [--limit N] [--json out.json]\n"
+               "       sinc-eval --baseline reference|first-action --evaluator E [--set ...] [--limit N]\n"
+               "  --evaluator may be repeated (generate once, score with each).\n"
+               "  DATASET default: $SINC_DATA_CACHE/dataset-20fps.bin; unseen pairs default:\n"
+               "  <models dir>/unseen-pairs.txt (the file given to sinc-train --exclude-pairs)\n");
+}
+
+double number(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  double x = std::strtod(v, &end);
+  if (!end || *end || !std::isfinite(x)) throw sinc::Error(flag + ": not a number: '" + v + "'");
+  return x;
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') { o += '\\'; o += c; }
+    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
+    else o += c;
+  }
+  return o + "\"";
+}
+
+std::string fmt(double v, int digits = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string positional_json(const sinc::PositionalErrors& e) {
+  return "{\"ape_root\": " + fmt(e.ape_root, 5) + ", \"ape_traj\": " + fmt(e.ape_traj, 5) + ", \"ape_local\": " +
+         fmt(e.ape_local, 5) + ", \"ape_global\": " + fmt(e.ape_global, 5) + ", \"ave_root\": " + fmt(e.ave_root, 5) +
+         ", \"ave_traj\": " + fmt(e.ave_traj, 5) + ", \"ave_local\": " + fmt(e.ave_local, 5) + ", \"ave_global\": " +
+         fmt(e.ave_global, 5) + ", \"frames\": " + std::to_string(e.frames) + "}";
+}
+
+std::string animator_json(const sinc::AnimatorMetrics& a) {
+  return "{\"foot_skate_speed\": " + fmt(a.foot_skate_speed, 5) + ", \"foot_skate_ratio\": " + fmt(a.foot_skate_ratio, 5) +
+         ", \"foot_contact_ratio\": " + fmt(a.foot_contact_ratio, 5) + ", \"penetration_mean\": " +
+         fmt(a.penetration_mean, 6) + ", \"penetration_max\": " + fmt(a.penetration_max, 5) +
+         ", \"penetration_ratio\": " + fmt(a.penetration_ratio, 5) + ", \"jitter\": " + fmt(a.jitter, 4) +
+         ", \"frames\": " + std::to_string(a.frames) + "}";
+}
+
+const char* kHeader =
+    "| set | method | n | APE root | APE traj | APE local | APE global | AVE root | AVE traj | AVE local | "
+    "AVE global | TEMOS | R@1 | R@2 | R@3 | R@5 | R@10 | MedR | cands | skate m/s | skate % | pen. mm | jitter m/s3 |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
+
+std::string animator_cells(const sinc::AnimatorMetrics& a) {
+  return fmt(a.foot_skate_speed) + " | " + fmt(100 * a.foot_skate_ratio, 1) + " | " + fmt(1000 * a.penetration_mean, 2) +
+         " | " + fmt(a.jitter, 1) + " |";
+}
+
+std::string result_row(const sinc::EvalResult& r) {
+  const auto& e = r.positional;
+  const auto& q = r.retrieval;
+  return "| " + r.set_name + " | " + r.method + " | " + std::to_string(r.items) + " | " + fmt(e.ape_root) + " | " +
+         fmt(e.ape_traj) + " | " + fmt(e.ape_local) + " | " + fmt(e.ape_global) + " | " + fmt(e.ave_root) + " | " +
+         fmt(e.ave_traj) + " | " + fmt(e.ave_local) + " | " + fmt(e.ave_global) + " | " + fmt(r.temos_score) + " | " +
+         fmt(100 * q.r1, 1) + " | " + fmt(100 * q.r2, 1) + " | " + fmt(100 * q.r3, 1) + " | " + fmt(100 * q.r5, 1) +
+          " | " + fmt(100 * q.r10, 1) + " | " + fmt(q.median_rank, 1) + " | " + std::to_string(q.candidates) + " | " +
+         animator_cells(r.animator);
+}
+
+std::string safe_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s.substr(0, 80);
+}
+
+// Strips of the lowest- and highest-scoring items (generated above, reference below).
+void write_strips(const std::string& dir, const sinc::EvalResult& r, const std::vector<sinc::EvalItem>& items,
+                  int count) {
+  std::filesystem::create_directories(dir);
+  std::vector<int> order(r.per_item.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return r.per_item[a].temos_score < r.per_item[b].temos_score; });
+  auto write = [&](int i, const std::string& tag) {
+    sinc::StripParams sp;
+    sp.title = r.per_item[i].text + "  (TEMOS " + fmt(r.per_item[i].temos_score) + ")";
+    const std::string stem = dir + "/" + r.set_name + "-" + safe_name(r.method) + "-" + tag + "-" + safe_name(r.per_item[i].text);
+    sinc::write_png_strip(r.motions[i], stem + "-generated.png", sp);
+    sp.title = "reference: " + items[i].id;
+    sinc::write_png_strip(items[i].reference, stem + "-reference.png", sp);
+  };
+  const int n = static_cast<int>(order.size());
+  for (int k = 0; k < std::min(count, n); ++k) write(order[k], "worst" + std::to_string(k + 1));
+  for (int k = 0; k < std::min(count, n); ++k) write(order[n - 1 - k], "best" + std::to_string(k + 1));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  at::set_num_threads(1);  // SPEC §7
+  sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
+    if (level >= sinc::SINC_LOG_WARN) std::fprintf(stderr, "%s\n", msg.c_str());
+  });
+  try {
+    std::string model_path, data_path, set_name = "all", json_path, strips_dir;
+    std::string unseen_path = sinc::models_dir() + "/unseen-pairs.txt";
+    bool real = false, unseen_path_given = false;
+    std::vector<std::string> evaluator_paths;  // several: motions generated once, scored by each
+    std::string baseline;
+    int strips_count = 3;
+    sinc::EvalSetParams sp = sinc::eval_set_params_default();
+    sinc::EvalParams ep = sinc::eval_params_default();
+    for (int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) throw sinc::Error(a + ": missing value");
+        return argv[++i];
+      };
+      if (a == "--model") model_path = value();
+      else if (a == "--evaluator") evaluator_paths.push_back(value());
+      else if (a == "--data") data_path = value();
+      else if (a == "--set") set_name = value();
+      else if (a == "--method") ep.method = sinc::generate_method_from_name(value());
+      else if (a == "--template") {
+        const std::string t = value();
+        if (t == "and") sp.text_template = sinc::TEXT_AT_THE_SAME_TIME;
+        else if (t == "while") sp.text_template = sinc::TEXT_WHILE;
+        else throw sinc::Error("--template: expected 'and' or 'while', got '" + t + "'");
+      } else if (a == "--limit") sp.limit = static_cast<int>(number(a, value()));
+      else if (a == "--seed") { sp.seed = static_cast<uint64_t>(number(a, value())); ep.seed = sp.seed; }
+      else if (a == "--unseen-pairs") { unseen_path = value(); unseen_path_given = true; }
+      else if (a == "--sample") ep.sample = true;
+      else if (a == "--max-seconds") sp.max_seconds = number(a, value());
+      else if (a == "--json") json_path = value();
+      else if (a == "--strips") strips_dir = value();
+      else if (a == "--strips-count") strips_count = static_cast<int>(number(a, value()));
+      else if (a == "--real") real = true;
+      else if (a == "--baseline") {
+        baseline = value();
+        if (baseline != "reference" && baseline != "first-action")
+          throw sinc::Error("--baseline: expected 'reference' or 'first-action', got '" + baseline + "'");
+      }
+      else if (a == "-h" || a == "--help") { usage(); return 0; }
+      else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
+    }
+    if (sp.limit < 0) throw sinc::Error("--limit must be >= 0");
+    if (data_path.empty()) {
+      const char* cache = std::getenv("SINC_DATA_CACHE");
+      data_path = std::string(cache && *cache ? cache : "build/data-cache") + "/dataset-20fps.bin";
+    }
+    std::vector<sinc::EvalSet> sets;
+    if (set_name == "all") sets = {sinc::EVAL_SET_SINGLE, sinc::EVAL_SET_PAIRS, sinc::EVAL_SET_UNSEEN};
+    else sets = {sinc::eval_set_from_name(set_name)};
+    for (auto s : sets)
+      if (s == sinc::EVAL_SET_UNSEEN) {
+        if (!unseen_path_given && !std::filesystem::exists(unseen_path) && set_name == "all") {
+          std::fprintf(stderr, "no %s: skipping the unseen set\n", unseen_path.c_str());
+          sets.pop_back();
+          break;
+        }
+        sp.unseen_pairs = sinc::content_pairs_read(unseen_path);
+      }
+    if (!real && (evaluator_paths.empty() || (model_path.empty() && baseline.empty()))) {
+      usage();
+      throw sinc::Error("--model (or --baseline) and --evaluator are required (or --real)");
+    }
+
+    const sinc::Dataset data = sinc::dataset_load(data_path);
+    std::vector<std::string> json_sets;
+    if (real) {
+      std::printf("| set | motions | n | skate m/s | skate %% | pen. mm | jitter m/s3 | contact %% | pen. max mm | pen. frames %% |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|\n");
+      for (auto s : sets) {
+        const auto items = sinc::eval_set_build(data, s, sp);
+        const sinc::AnimatorMetrics a = sinc::evaluate_reference_animator(items);
+        std::printf("| %s | real | %zu | %s %s | %s | %s |\n", sinc::eval_set_name(s), items.size(),
+                    animator_cells(a).c_str(), fmt(100 * a.foot_contact_ratio, 1).c_str(),
+                    fmt(1000 * a.penetration_max, 1).c_str(), fmt(100 * a.penetration_ratio, 1).c_str());
+        std::fflush(stdout);
+        json_sets.push_back("{\"set\": " + json_string(sinc::eval_set_name(s)) + ", \"motions\": \"real\", \"items\": " +
+                            std::to_string(items.size()) + ", \"animator\": " + animator_json(a) + "}");
+      }
+    } else {
+      std::unique_ptr<sinc::Model> model;
+      if (baseline.empty()) model = std::make_unique<sinc::Model>(sinc::Model::load(model_path));
+      std::vector<sinc::Model> evaluators;
+      for (const auto& e : evaluator_paths) evaluators.push_back(sinc::Model::load(e));
+      ep.keep_motions = true;
+      std::printf("%s\n", kHeader);
+      for (auto s : sets) {
+        const auto items = sinc::eval_set_build(data, s, sp);
+        // Set (c) has only a few contents: its retrieval negatives also come from set (b).
+        sinc::EvalParams set_ep = ep;
+        if (s == sinc::EVAL_SET_UNSEEN) {
+          sinc::EvalSetParams all_pairs = sp;
+          all_pairs.limit = 0;
+          for (const auto& it : sinc::eval_set_build(data, sinc::EVAL_SET_PAIRS, all_pairs))
+            set_ep.negative_pool.emplace_back(it.text, it.content);
+        }
+        sinc::EvalResult first;
+        if (model) {
+          first = sinc::evaluate(*model, evaluators[0], items, set_ep, [&](int done, int total) {
+            std::fprintf(stderr, "\r%s: %d/%d", sinc::eval_set_name(s), done, total);
+          });
+        } else {
+          std::vector<sinc::Motion> motions;
+          for (const auto& it : items)
+            motions.push_back(baseline == "first-action" && it.first_action.frames() > 0 ? it.first_action : it.reference);
+          first = sinc::evaluate_motions(evaluators[0], items, motions, set_ep, "real:" + baseline);
+          first.motions = motions;
+        }
+        for (size_t k = 0; k < evaluators.size(); ++k) {
+        sinc::EvalResult r = k == 0 ? first : sinc::evaluate_motions(evaluators[k], items, first.motions, set_ep, first.method);
+        r.set_name = sinc::eval_set_name(s);
+        if (evaluators.size() > 1) r.method += " E" + std::to_string(k + 1);
+        std::fprintf(stderr, "  (%.1f s)\n", r.seconds);
+        std::printf("%s\n", result_row(r).c_str());
+        std::fflush(stdout);
+        if (!strips_dir.empty() && k == 0) write_strips(strips_dir, r, items, strips_count);
+        std::string items_json;
+        for (const auto& it : r.per_item)
+          items_json += std::string(items_json.empty() ? "" : ",\n    ") + "{\"id\": " + json_string(it.id) +
+                        ", \"content\": " + json_string(it.content) + ", \"text\": " + json_string(it.text) +
+                        ", \"frames\": " + std::to_string(it.frames) + ", \"temos_score\": " + fmt(it.temos_score, 5) +
+                        ", \"retrieval_rank\": " + std::to_string(it.retrieval_rank) +
+                        ", \"positional\": " + positional_json(it.positional) + "}";
+        const auto& q = r.retrieval;
+        json_sets.push_back(
+            "{\"set\": " + json_string(r.set_name) + ", \"evaluator\": " + json_string(evaluator_paths[k]) +
+            ", \"method\": " + json_string(r.method) + ", \"items\": " +
+            std::to_string(r.items) + ", \"seconds\": " + fmt(r.seconds, 1) + ",\n  \"positional\": " +
+            positional_json(r.positional) + ",\n  \"temos_score\": " + fmt(r.temos_score, 5) +
+            ",\n  \"retrieval\": {\"r1\": " + fmt(q.r1, 4) + ", \"r2\": " + fmt(q.r2, 4) + ", \"r3\": " + fmt(q.r3, 4) +
+            ", \"r5\": " + fmt(q.r5, 4) + ", \"r10\": " + fmt(q.r10, 4) + ", \"median_rank\": " + fmt(q.median_rank, 1) +
+            ", \"candidates\": " + std::to_string(q.candidates) + "},\n  \"animator\": " + animator_json(r.animator) +
+            ",\n  \"per_item\": [\n    " + items_json + "]}");
+        }
+      }
+    }
+    if (!json_path.empty()) {
+      std::string evaluators_json;
+      for (const auto& e : evaluator_paths) evaluators_json += (evaluators_json.empty() ? "" : ", ") + json_string(e);
+      std::ofstream f(json_path);
+      if (!f) throw sinc::Error(json_path + ": cannot write");
+      f << "{\"model\": " << json_string(baseline.empty() ? model_path : "baseline:" + baseline) << ", \"evaluators\": [" << evaluators_json << "]"
+        << ", \"data\": " << json_string(data_path) << ", \"seed\": " << sp.seed << ", \"limit\": " << sp.limit
+        << ", \"template\": " << json_string(sp.text_template == sinc::TEXT_WHILE ? "while" : "and")
+        << ", \"sample\": " << (ep.sample ? "true" : "false") << ",\n \"sets\": [\n";
+      for (size_t i = 0; i < json_sets.size(); ++i) f << (i ? ",\n" : "") << json_sets[i];
+      f << "]}\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nsinc-eval: error: %s\n", e.what());
+    return 1;
+  }
+}

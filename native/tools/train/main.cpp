@@ -1,0 +1,158 @@
+// sinc-train: trains the SINC VAE on a dataset built by `sinc-data build`.
+//   sinc-train --config default|reference|FILE --data DATASET --out DIR [--p-synthetic 0.5]
+//              [--random-compose] [--single-only] [--exclude-pairs FILE] [--epochs N]
+//              [--max-minutes M] [--batch-size B] [--resume] [--seed S] [--device cpu|cuda]
+//   sinc-train --plot-only --out DIR
+// Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
+// loss-curve.png and resume.* files.
+#include <ATen/Parallel.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "loss_plot.h"
+#include "sinc/dataset.h"
+#include "sinc/error.h"
+#include "sinc/log.h"
+#include "sinc/model.h"
+
+namespace {
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
+               "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
+               "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S]\n"
+               "         [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
+               "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
+}
+
+std::string format_duration(double s) {
+  if (s < 0) return "?";
+  const int t = static_cast<int>(s);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%dh%02dm", t / 3600, (t / 60) % 60);
+  else std::snprintf(buf, sizeof buf, "%dm%02ds", t / 60, t % 60);
+  return buf;
+}
+
+std::vector<std::pair<std::string, std::string>> read_exclude_pairs(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw sinc::Error(path + ": cannot open exclude-pairs file");
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string line;
+  int no = 0;
+  while (std::getline(f, line)) {
+    ++no;
+    if (auto h = line.find('#'); h != std::string::npos) line.resize(h);
+    for (char& c : line) if (c == ',' || c == '\t') c = ' ';
+    std::istringstream ls(line);
+    std::string a, b, extra;
+    if (!(ls >> a)) continue;
+    if (!(ls >> b) || (ls >> extra))
+      throw sinc::Error(path + ":" + std::to_string(no) + ": expected two content labels");
+    out.emplace_back(a, b);
+  }
+  return out;
+}
+
+double parse_double(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  double x = std::strtod(v, &end);
+  if (!end || *end || !std::isfinite(x)) throw sinc::Error(flag + ": not a number: '" + v + "'");
+  return x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  at::set_num_threads(1);  // SPEC §7: one intra-op thread is fastest on this machine
+  sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
+    if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
+  });
+  try {
+    sinc::TrainParams params = sinc::train_params_default();
+    std::string config_name = "default", data_path;
+    bool plot_only = false;  // redraw DIR/loss-curve.png from DIR/train.jsonl (e.g. mid-run)
+    for (int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) throw sinc::Error(a + ": missing value");
+        return argv[++i];
+      };
+      if (a == "--config") config_name = value();
+      else if (a == "--data") data_path = value();
+      else if (a == "--out") params.out_dir = value();
+      else if (a == "--p-synthetic") params.p_synthetic = parse_double(a, value());
+      else if (a == "--random-compose") params.random_compose = true;
+      else if (a == "--single-only") params.single_only = true;
+      else if (a == "--exclude-pairs") params.exclude_pairs = read_exclude_pairs(value());
+      else if (a == "--epochs") params.epochs = static_cast<int>(parse_double(a, value()));
+      else if (a == "--max-minutes") params.max_minutes = parse_double(a, value());
+      else if (a == "--batch-size") params.batch_size = static_cast<int>(parse_double(a, value()));
+      else if (a == "--max-crop-seconds") params.max_crop_seconds = parse_double(a, value());
+      else if (a == "--checkpoint-minutes") params.checkpoint_minutes = parse_double(a, value());
+      else if (a == "--resume") params.resume = true;
+      else if (a == "--plot-only") plot_only = true;
+      else if (a == "--seed") params.seed = static_cast<uint64_t>(parse_double(a, value()));
+      else if (a == "--device") params.device = value();
+      else if (a == "-h" || a == "--help") { usage(); return 0; }
+      else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
+    }
+    if (data_path.empty()) {
+      const char* cache = std::getenv("SINC_DATA_CACHE");
+      data_path = std::string(cache && *cache ? cache : "build/data-cache") + "/dataset-20fps.bin";
+    }
+    if (params.out_dir.empty()) { usage(); throw sinc::Error("--out is required"); }
+    if (plot_only) {
+      sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
+      std::fprintf(stderr, "wrote %s/loss-curve.png\n", params.out_dir.c_str());
+      return 0;
+    }
+    if (!(params.p_synthetic >= 0 && params.p_synthetic <= 1)) throw sinc::Error("--p-synthetic must be in [0, 1]");
+
+    sinc::ModelConfig config = config_name == "default"     ? sinc::model_config_default()
+                               : config_name == "reference" ? sinc::model_config_reference()
+                                                            : sinc::model_config_from_file(config_name);
+    sinc::Dataset data = sinc::dataset_load(data_path);
+    auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
+    std::fprintf(stderr, "data %s: %zu clips at %.1f fps; word vectors: %d words\n", data_path.c_str(),
+                 data.clips.size(), data.fps, vectors->size());
+    std::filesystem::create_directories(params.out_dir);
+    {
+      std::ofstream c(params.out_dir + "/config.txt");
+      c << sinc::model_config_to_text(config);
+    }
+
+    auto callback = [&](const sinc::TrainProgress& p) {
+      if (p.epoch_end) {
+        std::fprintf(stderr, "\repoch %d done: train %.4f (recons text %.4f motion %.4f)  val %.4f (recons text %.4f)  %.1f clips/s  %s elapsed\n",
+                     p.epoch + 1, p.loss.total, p.loss.recons_text, p.loss.recons_motion, p.val_loss.total,
+                     p.val_loss.recons_text, p.clips_per_s, format_duration(p.elapsed_s).c_str());
+        return true;
+      }
+      const int width = 30;
+      const int filled = static_cast<int>(width * p.step / std::max<int64_t>(1, p.steps_per_epoch));
+      std::string bar(filled, '#');
+      bar.resize(width, '.');
+      std::fprintf(stderr, "\repoch %d [%s] %lld/%lld loss %.4f  %.1f clips/s  ETA %s   ", p.epoch + 1,
+                   bar.c_str(), static_cast<long long>(p.step), static_cast<long long>(p.steps_per_epoch),
+                   p.loss.total, p.clips_per_s, format_duration(p.eta_s).c_str());
+      return true;
+    };
+    sinc::Model model = sinc::train_model(data, config, params, vectors, callback);
+    std::fprintf(stderr, "\nsaved %s/model.sinc (%lld parameters)\n", params.out_dir.c_str(),
+                 static_cast<long long>(model.parameter_count()));
+    sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
+    std::fprintf(stderr, "wrote %s/loss-curve.png\n", params.out_dir.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nsinc-train: error: %s\n", e.what());
+    return 1;
+  }
+}

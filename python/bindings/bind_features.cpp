@@ -1,0 +1,33 @@
+// Canonicalisation and the 135-d model features.
+#include "common.h"
+#include "sinc/features.h"
+
+namespace sinc_py {
+
+void bind_features(py::module_& mod) {
+  mod.attr("FEATURE_DIM") = sinc::kFeatureDim;
+  mod.def("canonicalize", [](const sinc::Motion& m) {
+    py::gil_scoped_release release;
+    m.validate("motion");
+    return sinc::canonicalize(m);
+  }, py::arg("motion"), "Heading of frame 0 turned to the reference direction, trajectory starting at the xy origin.");
+  mod.def("motion_to_features", [](const sinc::Motion& m) {
+    std::vector<float> f;
+    {
+      py::gil_scoped_release release;
+      m.validate("motion");
+      f = sinc::motion_to_features(m);
+    }
+    return to_numpy(std::move(f), {m.frames(), sinc::kFeatureDim});
+  }, py::arg("motion"), "(T, 135) float32 model features of the canonicalised motion.");
+  mod.def("features_to_motion", [](const py::object& features, double fps) {
+    auto f = require_array<float>(features, "features", {-1, sinc::kFeatureDim});
+    if (!(fps > 0)) throw sinc::Error("fps: must be > 0");
+    const float* data = f.data();
+    const int frames = static_cast<int>(f.shape(0));
+    py::gil_scoped_release release;
+    return sinc::features_to_motion(data, frames, fps);
+  }, py::arg("features"), py::arg("fps"), "Inverse of motion_to_features.");
+}
+
+}  // namespace sinc_py

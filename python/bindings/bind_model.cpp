@@ -1,0 +1,159 @@
+// The text-to-motion model: load a checkpoint, generate motions, train.
+#include <ATen/Parallel.h>
+
+#include "common.h"
+#include "sinc/dataset.h"
+#include "sinc/model.h"
+
+namespace sinc_py {
+
+namespace {
+
+py::dict config_to_dict(const sinc::ModelConfig& c) {
+  py::dict d;
+  d["name"] = c.name;
+  d["latent_dim"] = c.latent_dim;
+  d["ff_size"] = c.ff_size;
+  d["num_heads"] = c.num_heads;
+  d["text_layers"] = c.text_layers;
+  d["motion_layers"] = c.motion_layers;
+  d["decoder_layers"] = c.decoder_layers;
+  d["dropout"] = c.dropout;
+  d["text_positional_encoding"] = c.text_positional_encoding;
+  d["fps"] = c.fps;
+  d["max_frames"] = c.max_frames;
+  return d;
+}
+
+py::dict loss_to_dict(const sinc::LossTerms& l) {
+  py::dict d;
+  d["total"] = l.total;
+  d["recons_text"] = l.recons_text;
+  d["recons_motion"] = l.recons_motion;
+  d["kl_text"] = l.kl_text;
+  d["kl_motion"] = l.kl_motion;
+  d["kl_text_motion"] = l.kl_text_motion;
+  d["kl_motion_text"] = l.kl_motion_text;
+  d["latent"] = l.latent;
+  return d;
+}
+
+sinc::ModelConfig config_by_name(const std::string& name) {
+  if (name == "default") return sinc::model_config_default();
+  if (name == "reference") return sinc::model_config_reference();
+  return sinc::model_config_from_file(name);
+}
+
+}  // namespace
+
+void bind_model(py::module_& mod) {
+  mod.attr("MAX_GENERATE_SECONDS") = sinc::kMaxGenerateSeconds;
+  mod.attr("MAX_GENERATE_SAMPLES") = sinc::kMaxGenerateSamples;
+  mod.def("set_num_threads", [](int n) {
+    if (n < 1 || n > 256) throw sinc::Error("threads: must be in [1, 256]");
+    at::set_num_threads(n);
+  }, py::arg("threads"), "LibTorch intra-op threads (1 is fastest on small CPUs).");
+
+  py::class_<sinc::Model, std::shared_ptr<sinc::Model>>(mod, "Model", "A trained SINC text-to-motion model.")
+      .def_static("load", [](const py::object& path) {
+        const std::string p = py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+        py::gil_scoped_release release;
+        return std::make_shared<sinc::Model>(sinc::Model::load(p));
+      }, py::arg("path"), "Loads a checkpoint (model.sinc); the word-vector store is found beside it or in the models dir.")
+      .def("generate", [](const sinc::Model& model, const std::vector<std::string>& actions, double seconds, int samples,
+                          uint64_t seed, const std::string& method, bool mean) {
+        sinc::GenerateParams p = sinc::generate_params_default();
+        p.actions = actions;
+        p.seconds = seconds;
+        p.samples = samples;
+        p.seed = seed;
+        p.mean = mean;
+        p.method = sinc::generate_method_from_name(method);
+        if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
+        if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
+          throw sinc::Error("seconds: must be in (0, " + std::to_string(int(sinc::kMaxGenerateSeconds)) + "], got " + std::to_string(seconds));
+        if (samples < 1 || samples > sinc::kMaxGenerateSamples)
+          throw sinc::Error("samples: must be in [1, " + std::to_string(sinc::kMaxGenerateSamples) + "], got " + std::to_string(samples));
+        py::gil_scoped_release release;
+        return model.generate(p);
+      }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
+         py::arg("method") = "sinc", py::arg("mean") = false,
+         "Motions for simultaneous actions: method 'sinc' (one joint text), 'compose' (each action alone, then\n"
+         "composited by the labeler's parts) or 'single' (actions joined with 'while').")
+      .def("encode_text", [](const sinc::Model& model, const std::vector<std::string>& texts) {
+        std::vector<float> z;
+        {
+          py::gil_scoped_release release;
+          z = model.encode_text_mean(texts);
+        }
+        const py::ssize_t n = static_cast<py::ssize_t>(texts.size());
+        return to_numpy(std::move(z), {n, n ? static_cast<py::ssize_t>(z.size()) / n : 0});
+      }, py::arg("texts"), "(N, latent_dim) latent means of texts.")
+      .def_property_readonly("config", [](const sinc::Model& m) { return config_to_dict(m.config()); })
+      .def_property_readonly("fps", [](const sinc::Model& m) { return m.config().fps; })
+      .def_property_readonly("parameter_count", &sinc::Model::parameter_count)
+      .def("save", [](const sinc::Model& m, const std::string& path) {
+        py::gil_scoped_release release;
+        m.save(path);
+      }, py::arg("path"))
+      .def("__repr__", [](const sinc::Model& m) {
+        return "<sinc.Model '" + m.config().name + "' d=" + std::to_string(m.config().latent_dim) + ", " +
+               std::to_string(m.parameter_count()) + " parameters>";
+      });
+
+  mod.def("train", [](const std::string& dataset_path, const std::string& out_dir, const std::string& config,
+                      double max_minutes, int epochs, int batch_size, double p_synthetic, bool single_only,
+                      bool random_compose, uint64_t seed, bool resume, const py::object& progress) {
+    if (out_dir.empty()) throw sinc::Error("out_dir: required");
+    sinc::TrainParams p = sinc::train_params_default();
+    p.out_dir = out_dir;
+    if (max_minutes >= 0) p.max_minutes = max_minutes;
+    if (epochs > 0) p.epochs = epochs;
+    if (batch_size > 0) p.batch_size = batch_size;
+    if (p_synthetic >= 0) p.p_synthetic = p_synthetic;
+    p.single_only = single_only;
+    p.random_compose = random_compose;
+    p.seed = seed;
+    p.resume = resume;
+    sinc::TrainCallback callback;
+    // A Python error (or Ctrl-C) inside the callback stops training; it is re-raised afterwards.
+    std::shared_ptr<py::error_already_set> failure;
+    if (!progress.is_none())
+      callback = [&progress, &failure](const sinc::TrainProgress& t) {
+        py::gil_scoped_acquire gil;
+        try {
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+          py::dict d;
+          d["epoch"] = t.epoch;
+          d["epochs"] = t.epochs;
+          d["step"] = t.step;
+          d["steps_per_epoch"] = t.steps_per_epoch;
+          d["elapsed_s"] = t.elapsed_s;
+          d["eta_s"] = t.eta_s;
+          d["clips_per_s"] = t.clips_per_s;
+          d["loss"] = loss_to_dict(t.loss);
+          d["epoch_end"] = t.epoch_end;
+          if (t.epoch_end) d["val_loss"] = loss_to_dict(t.val_loss);
+          py::object keep_going = progress(d);
+          return keep_going.is_none() || keep_going.cast<bool>();
+        } catch (py::error_already_set& e) {
+          failure = std::make_shared<py::error_already_set>(std::move(e));
+          return false;
+        }
+      };
+    {
+      py::gil_scoped_release release;
+      const sinc::ModelConfig cfg = config_by_name(config);
+      const sinc::Dataset data = sinc::dataset_load(dataset_path);
+      auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
+      sinc::train_model(data, cfg, p, vectors, callback);
+    }
+    if (failure) throw *failure;
+  }, py::arg("dataset"), py::arg("out_dir"), py::arg("config") = "default", py::arg("max_minutes") = -1.0,
+     py::arg("epochs") = 0, py::arg("batch_size") = 0, py::arg("p_synthetic") = -1.0, py::arg("single_only") = false,
+     py::arg("random_compose") = false, py::arg("seed") = 0, py::arg("resume") = false, py::arg("progress") = py::none(),
+     "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
+     "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
+}
+
+}  // namespace sinc_py

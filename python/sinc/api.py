@@ -1,0 +1,186 @@
+"""The public Python API of SINC: thin, typed wrappers over the native core (no maths here).
+
+    import sinc
+    walk = sinc.load_bvh("walk.bvh", fps=20)          # any known mocap skeleton -> SMPL-22
+    wave = sinc.load_npz("wave.npz")
+    both = sinc.compose(walk, wave, parts_a="walk", parts_b=["right_arm"])
+    both.save_bvh("both.bvh")
+    motions = sinc.generate(["walk in a circle", "wave with the right hand"], seconds=5, samples=3)
+"""
+from __future__ import annotations
+
+import os
+import threading
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence, Union
+
+from . import _native, _paths
+from ._native import Motion, SincError
+
+PathLike = Union[str, "os.PathLike[str]"]
+# A part selection: {"left_arm": True, ...}, a list of part names, or an action text to label.
+Parts = Union[Mapping[str, bool], Sequence[str], str]
+
+PART_NAMES: tuple[str, ...] = tuple(_native.part_names())
+JOINT_NAMES: tuple[str, ...] = tuple(_native.joint_names())
+METHODS: tuple[str, ...] = ("sinc", "compose", "single")
+
+
+def _require(feature: str, what: str) -> None:
+    if feature not in _native.AVAILABLE:
+        raise SincError(f"{what} is not available in this build of sinc (native part '{feature}' missing)")
+
+
+def _fspath(path: PathLike) -> str:
+    return os.fspath(path)
+
+
+# ---- motion files -------------------------------------------------------------------------
+
+def load_npz(path: PathLike) -> Motion:
+    """Reads an AMASS-style .npz (poses (T, >=66) axis-angle, trans (T, 3), mocap_framerate)."""
+    _require("io_npz", "load_npz")
+    return _native.load_npz(_fspath(path))
+
+
+def load_bvh(path: PathLike, fps: float | None = None) -> Motion:
+    """Reads a BVH file: our SMPL skeleton directly, known mocap skeletons (Bandai-Namco,
+    CMU CC_Base) retargeted to SMPL-22. ``fps`` resamples; None keeps the file's rate."""
+    _require("load", "load_bvh")
+    return _native.load_bvh(_fspath(path), 0.0 if fps is None else float(fps))
+
+
+def load_amc(path: PathLike, asf: PathLike | None = None, fps: float | None = None,
+             source_fps: float = 120.0) -> Motion:
+    """Reads an ASF/AMC take (HDM05) retargeted to SMPL-22; the .asf beside it is found
+    when ``asf`` is None."""
+    _require("load", "load_amc")
+    return _native.load_amc(_fspath(path), None if asf is None else _fspath(asf),
+                            0.0 if fps is None else float(fps), float(source_fps))
+
+
+def load(path: PathLike) -> Motion:
+    """Any motion file by its extension: .npz, .bvh or .amc."""
+    _require("load", "load")
+    return _native.load_motion(_fspath(path))
+
+
+# ---- body parts ---------------------------------------------------------------------------
+
+def label_parts(text: str) -> dict[str, bool]:
+    """Which body parts an action involves, by our offline labeler.
+
+    Returns a dict with the keys global, torso, left_arm, right_arm, left_leg, right_leg."""
+    _require("labeler", "label_parts")
+    if not isinstance(text, str):
+        raise TypeError("label_parts: text must be a str")
+    return _native.label_parts(text)
+
+
+def label_scores(text: str) -> dict[str, float]:
+    """The labeler's per-part scores in [0, 1] (a part is involved at >= 0.5)."""
+    _require("labeler", "label_scores")
+    return _native.label_scores(text)
+
+
+def _parts_of(parts: Parts | None, motion: Motion, name: str) -> dict[str, bool]:
+    if parts is None:
+        text = getattr(motion, "text", None)
+        if not text:
+            raise SincError(f"{name}: give the body parts (dict, list of names or an action text); "
+                            "the motion carries no text to label")
+        parts = text
+    if isinstance(parts, str):
+        return label_parts(parts)
+    return _native.normalize_parts(parts)
+
+
+# ---- composition --------------------------------------------------------------------------
+
+def compose(a: Motion, b: Motion, parts_a: Parts | None = None, parts_b: Parts | None = None,
+            trim: str = "start") -> Motion:
+    """Composites two motions by body parts (the SINC reference algorithm).
+
+    ``parts_a``/``parts_b`` are dicts or lists of part names, or action texts that the
+    labeler turns into parts; None labels the motion's ``text`` attribute (set by generate).
+    ``trim``: "start" (keep the start of the longer motion) or "centered". The result's
+    ``compose_info`` attribute says which motion provided each joint."""
+    _require("compose", "compose")
+    pa = _parts_of(parts_a, a, "parts_a")
+    pb = _parts_of(parts_b, b, "parts_b")
+    motion, info = _native.compose(a, b, pa, pb, trim)
+    texts = [t for t in (getattr(a, "text", None), getattr(b, "text", None)) if t]
+    if texts:
+        motion.text = " + ".join(texts)
+    motion.compose_info = info
+    return motion
+
+
+# ---- model --------------------------------------------------------------------------------
+
+_model_lock = threading.Lock()
+_default_models: dict[str, object] = {}
+
+
+def default_model_path() -> Path | None:
+    """Path of the shipped default model (it may not exist yet)."""
+    return _paths.default_model_path()
+
+
+def load_model(path: PathLike | None = None):
+    """Loads a model checkpoint (default: the shipped default model). Cached per path."""
+    if "model" not in _native.AVAILABLE:
+        raise SincError("no model yet: this build of sinc has no text-to-motion model support")
+    if path is None:
+        path = default_model_path()
+        if path is None or not Path(path).is_file():
+            raise SincError("no model yet: the default model was not found "
+                            f"(looked for {path or 'models/default/model.sinc'}; set SINC_MODELS_DIR "
+                            "or pass a checkpoint path)")
+    key = str(Path(path).resolve())
+    with _model_lock:
+        model = _default_models.get(key)
+        if model is None:
+            if not _default_models:  # one intra-op thread is fastest on small CPUs (SPEC §7)
+                _native.set_num_threads(int(os.environ.get("SINC_THREADS", "1")))
+            model = _native.Model.load(key)
+            _default_models[key] = model
+        return model
+
+
+def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
+             method: str = "sinc", model=None, mean: bool = False) -> list[Motion]:
+    """Motions doing several actions at the same time.
+
+    actions: one text or several action texts ("walk in a circle", "wave with the right hand").
+    method:  "sinc" (one joint text into the model), "compose" (each action alone, then
+             composited by the labeler's body parts) or "single" (actions joined with "while").
+    Returns ``samples`` motions at the model's frame rate; each has a ``text`` attribute."""
+    if isinstance(actions, str):
+        actions = [actions]
+    actions = [a for a in actions]
+    if not actions or any(not isinstance(a, str) or not a.strip() for a in actions):
+        raise SincError("actions: give at least one non-empty action text")
+    if method not in METHODS:
+        raise SincError(f"method: must be one of {', '.join(METHODS)}, got {method!r}")
+    if model is None:
+        model = load_model()
+    motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean))
+    text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
+    for i, m in enumerate(motions):
+        m.text = text
+        m.sample = i
+    return motions
+
+
+def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int = 160, title: str = "") -> None:
+    """A PNG strip of the motion (stick figure, front and side views), without Blender."""
+    _require("render", "write_png_strip")
+    _native.write_png_strip(motion, _fspath(path), frames, cell, title)
+
+
+__all__ = [
+    "Motion", "SincError", "PART_NAMES", "JOINT_NAMES", "METHODS",
+    "load", "load_npz", "load_bvh", "load_amc", "label_parts", "label_scores", "compose",
+    "load_model", "default_model_path", "generate", "write_png_strip",
+]

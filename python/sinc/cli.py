@@ -1,0 +1,324 @@
+"""The `sinc` command line (also `python3 -m sinc`).
+
+    sinc generate "walk in a circle" "wave with the right hand" --seconds 5 --samples 3 --out out/walk_wave
+    sinc label "wave with the right hand" "kick with the left leg"
+    sinc compose walk.bvh wave.npz --parts-a walk --parts-b right_arm --out both.bvh
+    sinc data build --shared ../shared/data            sinc data summary DATASET
+    sinc train --data DATASET --out models/mine --max-minutes 60
+    sinc eval ...                                       (runs the native sinc-eval tool)
+
+Exit status: 0 success, 1 a failure (bad input, corrupt file, missing model: one line on
+stderr), 2 a usage error, 130 interrupted.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+EXIT_OK, EXIT_FAILURE, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+class Progress:
+    """A one-line progress bar on stderr (silent when stderr is not a terminal, except the end)."""
+
+    def __init__(self, label: str, enabled: bool = True):
+        self.label, self.enabled = label, enabled
+        self.tty = sys.stderr.isatty()
+        self.start = time.monotonic()
+        self.last = 0.0
+
+    def update(self, done: float, total: float, extra: str = "") -> None:
+        if not self.enabled:
+            return
+        now = time.monotonic()
+        finished = total > 0 and done >= total
+        if not finished and now - self.last < (0.2 if self.tty else 10.0):
+            return
+        self.last = now
+        frac = min(1.0, done / total) if total > 0 else 0.0
+        bar = "#" * int(frac * 30)
+        line = f"{self.label} [{bar:<30}] {frac * 100:5.1f}% {now - self.start:6.0f}s {extra}"
+        sys.stderr.write(("\r" + line) if self.tty else (line + "\n"))
+        if finished and self.tty:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def _parts_arg(value: str | None):
+    """'right_arm,torso' -> list of names; anything else is an action text for the labeler."""
+    if value is None:
+        return None
+    import sinc
+    names = [v.strip() for v in value.split(",") if v.strip()]
+    if names and all(n.replace("-", "_").replace(" ", "_").lower() in sinc.PART_NAMES for n in names):
+        return names
+    return value
+
+
+def _numbered(path: Path, count: int, index: int) -> Path:
+    return path if count == 1 else path.with_name(f"{path.stem}_{index + 1}{path.suffix}")
+
+
+def _generate_outputs(args, count: int, index: int) -> list[tuple[str, Path]]:
+    """(kind, path) pairs for sample `index`: --npz/--bvh/--png name files; --out is a file when it
+    ends in .npz/.bvh/.png, else a prefix for every --format."""
+    import sinc
+    outputs = [(kind, Path(getattr(args, kind))) for kind in ("npz", "bvh", "png") if getattr(args, kind)]
+    out = Path(args.out) if args.out else None
+    if out is not None and out.suffix.lower() in (".npz", ".bvh", ".png"):
+        outputs.append((out.suffix.lower()[1:], out))
+    elif out is not None or not outputs:
+        prefix = out or Path("sinc-motion")
+        for kind in (f.strip() for f in args.format.split(",") if f.strip()):
+            if kind not in ("npz", "bvh", "png"):
+                raise sinc.SincError(f"--format: unknown format '{kind}' (use npz, bvh, png)")
+            outputs.append((kind, prefix.with_name(prefix.name + "." + kind)))
+    return [(kind, _numbered(path, count, index)) for kind, path in outputs]
+
+
+def cmd_generate(args) -> int:
+    import sinc
+    model = sinc.load_model(args.model) if args.model else sinc.load_model()
+    if args.threads:
+        sinc._native.set_num_threads(args.threads)
+    t0 = time.perf_counter()
+    motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
+                            method=args.method, model=model, mean=args.mean)
+    elapsed = time.perf_counter() - t0
+    for i, m in enumerate(motions):
+        for kind, path in _generate_outputs(args, len(motions), i):
+            path.parent.mkdir(parents=True, exist_ok=True)
+            if kind == "npz":
+                m.save_npz(path)
+            elif kind == "bvh":
+                m.save_bvh(path)
+            else:
+                sinc.write_png_strip(m, path, title=m.text)
+            print(path)
+    print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
+          f"{motions[0].text}", file=sys.stderr)
+    return EXIT_OK
+
+
+def cmd_label(args) -> int:
+    import sinc
+    results = {text: sinc.label_parts(text) for text in args.texts}
+    if args.json:
+        print(json.dumps(results, indent=2))
+    else:
+        for text, parts in results.items():
+            chosen = [p for p in sinc.PART_NAMES if parts[p]]
+            print(f"{text}: {', '.join(chosen) if chosen else '(none)'}")
+    return EXIT_OK
+
+
+def cmd_compose(args) -> int:
+    import sinc
+    a, b = sinc.load(args.a), sinc.load(args.b)
+    if args.fps:
+        a, b = a.resample(args.fps), b.resample(args.fps)
+    out = sinc.compose(a, b, _parts_arg(args.parts_a), _parts_arg(args.parts_b), trim=args.trim)
+    path = Path(args.out)
+    if path.suffix.lower() == ".npz":
+        out.save_npz(path)
+    elif path.suffix.lower() == ".bvh":
+        out.save_bvh(path)
+    else:
+        raise sinc.SincError(f"--out: '{path}' must end in .npz or .bvh")
+    info = out.compose_info
+    names = lambda d: ",".join(k for k, v in d.items() if v) or "-"  # noqa: E731
+    print(f"{path}: base parts {names(info['base_parts'])}, overlay parts {names(info['overlay_parts'])}"
+          f"{' (inputs swapped)' if info['swapped'] else ''}, {out.frames} frames", file=sys.stderr)
+    return EXIT_OK
+
+
+def _unpack(shared: Path, cache: Path, name: str, quiet: bool) -> None:
+    import sinc
+    target = cache / name
+    if target.is_dir():
+        return
+    archive = shared / f"{name}.tar.xz"
+    if not archive.is_file():
+        raise sinc.SincError(f"archive '{archive}' not found and '{target}' is not unpacked yet (use --shared DIR)")
+    partial = cache / f"{name}.partial"
+    shutil.rmtree(partial, ignore_errors=True)
+    partial.mkdir(parents=True)
+    if not quiet:
+        print(f"unpacking {archive} -> {target}", file=sys.stderr)
+    rc = subprocess.call(["tar", "-xJf", str(archive), "-C", str(partial)])
+    if rc != 0:
+        shutil.rmtree(partial, ignore_errors=True)
+        raise sinc.SincError(f"unpacking '{archive}' failed (tar exit status {rc})")
+    partial.rename(target)
+
+
+def cmd_data(args) -> int:
+    import sinc
+    if args.data_command == "summary":
+        print(sinc._native.dataset_summary(args.file, args.labels), end="")
+        return EXIT_OK
+    cache = Path(args.cache or os.environ.get("SINC_DATA_CACHE") or "build/data-cache")
+    datasets = [d for d in args.datasets.split(",") if d] if args.datasets else ["bandai1", "bandai2", "hdm05", "cmu"]
+    cache.mkdir(parents=True, exist_ok=True)
+    for d in datasets:
+        _unpack(Path(args.shared), cache, sinc._native.dataset_archive_name(d), args.quiet)
+    fps = args.fps
+    out = Path(args.out) if args.out else cache / f"dataset-{fps:g}fps.bin"
+    bar = Progress("loading takes", enabled=not args.quiet)
+    table = sinc._native.build_dataset(str(cache), str(out), fps, datasets, args.limit, args.threads, args.seed,
+                                       lambda done, total: bar.update(done, total))
+    print(table, end="")
+    print(f"wrote {out} ({out.stat().st_size / 2 ** 20:.1f} MiB)")
+    return EXIT_OK
+
+
+def cmd_train(args) -> int:
+    import sinc
+    if "model" not in sinc._native.AVAILABLE:
+        raise sinc.SincError("this build of sinc has no model support")
+    sinc._native.set_num_threads(args.threads)
+    bar = Progress("training", enabled=not args.quiet)
+
+    def progress(p):
+        total = p["steps_per_epoch"] * max(1, p["epochs"])
+        done = p["step"]
+        if args.max_minutes and args.max_minutes > 0:
+            total, done = args.max_minutes * 60.0, p["elapsed_s"]
+        bar.update(done, total, f"epoch {p['epoch']} loss {p['loss']['total']:.4f} {p['clips_per_s']:.1f} clips/s")
+        if p["epoch_end"] and not args.quiet and not bar.tty:
+            print(f"epoch {p['epoch']}: val loss {p['val_loss']['total']:.4f}", file=sys.stderr)
+        return True
+
+    sinc._native.train(args.data, args.out, args.config, -1.0 if args.max_minutes is None else args.max_minutes,
+                       args.epochs or 0, args.batch_size or 0, -1.0 if args.p_synthetic is None else args.p_synthetic,
+                       args.single_only, args.random_compose, args.seed, args.resume, progress)
+    print(f"checkpoints in {args.out}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _native_tool(name: str) -> str | None:
+    """A native tool built beside the package (in-tree build/) or on PATH."""
+    here = Path(__file__).resolve().parent
+    for cand in (here / "bin" / name, here.parent.parent / "build" / name):
+        if cand.is_file() and os.access(cand, os.X_OK):
+            return str(cand)
+    return shutil.which(name)
+
+
+def cmd_eval(args) -> int:
+    import sinc
+    tool = _native_tool("sinc-eval")
+    if tool is None:
+        raise sinc.SincError("sinc eval needs the native sinc-eval tool (build it: cmake --build build --target sinc-eval)")
+    return subprocess.call([tool] + args.rest)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="sinc", description="SINC: text to simultaneous 3D human motion.")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    g = sub.add_parser("generate", help="generate motions for simultaneous actions")
+    g.add_argument("actions", nargs="+", metavar="ACTION", help='action texts, e.g. "walk in a circle"')
+    g.add_argument("--seconds", type=float, default=5.0, help="duration (default 5)")
+    g.add_argument("--samples", type=int, default=1, help="how many motions (default 1)")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--method", choices=("sinc", "compose", "single"), default="sinc")
+    g.add_argument("--mean", action="store_true", help="use the latent mean (deterministic)")
+    g.add_argument("--model", help="model checkpoint (default: the shipped model)")
+    g.add_argument("--threads", type=int, default=1)
+    g.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
+    g.add_argument("--format", default="npz,bvh", help="formats written with a prefix --out (default npz,bvh)")
+    g.add_argument("--npz", help="write the motion as AMASS .npz here")
+    g.add_argument("--bvh", help="write the motion as BVH here")
+    g.add_argument("--png", help="write a PNG strip (stick figure, front and side views) here")
+    g.set_defaults(run=cmd_generate)
+
+    lab = sub.add_parser("label", help="which body parts actions involve")
+    lab.add_argument("texts", nargs="+", metavar="TEXT")
+    lab.add_argument("--json", action="store_true")
+    lab.set_defaults(run=cmd_label)
+
+    c = sub.add_parser("compose", help="composite two motion files by body parts")
+    c.add_argument("a", help="base motion (.npz, .bvh, .amc)")
+    c.add_argument("b", help="overlay motion")
+    c.add_argument("--parts-a", required=True, help="part names (global,torso,left_arm,...) or an action text")
+    c.add_argument("--parts-b", required=True, help="part names or an action text")
+    c.add_argument("--trim", choices=("start", "centered"), default="start")
+    c.add_argument("--fps", type=float, default=0.0, help="resample both first")
+    c.add_argument("--out", required=True, help="output .npz or .bvh")
+    c.set_defaults(run=cmd_compose)
+
+    d = sub.add_parser("data", help="build or inspect the training dataset")
+    dsub = d.add_subparsers(dest="data_command", metavar="build|summary")
+    dsub.required = True
+    db = dsub.add_parser("build", help="unpack the archives and build the dataset")
+    db.add_argument("--shared", default="../shared/data", help="folder with the .tar.xz archives")
+    db.add_argument("--cache", help="unpack folder (default $SINC_DATA_CACHE or build/data-cache)")
+    db.add_argument("--out", help="dataset file (default <cache>/dataset-<fps>fps.bin)")
+    db.add_argument("--fps", type=float, default=20.0)
+    db.add_argument("--limit", type=int, default=0, help="first N takes per dataset (quick builds)")
+    db.add_argument("--threads", type=int, default=2)
+    db.add_argument("--datasets", help="comma list of bandai1,bandai2,hdm05,cmu")
+    db.add_argument("--seed", type=int, default=2023)
+    db.add_argument("--quiet", action="store_true")
+    ds = dsub.add_parser("summary", help="counts per dataset, split and label")
+    ds.add_argument("file")
+    ds.add_argument("--labels", action="store_true")
+    d.set_defaults(run=cmd_data)
+
+    t = sub.add_parser("train", help="train a model on a dataset")
+    t.add_argument("--data", required=True, help="dataset file from `sinc data build`")
+    t.add_argument("--out", required=True, help="checkpoint folder")
+    t.add_argument("--config", default="default", help="default, reference or a config file")
+    t.add_argument("--max-minutes", type=float, help="wall-clock budget")
+    t.add_argument("--epochs", type=int)
+    t.add_argument("--batch-size", type=int)
+    t.add_argument("--p-synthetic", type=float, help="probability of a synthetic pair (default 0.5)")
+    t.add_argument("--single-only", action="store_true", help="no synthetic pairs")
+    t.add_argument("--random-compose", action="store_true", help="random part sets (ablation)")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--resume", action="store_true")
+    t.add_argument("--threads", type=int, default=1)
+    t.add_argument("--quiet", action="store_true")
+    t.set_defaults(run=cmd_train)
+
+    e = sub.add_parser("eval", help="evaluate models (runs the native sinc-eval tool; arguments pass through)")
+    e.add_argument("rest", nargs=argparse.REMAINDER)
+    e.set_defaults(run=cmd_eval)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    try:
+        if argv[:1] == ["eval"]:  # everything after `eval` belongs to the native tool, --help included
+            args = argparse.Namespace(command="eval", run=cmd_eval, rest=argv[1:])
+        else:
+            args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return int(exc.code) if exc.code is not None else EXIT_OK
+    try:
+        import sinc
+        try:
+            return args.run(args)
+        except sinc.SincError as exc:
+            print(f"sinc {args.command}: error: {exc}", file=sys.stderr)
+            return EXIT_FAILURE
+    except KeyboardInterrupt:
+        print(f"sinc {args.command}: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except (OSError, ValueError) as exc:
+        print(f"sinc {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_FAILURE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

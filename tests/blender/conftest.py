@@ -1,0 +1,62 @@
+"""Shared fixtures of the in-Blender tests: each test starts from the factory scene with the
+add-on enabled."""
+import glob
+import os
+
+import pytest
+
+bpy = pytest.importorskip("bpy")
+
+ADDON = "sinc_blender"
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def data_cache() -> str:
+    return os.environ.get("SINC_DATA_CACHE") or os.path.join(ROOT, "build", "data-cache")
+
+
+@pytest.fixture
+def bandai_bvh():
+    """Real mocap: a Bandai-Namco walk take (skips when the archives are not unpacked)."""
+    files = sorted(glob.glob(os.path.join(data_cache(), "bandai-namco-2", "*", "data", "*_walk_normal_00*.bvh")))
+    if not files:
+        pytest.skip(f"Bandai-Namco set 2 not unpacked under {data_cache()}")
+    return files[0]
+
+
+@pytest.fixture
+def bandai_wave_bvh():
+    files = sorted(glob.glob(os.path.join(data_cache(), "bandai-namco-2", "*", "data",
+                                          "*_wave-right-hand_normal_00*.bvh")))
+    if not files:
+        pytest.skip(f"Bandai-Namco set 2 not unpacked under {data_cache()}")
+    return files[0]
+
+
+@pytest.fixture
+def addon():
+    """Factory scene + the add-on enabled; disabled again afterwards."""
+    import addon_utils
+    bpy.ops.wm.read_factory_settings(use_empty=False)
+    module = addon_utils.enable(ADDON, default_set=True, handle_error=None)
+    assert module is not None, "the add-on failed to enable"
+    yield module
+    addon_utils.disable(ADDON, default_set=True)
+
+
+@pytest.fixture
+def model_path():
+    import sinc
+    if "model" not in sinc._native.AVAILABLE:
+        pytest.skip("this build of sinc has no model support")
+    path = sinc.default_model_path()
+    if path is None or not path.is_file():
+        pytest.skip("no default model shipped yet (models/default/model.sinc)")
+    return str(path)
+
+
+def scene_snapshot():
+    """What a failed operator must leave untouched."""
+    return (sorted(o.name for o in bpy.data.objects), sorted(a.name for a in bpy.data.actions),
+            sorted(m.name for m in bpy.data.meshes), sorted(a.name for a in bpy.data.armatures),
+            sorted(c.name for c in bpy.data.collections))

@@ -1,0 +1,378 @@
+// Tests of the SINC VAE: overfitting a handful of clips, determinism (in process and across a
+// fork), checkpoint identity and corruption handling, OOV text, argument checks, the exact
+// inference speed-ups and the padding mask.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <ATen/Parallel.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "model/model_impl.h"
+#include "sinc/error.h"
+#include "sinc/features.h"
+#include "sinc/model.h"
+#include "sinc/skeleton.h"
+
+namespace {
+
+std::shared_ptr<const sinc::WordVectors> tiny_vectors() {
+  static auto v = [] {
+    std::vector<std::string> words = {"walk", "forward", "wave", "with", "the", "right", "hand", "raise",
+                                      "left", "arm", "kick", "leg", "and", "at", "same", "time", "while",
+                                      "waving", "walking", "a", "person"};
+    std::mt19937_64 rng(7);
+    std::normal_distribution<float> n(0.f, 0.5f);
+    std::vector<float> vec(words.size() * sinc::WordVectors::kDim);
+    for (auto& x : vec) x = n(rng);
+    return std::make_shared<const sinc::WordVectors>(words, vec);
+  }();
+  return v;
+}
+
+// A clip: one joint group oscillating, optional forward walk of the root.
+sinc::Clip synthetic_clip(const std::string& id, const std::string& text, int joint, double freq,
+                          bool walk, const std::string& split = "train") {
+  sinc::Clip c;
+  c.id = id;
+  c.dataset = "synthetic";
+  c.split = split;
+  c.content = id;
+  c.texts = {text};
+  const int T = 40;
+  c.motion = sinc::Motion(T, 20.0);
+  for (int t = 0; t < T; ++t) {
+    const double ph = 2 * M_PI * freq * t / 20.0;
+    c.motion.set_rotation(t, 0, sinc::y_up_to_z_up());
+    c.motion.set_axis_angle(t, joint, sinc::Vec3(0.8 * std::sin(ph), 0.2, 0.4 * std::cos(ph)));
+    if (walk) {
+      c.motion.set_axis_angle(t, 1, sinc::Vec3(0.5 * std::sin(ph), 0, 0));
+      c.motion.set_axis_angle(t, 2, sinc::Vec3(-0.5 * std::sin(ph), 0, 0));
+    }
+    c.motion.set_translation(t, sinc::Vec3(walk ? 0.05 * t : 0.0, 0.0, 0.9 + 0.02 * std::sin(ph)));
+  }
+  return c;
+}
+
+sinc::Dataset tiny_dataset() {
+  sinc::Dataset d;
+  d.fps = 20.0;
+  d.clips.push_back(synthetic_clip("walk", "walk forward", 4, 1.0, true));
+  d.clips.push_back(synthetic_clip("wave-right", "wave with the right hand", 17, 2.0, false));
+  d.clips.push_back(synthetic_clip("raise-left", "raise the left arm", 16, 0.5, false));
+  d.clips.push_back(synthetic_clip("kick", "kick with the right leg", 5, 1.5, false));
+  d.clips.push_back(synthetic_clip("wave-right-val", "wave with the right hand", 17, 2.0, false, "val"));
+  return d;
+}
+
+sinc::ModelConfig tiny_config() {
+  sinc::ModelConfig c = sinc::model_config_default();
+  c.name = "tiny";
+  c.latent_dim = 64;
+  c.ff_size = 128;
+  c.text_layers = c.motion_layers = c.decoder_layers = 2;
+  c.max_frames = 100;
+  return c;
+}
+
+sinc::Model fresh_model(uint64_t seed = 0) {
+  sinc::Model m(tiny_config(), tiny_vectors(), seed);
+  sinc::Dataset d = tiny_dataset();
+  std::vector<std::vector<float>> f;
+  for (auto& c : d.clips) f.push_back(sinc::motion_to_features(c.motion));
+  m.set_normalizer(sinc::Normalizer::fit(f));
+  return m;
+}
+
+std::string temp_dir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("sinc-test-model-" + name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p.string();
+}
+
+std::vector<double> flatten(const std::vector<sinc::Motion>& ms) {
+  std::vector<double> out;
+  for (auto& m : ms) {
+    out.insert(out.end(), m.poses.begin(), m.poses.end());
+    out.insert(out.end(), m.trans.begin(), m.trans.end());
+  }
+  return out;
+}
+
+sinc::GenerateParams params_for(const std::string& text, double seconds = 2.0, int samples = 2) {
+  sinc::GenerateParams p = sinc::generate_params_default();
+  p.actions = {text};
+  p.seconds = seconds;
+  p.samples = samples;
+  return p;
+}
+
+class ModelTest : public ::testing::Test {
+ protected:
+  void SetUp() override { at::set_num_threads(1); }
+};
+
+TEST_F(ModelTest, OverfitsAHandfulOfClips) {
+  sinc::Dataset data = tiny_dataset();
+  sinc::ModelConfig config = tiny_config();
+  config.dropout = 0.0;
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.out_dir = temp_dir("overfit");
+  tp.single_only = true;
+  tp.batch_size = 4;
+  tp.epochs = 400;
+  tp.min_crop_seconds = tp.max_crop_seconds = 2.0;  // whole clips
+  tp.learning_rate = 1e-3;
+  tp.log_every_steps = 0;
+  tp.save_best = false;
+  tp.checkpoint_minutes = 60;  // only the final save
+  double first = -1, last = -1;
+  sinc::Model model = sinc::train_model(data, config, tp, tiny_vectors(), [&](const sinc::TrainProgress& p) {
+    if (p.epoch_end) {
+      if (first < 0) first = p.loss.recons_text;
+      last = p.loss.recons_text;
+    }
+    return true;
+  });
+  ASSERT_GT(first, 0);
+  // Smooth-L1 on normalised features: ~0.23 after the first step, ~0.02 after 400.
+  EXPECT_LT(last, 0.15 * first) << "first " << first << " last " << last;
+  EXPECT_LT(last, 0.035);
+  // Reconstruction from text (mean z) is close to the clip, in features and in rotations.
+  for (int i = 0; i < 4; ++i) {
+    const auto& clip = data.clips[i];
+    sinc::GenerateParams p = params_for(clip.texts[0], 2.0, 1);
+    p.mean = true;
+    auto gen = model.generate(p);
+    ASSERT_EQ(gen[0].frames(), 40);
+    auto fg = sinc::motion_to_features(gen[0]);
+    auto ft = sinc::motion_to_features(clip.motion);
+    double err = 0;
+    for (int t = 0; t < 40; ++t)
+      for (int k = 3; k < sinc::kFeatureDim; ++k) err += std::abs(fg[t * sinc::kFeatureDim + k] - ft[t * sinc::kFeatureDim + k]);
+    err /= 40.0 * (sinc::kFeatureDim - 3);
+    EXPECT_LT(err, 0.03) << clip.texts[0];
+    double height_err = 0;
+    for (int t = 0; t < 40; ++t) height_err += std::abs(gen[0].trans[t * 3 + 2] - clip.motion.trans[t * 3 + 2]) / 40;
+    EXPECT_LT(height_err, 0.02) << clip.texts[0];
+  }
+  std::filesystem::remove_all(tp.out_dir);
+}
+
+TEST_F(ModelTest, SameSeedSameOutputDifferentSeedDifferent) {
+  sinc::Model model = fresh_model();
+  auto a = flatten(model.generate(params_for("wave with the right hand")));
+  auto b = flatten(model.generate(params_for("wave with the right hand")));
+  EXPECT_EQ(a, b);
+  auto p = params_for("wave with the right hand");
+  p.seed = 1;
+  EXPECT_NE(a, flatten(model.generate(p)));
+  // Two models built with the same seed are identical.
+  sinc::Model other = fresh_model();
+  EXPECT_EQ(a, flatten(other.generate(params_for("wave with the right hand"))));
+  // Mean mode: all samples equal.
+  p.mean = true;
+  auto ms = model.generate(p);
+  EXPECT_EQ(ms[0].poses, ms[1].poses);
+}
+
+TEST_F(ModelTest, SameSeedSameOutputAcrossProcesses) {
+  sinc::Model model = fresh_model();
+  const std::string dir = temp_dir("fork");
+  model.save(dir + "/m.sinc");
+  auto here = flatten(model.generate(params_for("walk forward")));
+  int fd[2];
+  ASSERT_EQ(pipe(fd), 0);
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // child: a fresh load in another process
+    close(fd[0]);
+    int rc = 0;
+    try {
+      sinc::Model m = sinc::Model::load(dir + "/m.sinc", tiny_vectors());
+      auto v = flatten(m.generate(params_for("walk forward")));
+      if (write(fd[1], v.data(), v.size() * sizeof(double)) != static_cast<ssize_t>(v.size() * sizeof(double))) rc = 2;
+    } catch (...) { rc = 3; }
+    close(fd[1]);
+    _exit(rc);
+  }
+  close(fd[1]);
+  std::vector<double> there(here.size());
+  size_t got = 0;
+  while (got < there.size() * sizeof(double)) {
+    ssize_t r = read(fd[0], reinterpret_cast<char*>(there.data()) + got, there.size() * sizeof(double) - got);
+    if (r <= 0) break;
+    got += static_cast<size_t>(r);
+  }
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  ASSERT_EQ(got, here.size() * sizeof(double));
+  EXPECT_EQ(here, there);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(ModelTest, CheckpointSaveLoadIsIdentity) {
+  sinc::Model model = fresh_model(3);
+  const std::string dir = temp_dir("ckpt");
+  model.save(dir + "/m.sinc");
+  sinc::Model loaded = sinc::Model::load(dir + "/m.sinc", tiny_vectors());
+  EXPECT_EQ(sinc::model_config_to_text(model.config()), sinc::model_config_to_text(loaded.config()));
+  EXPECT_EQ(model.normalizer().mean, loaded.normalizer().mean);
+  EXPECT_EQ(model.normalizer().std, loaded.normalizer().std);
+  EXPECT_EQ(model.parameter_count(), loaded.parameter_count());
+  auto pa = model.impl().vae->named_parameters(), pb = loaded.impl().vae->named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (auto& p : pa) EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
+  EXPECT_EQ(flatten(model.generate(params_for("raise the left arm"))),
+            flatten(loaded.generate(params_for("raise the left arm"))));
+  // Saving the loaded model gives the same bytes.
+  loaded.save(dir + "/m2.sinc");
+  std::ifstream f1(dir + "/m.sinc", std::ios::binary), f2(dir + "/m2.sinc", std::ios::binary);
+  std::string b1((std::istreambuf_iterator<char>(f1)), {}), b2((std::istreambuf_iterator<char>(f2)), {});
+  EXPECT_EQ(b1, b2);
+  std::filesystem::remove_all(dir);
+}
+
+void expect_load_error(const std::string& path, const std::string& needle) {
+  try {
+    sinc::Model::load(path, tiny_vectors());
+    ADD_FAILURE() << "no error loading " << path;
+  } catch (const sinc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ModelTest, BadCheckpointsFailClearly) {
+  sinc::Model model = fresh_model();
+  const std::string dir = temp_dir("bad");
+  model.save(dir + "/m.sinc");
+  std::ifstream f(dir + "/m.sinc", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(f)), {});
+  auto write = [&](const std::string& name, const std::string& content) {
+    std::ofstream o(dir + "/" + name, std::ios::binary);
+    o << content;
+    return dir + "/" + name;
+  };
+  for (size_t cut : {size_t(0), size_t(5), size_t(30), bytes.size() / 2, bytes.size() - 1})
+    expect_load_error(write("cut.sinc", bytes.substr(0, cut)), cut < 8 ? "not a SINC model" : "truncated");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x40;
+  expect_load_error(write("flip.sinc", flipped), "checksum");
+  expect_load_error(write("foreign.sinc", "PK\x03\x04 this is a zip, not a model"), "not a SINC model");
+  std::string version = bytes;
+  version[8] = 99;
+  expect_load_error(write("version.sinc", version), "version 99");
+  expect_load_error(dir + "/missing.sinc", "cannot open");
+  // A different word-vector store is refused.
+  auto other = std::make_shared<const sinc::WordVectors>(std::vector<std::string>{"walk"},
+                                                         std::vector<float>(sinc::WordVectors::kDim, 0.5f));
+  EXPECT_THROW(sinc::Model::load(dir + "/m.sinc", other), sinc::Error);
+  // A well-formed file whose tensor shape disagrees with its config.
+  auto data = sinc::detail::checkpoint_read(dir + "/m.sinc");
+  data.tensors[0].second = torch::zeros({3, 3});
+  sinc::detail::checkpoint_write(dir + "/shape.sinc", data);
+  expect_load_error(dir + "/shape.sinc", "has shape");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(ModelTest, OutOfVocabularyAndBadArguments) {
+  sinc::Model model = fresh_model();
+  auto oov = model.generate(params_for("xyzzy qwertyuiop"));  // no known word: <unk>
+  ASSERT_EQ(oov.size(), 2u);
+  EXPECT_EQ(oov[0].frames(), 40);
+  auto mixed = model.generate(params_for("walk zorbly forward"));  // unknown word skipped
+  EXPECT_EQ(flatten(mixed), flatten(model.generate(params_for("walk forward"))));
+  EXPECT_THROW(model.generate(params_for("")), sinc::Error);
+  EXPECT_THROW(model.generate(params_for("   ")), sinc::Error);
+  sinc::GenerateParams none = params_for("walk");
+  none.actions.clear();
+  EXPECT_THROW(model.generate(none), sinc::Error);
+  for (double s : {0.0, -1.0, 1000.0, std::nan("")}) EXPECT_THROW(model.generate(params_for("walk", s)), sinc::Error) << s;
+  EXPECT_THROW(model.generate(params_for("walk", 2.0, 0)), sinc::Error);
+  EXPECT_THROW(model.generate(params_for("walk", 2.0, 100000)), sinc::Error);
+}
+
+TEST_F(ModelTest, ComposeAndSingleMethods) {
+  if (!std::filesystem::exists(sinc::WordVectors::default_path()))
+    GTEST_SKIP() << "default word-vector store absent (" << sinc::WordVectors::default_path() << ")";
+  sinc::Model model = fresh_model();
+  sinc::GenerateParams p = params_for("walk forward", 2.0, 2);
+  p.actions = {"walk forward", "wave with the right hand"};
+  auto sinc_out = model.generate(p);
+  p.method = sinc::GENERATE_SINGLE;
+  auto single = model.generate(p);
+  p.method = sinc::GENERATE_COMPOSE;
+  auto composed = model.generate(p);
+  ASSERT_EQ(composed.size(), 2u);
+  EXPECT_EQ(composed[0].frames(), 40);
+  EXPECT_EQ(single[0].frames(), 40);
+  // Different texts ("... at the same time" vs "... while ...") give different motions.
+  EXPECT_NE(flatten(sinc_out), flatten(single));
+  EXPECT_THROW(sinc::generate_method_from_name("gpt"), sinc::Error);
+}
+
+TEST_F(ModelTest, FastDecodingEqualsReference) {
+  sinc::Model model = fresh_model(5);
+  std::vector<float> z(3 * 64);
+  std::mt19937_64 rng(1);
+  std::normal_distribution<float> n;
+  for (auto& x : z) x = n(rng);
+  auto fast = flatten(model.decode(z, 37, true));
+  auto slow = flatten(model.decode(z, 37, false));
+  auto again = flatten(model.decode(z, 37, true));  // served from the cache
+  ASSERT_EQ(fast.size(), slow.size());
+  double worst = 0;
+  for (size_t i = 0; i < fast.size(); ++i) worst = std::max(worst, std::abs(fast[i] - slow[i]));
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_EQ(fast, again);
+}
+
+TEST_F(ModelTest, PaddingDoesNotChangeTheTextEncoding) {
+  sinc::Model model = fresh_model();
+  auto alone = model.encode_text_mean({"wave"});
+  auto batched = model.encode_text_mean({"wave", "walk forward while waving with the right hand"});
+  for (int k = 0; k < 64; ++k) EXPECT_NEAR(alone[k], batched[k], 1e-5);
+}
+
+TEST_F(ModelTest, ResumeContinuesExactly) {
+  sinc::Dataset data = tiny_dataset();
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.batch_size = 2;
+  tp.log_every_steps = 0;
+  tp.epochs = 4;
+  tp.out_dir = temp_dir("straight");
+  sinc::Model straight = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  tp.out_dir = temp_dir("resumed");
+  tp.epochs = 2;
+  sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  tp.epochs = 4;
+  tp.resume = true;
+  sinc::Model resumed = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  auto pa = straight.impl().vae->named_parameters(), pb = resumed.impl().vae->named_parameters();
+  for (auto& p : pa) EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
+}
+
+TEST_F(ModelTest, ConfigTextRoundTripAndErrors) {
+  auto ref = sinc::model_config_reference();
+  auto back = sinc::model_config_from_text(sinc::model_config_to_text(ref), "ref");
+  EXPECT_EQ(sinc::model_config_to_text(ref), sinc::model_config_to_text(back));
+  EXPECT_THROW(sinc::model_config_from_text("latent_dim 100\nnum_heads 3\n", "x"), sinc::Error);
+  EXPECT_THROW(sinc::model_config_from_text("bogus 1\n", "x"), sinc::Error);
+  EXPECT_THROW(sinc::model_config_from_text("fps abc\n", "x"), sinc::Error);
+  // Reference size is about 16M parameters (SPEC §4).
+  sinc::Model big(ref, tiny_vectors());
+  EXPECT_GT(big.parameter_count(), 12000000);
+  EXPECT_LT(big.parameter_count(), 20000000);
+}
+
+}  // namespace

@@ -1,0 +1,118 @@
+"""The command line: help, exit codes, real work through `python3 -m sinc`."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import sinc
+
+PKG_PARENT = os.path.dirname(os.path.dirname(os.path.abspath(sinc.__file__)))
+
+
+def run(*args, cwd=None):
+    env = dict(os.environ, PYTHONPATH=PKG_PARENT + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    return subprocess.run([sys.executable, "-m", "sinc", *args], capture_output=True, text=True, env=env,
+                          cwd=cwd, timeout=300)
+
+
+@pytest.mark.parametrize("command", ["generate", "label", "compose", "data", "train"])
+def test_every_command_has_help(command):
+    r = run(command, "--help")
+    assert r.returncode == 0
+    assert "usage: sinc " + command in r.stdout
+
+
+def test_usage_errors_exit_2():
+    assert run().returncode == 2
+    assert run("dance").returncode == 2
+    assert run("compose", "a.bvh").returncode == 2
+
+
+def test_label_prints_parts_and_json():
+    r = run("label", "wave with the right hand", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["wave with the right hand"]["right_arm"] is True
+    r = run("label", "kick with the left leg")
+    assert r.returncode == 0 and "left_leg" in r.stdout
+
+
+def test_empty_text_is_a_clear_failure():
+    r = run("label", " ")
+    assert r.returncode == 1
+    assert "sinc label: error:" in r.stderr and "empty" in r.stderr
+
+
+def test_compose_files(tmp_path, walk_bvh, wave_bvh):
+    out = tmp_path / "both.npz"
+    r = run("compose", walk_bvh, wave_bvh, "--parts-a", "walk", "--parts-b", "right_arm", "--fps", "20",
+            "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    m = sinc.load_npz(out)
+    assert m.fps == 20 and m.frames > 20
+    assert "overlay parts right_arm" in r.stderr
+
+
+def test_compose_missing_file_fails_cleanly(tmp_path):
+    r = run("compose", str(tmp_path / "nope.bvh"), str(tmp_path / "nope2.bvh"), "--parts-a", "walk",
+            "--parts-b", "wave", "--out", str(tmp_path / "x.npz"))
+    assert r.returncode == 1 and "nope.bvh" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_data_summary_of_a_missing_file_fails_cleanly(tmp_path):
+    r = run("data", "summary", str(tmp_path / "missing.bin"))
+    assert r.returncode == 1 and "missing.bin" in r.stderr
+
+
+def test_data_build_small(tmp_path):
+    from conftest import data_cache
+    cache = data_cache()
+    if not os.path.isdir(os.path.join(cache, "bandai-namco-2")):
+        pytest.skip("Bandai-Namco set 2 not unpacked")
+    out = tmp_path / "tiny.bin"
+    r = run("data", "build", "--cache", cache, "--datasets", "bandai2", "--limit", "6", "--out", str(out),
+            "--shared", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert out.stat().st_size > 1000
+    r = run("data", "summary", str(out))
+    assert r.returncode == 0 and "bandai2" in r.stdout
+
+
+def test_generate_without_model_or_with_one(tmp_path):
+    r = run("generate", "walk in a circle", "wave with the right hand", "--seconds", "2", "--out",
+            str(tmp_path / "w"), "--format", "npz,bvh")
+    path = sinc.default_model_path()
+    if "model" not in sinc._native.AVAILABLE or path is None or not path.is_file():
+        assert r.returncode == 1 and "no model" in r.stderr
+        return
+    assert r.returncode == 0, r.stderr
+    m = sinc.load_npz(tmp_path / "w.npz")
+    assert np.isfinite(m.poses).all()
+    assert sinc.load_bvh(tmp_path / "w.bvh").frames == m.frames
+
+
+def test_train_on_a_missing_dataset_fails_cleanly(tmp_path):
+    if "model" not in sinc._native.AVAILABLE:
+        pytest.skip("no model support in this build")
+    r = run("train", "--data", str(tmp_path / "none.bin"), "--out", str(tmp_path / "m"), "--max-minutes", "0.1")
+    assert r.returncode == 1 and "none.bin" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_eval_without_the_native_tool_or_with_it():
+    r = run("eval", "--help")
+    assert r.returncode in (0, 1, 2)
+    assert "Traceback" not in r.stderr
+
+
+def test_generate_named_outputs(tmp_path):
+    path = sinc.default_model_path()
+    if "model" not in sinc._native.AVAILABLE or path is None or not path.is_file():
+        pytest.skip("no default model yet")
+    r = run("generate", "walk forwards", "--seconds", "1.5", "--out", str(tmp_path / "a.npz"),
+            "--bvh", str(tmp_path / "b.bvh"), "--png", str(tmp_path / "c.png"))
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.npz", "b.bvh", "c.png"]
+    r = run("generate", "walk", "--samples", "2", "--out", str(tmp_path / "s"), "--format", "npz,mp4")
+    assert r.returncode == 1 and "mp4" in r.stderr
