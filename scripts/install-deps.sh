@@ -8,7 +8,8 @@ PKGS=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip python3-venv
   libgtest-dev libgmock-dev libbenchmark-dev
   blender
-  npm
+  # npm (only for scripts/build-word-vectors.sh; the store is committed) is not installed here:
+  # machines with Node.js from elsewhere already have it and Debian's package would conflict.
 )
 missing=()
 for p in "${PKGS[@]}"; do
