@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "sinc/error.h"
+#include "test_support.h"
 #include "sinc/io_amc.h"
 
 namespace fs = std::filesystem;
@@ -26,16 +27,10 @@ std::string hdm05_dir() {
   return cache + "/hdm05-subset/hdm05";
 }
 
-fs::path scratch_dir() {
-  fs::path d = fs::temp_directory_path() / ("sinc_test_io_amc_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch_dir() { return sinc_test::scratch_dir("test_io_amc"); }
 
 std::string write_text(const std::string& name, const std::string& text) {
-  const fs::path p = scratch_dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return sinc_test::write_scratch_text("test_io_amc", name, text);
 }
 
 std::string read_text(const std::string& path) {

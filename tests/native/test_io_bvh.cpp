@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sinc/error.h"
+#include "test_support.h"
 #include "sinc/io_bvh.h"
 #include "sinc/kinematics.h"
 #include "sinc/load.h"
@@ -21,16 +22,10 @@ using namespace sinc;
 
 namespace {
 
-fs::path scratch_dir() {
-  fs::path d = fs::temp_directory_path() / ("sinc_test_io_bvh_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch_dir() { return sinc_test::scratch_dir("test_io_bvh"); }
 
 std::string write_text(const std::string& name, const std::string& text) {
-  const fs::path p = scratch_dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
+  return sinc_test::write_scratch_text("test_io_bvh", name, text);
 }
 
 // A three-joint leg in centimetres: Hips (6 channels) -> Knee -> Ankle (End Site).
