@@ -23,7 +23,7 @@ def label_action(item) -> None:
         parts = sinc.label_parts(text)
     except sinc.SincError:
         return
-    item.parts = [bool(parts[name]) for name in sinc.PART_NAMES]
+    item.parts = [parts[name] >= sinc.PART_THRESHOLD for name in sinc.PART_NAMES]
 
 
 def _on_text_changed(self, context):
@@ -55,7 +55,7 @@ def _parts_from_armature_text(obj):
         parts = sinc.label_parts(text)
     except sinc.SincError:
         return None
-    return [bool(parts[name]) for name in sinc.PART_NAMES]
+    return [parts[name] >= sinc.PART_THRESHOLD for name in sinc.PART_NAMES]
 
 
 def _on_armature_a(self, context):

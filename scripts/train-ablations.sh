@@ -2,14 +2,18 @@
 # Trains every model of the evaluation tables (docs/RESULTS.md) the same way: same config,
 # data, wall-clock budget, seed and exclusion list; only the synthetic-pair setting differs.
 #   scripts/train-ablations.sh [ROW ...]      rows: evaluator single-only p05 p10 random (default: all)
-# Environment: BUILD (build dir with sinc-train, default build), MINUTES (budget per model,
-# default 120), SEED (default 0), OUT (default models/ablations), JOBS (parallel trainings,
+# Environment: BUILD (build dir with sinc-train, default build), MINUTES (wall-clock budget per
+# model, default 120), EPOCHS (if set: an epoch budget instead, the same for every row whatever
+# the machine's load; MINUTES is then ignored), SEED (default 0), OUT (default models/ablations), JOBS (parallel trainings,
 # default 1: SPEC §7, one core per training), SINC_DATA_CACHE.
 # Each run resumes when its folder already holds resume.* (so it can continue across sessions).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
 MINUTES=${MINUTES:-120}
+EPOCHS=${EPOCHS:-}
+BUDGET="--max-minutes $MINUTES"
+[ -n "$EPOCHS" ] && BUDGET="--epochs $EPOCHS --max-minutes 0"
 SEED=${SEED:-0}
 OUT=${OUT:-models/ablations}
 JOBS=${JOBS:-1}
@@ -39,15 +43,15 @@ run_row() {
   local row=$1 dir="$OUT/$1" resume=""
   [ -f "$dir/resume.state" ] && resume="--resume"
   mkdir -p "$dir"
-  # shellcheck disable=SC2046
+  # shellcheck disable=SC2046,SC2086
   "$TRAIN" --config default --data "$DATA" --out "$dir" --exclude-pairs "$EXCLUDE" \
-    --max-minutes "$MINUTES" $(flags_for "$row") $resume > "$dir/train.log" 2>&1
+    $BUDGET $(flags_for "$row") $resume > "$dir/train.log" 2>&1
   echo "$row: done ($dir/model.sinc)"
 }
 running=0
 for row in "${ROWS[@]}"; do
   flags_for "$row" > /dev/null
-  echo "$row: $TRAIN --config default --data $DATA --out $OUT/$row --exclude-pairs $EXCLUDE --max-minutes $MINUTES $(flags_for "$row")"
+  echo "$row: $TRAIN --config default --data $DATA --out $OUT/$row --exclude-pairs $EXCLUDE $BUDGET $(flags_for "$row")"
   run_row "$row" &
   running=$((running + 1))
   if [ "$running" -ge "$JOBS" ]; then wait -n; running=$((running - 1)); fi

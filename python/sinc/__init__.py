@@ -6,7 +6,7 @@ defaults and type hints. ``sinc`` never imports ``bpy``: the Blender add-on buil
     import sinc
     motions = sinc.generate(["walk in a circle", "wave with the right hand"], seconds=5)
     motions[0].save_bvh("walk_and_wave.bvh")
-    sinc.label_parts("wave with the right hand")   # {'right_arm': True, ...}
+    sinc.label_parts("wave with the right hand")   # {'global': 0.05, ..., 'right_arm': 0.95, ...}
 """
 from ._paths import export_models_dir as _export_models_dir
 
@@ -21,7 +21,8 @@ from ._native import (  # noqa: E402,F401
     quat_to_axis_angle,
 )
 from .api import (  # noqa: E402,F401
-    PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, label_scores,
+    PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, involved_parts,
+    PART_THRESHOLD,
     compose, load_model, default_model_path, generate, write_png_strip,
 )
 

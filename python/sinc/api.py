@@ -19,7 +19,7 @@ from ._native import Motion, SincError
 
 PathLike = Union[str, "os.PathLike[str]"]
 # A part selection: {"left_arm": True, ...}, a list of part names, or an action text to label.
-Parts = Union[Mapping[str, bool], Sequence[str], str]
+Parts = Union[Mapping[str, Union[bool, float]], Sequence[str], str]  # bools, label_parts scores, names or a text
 
 PART_NAMES: tuple[str, ...] = tuple(_native.part_names())
 JOINT_NAMES: tuple[str, ...] = tuple(_native.joint_names())
@@ -67,20 +67,26 @@ def load(path: PathLike) -> Motion:
 
 # ---- body parts ---------------------------------------------------------------------------
 
-def label_parts(text: str) -> dict[str, bool]:
+PART_THRESHOLD = 0.5  # a part is involved when its label_parts score is >= this
+
+
+def label_parts(text: str) -> dict[str, float]:
     """Which body parts an action involves, by our offline labeler.
 
-    Returns a dict with the keys global, torso, left_arm, right_arm, left_leg, right_leg."""
+    Returns a dict with exactly the keys global, torso, left_arm, right_arm, left_leg,
+    right_leg, each a score in [0, 1]; a part is involved when its score >= 0.5
+    (``involved_parts`` applies that rule). compose() accepts this dict as it is."""
     _require("labeler", "label_parts")
     if not isinstance(text, str):
         raise TypeError("label_parts: text must be a str")
     return _native.label_parts(text)
 
 
-def label_scores(text: str) -> dict[str, float]:
-    """The labeler's per-part scores in [0, 1] (a part is involved at >= 0.5)."""
-    _require("labeler", "label_scores")
-    return _native.label_scores(text)
+def involved_parts(parts: Parts) -> list[str]:
+    """The names of the involved parts, in PART_NAMES order, of a label_parts dict (score
+    >= 0.5), a dict of part -> bool, a list of names or an action text."""
+    chosen = _native.normalize_parts(label_parts(parts) if isinstance(parts, str) else parts)
+    return [name for name in PART_NAMES if chosen[name]]
 
 
 def _parts_of(parts: Parts | None, motion: Motion, name: str) -> dict[str, bool]:
@@ -91,7 +97,7 @@ def _parts_of(parts: Parts | None, motion: Motion, name: str) -> dict[str, bool]
                             "the motion carries no text to label")
         parts = text
     if isinstance(parts, str):
-        return label_parts(parts)
+        parts = label_parts(parts)
     return _native.normalize_parts(parts)
 
 
@@ -181,6 +187,6 @@ def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int =
 
 __all__ = [
     "Motion", "SincError", "PART_NAMES", "JOINT_NAMES", "METHODS",
-    "load", "load_npz", "load_bvh", "load_amc", "label_parts", "label_scores", "compose",
+    "load", "load_npz", "load_bvh", "load_amc", "label_parts", "involved_parts", "PART_THRESHOLD", "compose",
     "load_model", "default_model_path", "generate", "write_png_strip",
 ]

@@ -113,8 +113,9 @@ def cmd_label(args) -> int:
         print(json.dumps(results, indent=2))
     else:
         for text, parts in results.items():
-            chosen = [p for p in sinc.PART_NAMES if parts[p]]
-            print(f"{text}: {', '.join(chosen) if chosen else '(none)'}")
+            chosen = sinc.involved_parts(parts)
+            scores = " ".join(f"{name} {parts[name]:.2f}" for name in sinc.PART_NAMES)
+            print(f"{text}: {', '.join(chosen) if chosen else '(none)'}   [{scores}]")
     return EXIT_OK
 
 

@@ -158,13 +158,13 @@ def test_action_rows_are_labelled_and_can_be_overridden(addon):
         pytest.skip("no labeler in this build")
     bpy.ops.sinc.action_add(text="wave with the right hand")
     item = bpy.context.scene.sinc.actions[0]
-    assert list(item.parts) == [sinc.label_parts("wave with the right hand")[n] for n in sinc.PART_NAMES]
+    assert list(item.parts) == [n in sinc.involved_parts("wave with the right hand") for n in sinc.PART_NAMES]
     item.use_auto_parts = False
     item.parts = (True,) * 6
     item.text = "kick with the left leg"  # manual parts stay
     assert list(item.parts) == [True] * 6
     bpy.ops.sinc.action_relabel()
-    assert item.use_auto_parts and list(item.parts) == [sinc.label_parts("kick with the left leg")[n] for n in sinc.PART_NAMES]
+    assert item.use_auto_parts and list(item.parts) == [n in sinc.involved_parts("kick with the left leg") for n in sinc.PART_NAMES]
     bpy.ops.sinc.action_remove()
     assert len(bpy.context.scene.sinc.actions) == 0
 

@@ -34,9 +34,11 @@ def test_usage_errors_exit_2():
 def test_label_prints_parts_and_json():
     r = run("label", "wave with the right hand", "--json")
     assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["wave with the right hand"]["right_arm"] is True
+    scores = json.loads(r.stdout)["wave with the right hand"]
+    assert scores["right_arm"] >= 0.5 > scores["left_arm"] and all(0 <= v <= 1 for v in scores.values())
     r = run("label", "kick with the left leg")
-    assert r.returncode == 0 and "left_leg" in r.stdout
+    assert r.returncode == 0 and r.stdout.startswith("kick with the left leg: left_leg")
+    assert "left_leg 0.95" in r.stdout
 
 
 def test_empty_text_is_a_clear_failure():

@@ -5,15 +5,24 @@ import pytest
 import sinc
 
 
-def test_label_parts_returns_all_six_keys():
+def test_label_parts_returns_six_scores_in_unit_range():
     parts = sinc.label_parts("wave with the right hand")
     assert list(parts) == ["global", "torso", "left_arm", "right_arm", "left_leg", "right_leg"]
-    assert parts["right_arm"] and not parts["left_arm"] and not parts["left_leg"]
+    assert all(isinstance(v, float) and 0.0 <= v <= 1.0 for v in parts.values())
+    assert parts["right_arm"] >= 0.5 and parts["left_arm"] < 0.5 and parts["left_leg"] < 0.5
+    assert sinc.involved_parts(parts) == ["right_arm"] == sinc.involved_parts("wave with the right hand")
+
+
+def test_unknown_verbs_get_graded_scores():
+    # words outside the lexicon are scored by their nearest labelled neighbours: not all 0/1
+    scores = [v for text in ("pirouette gracefully", "saunter", "juggle") for v in sinc.label_parts(text).values()]
+    assert all(0.0 <= v <= 1.0 for v in scores)
+    assert any(0.0 < v < 1.0 for v in scores)
 
 
 def test_label_parts_legs_for_walking_and_errors():
     parts = sinc.label_parts("walk forwards")
-    assert parts["left_leg"] and parts["right_leg"]
+    assert parts["left_leg"] >= 0.5 and parts["right_leg"] >= 0.5
     with pytest.raises(sinc.SincError, match="empty"):
         sinc.label_parts("   ")
     with pytest.raises(TypeError):
@@ -53,6 +62,9 @@ def test_compose_labels_texts_and_motion_text_attributes():
     again = sinc.compose(a, b)
     np.testing.assert_allclose(again.poses, out.poses)
     assert again.text == "walk forwards + wave with the right hand"
+    # label_parts' score dicts go straight into compose (thresholded at 0.5)
+    scored = sinc.compose(a, b, sinc.label_parts("walk forwards"), sinc.label_parts("wave with the right hand"))
+    np.testing.assert_allclose(scored.poses, out.poses)
 
 
 def test_compose_errors_are_clear():
@@ -63,6 +75,8 @@ def test_compose_errors_are_clear():
         sinc.compose(a, b, ["left_wing"], ["right_arm"])
     with pytest.raises(sinc.SincError, match="parts_b"):
         sinc.compose(a, b, ["left_arm"], [])
+    with pytest.raises(sinc.SincError, match="score must be in"):
+        sinc.compose(a, b, {"left_arm": 1.5}, ["right_arm"])
     with pytest.raises(sinc.SincError, match="trim"):
         sinc.compose(a, b, ["left_arm"], ["right_arm"], trim="middle")
 
