@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Trains every model of the evaluation tables (docs/RESULTS.md) the same way: same config,
 # data, wall-clock budget, seed and exclusion list; only the synthetic-pair setting differs.
-#   scripts/train-ablations.sh [ROW ...]      rows: evaluator single-only p05 p10 random (default: all)
+#   scripts/train-ablations.sh [ROW ...]      rows: evaluator single-only p05 p10 random p05-text-pe
+#                                             (default: all but p05-text-pe)
 # Environment: BUILD (build dir with sinc-train, default build), MINUTES (wall-clock budget per
 # model, default 120), EPOCHS (if set: an epoch budget instead, the same for every row whatever
 # the machine's load; MINUTES is then ignored), SEED (default 0), OUT (default models/ablations), JOBS (parallel trainings,
@@ -32,8 +33,20 @@ flags_for() {
     p05)         echo "--p-synthetic 0.5 --seed $SEED" ;;          # SINC, p = 0.5 (the shipped default's recipe)
     p10)         echo "--p-synthetic 1.0 --seed $SEED" ;;          # SINC, p = 1.0
     random)      echo "--p-synthetic 0.5 --random-compose --seed $SEED" ;;  # random part sets
+    p05-text-pe) echo "--p-synthetic 0.5 --seed $SEED" ;;          # p05 + text positional encoding
     *) echo "unknown row '$1'" >&2; return 1 ;;
   esac
+}
+
+# row -> architecture: the default config, except the text-side positional encoding that SPEC §4
+# asks to measure (a config file overrides only the keys it names).
+config_for() {
+  if [ "$1" = p05-text-pe ]; then
+    printf 'name default-text-pe\ntext_positional_encoding 1\n' > "$OUT/text-pe.config"
+    echo "$OUT/text-pe.config"
+  else
+    echo default
+  fi
 }
 
 ROWS=("$@")
@@ -44,14 +57,14 @@ run_row() {
   [ -f "$dir/resume.state" ] && resume="--resume"
   mkdir -p "$dir"
   # shellcheck disable=SC2046,SC2086
-  "$TRAIN" --config default --data "$DATA" --out "$dir" --exclude-pairs "$EXCLUDE" \
+  "$TRAIN" --config "$(config_for "$row")" --data "$DATA" --out "$dir" --exclude-pairs "$EXCLUDE" \
     $BUDGET $(flags_for "$row") $resume > "$dir/train.log" 2>&1
   echo "$row: done ($dir/model.sinc)"
 }
 running=0
 for row in "${ROWS[@]}"; do
   flags_for "$row" > /dev/null
-  echo "$row: $TRAIN --config default --data $DATA --out $OUT/$row --exclude-pairs $EXCLUDE $BUDGET $(flags_for "$row")"
+  echo "$row: $TRAIN --config $(config_for "$row") --data $DATA --out $OUT/$row --exclude-pairs $EXCLUDE $BUDGET $(flags_for "$row")"
   run_row "$row" &
   running=$((running + 1))
   if [ "$running" -ge "$JOBS" ]; then wait -n; running=$((running - 1)); fi
