@@ -48,7 +48,10 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
 def _ensure_addon():
     """Imports the add-on package whether it is installed or run from the source tree."""
     import addon_utils
-    for name in ("sinc_blender", "bl_ext.user_default.sinc_blender"):
+    installed = {m.__name__ for m in addon_utils.modules()}  # try only names Blender knows:
+    for name in ("sinc_blender", "bl_ext.user_default.sinc_blender"):  # enable() prints failures
+        if name not in installed:
+            continue
         try:
             addon_utils.enable(name, default_set=False)
             module = sys.modules.get(name)

@@ -22,12 +22,16 @@ class SINC_UL_actions(bpy.types.UIList):
         row.prop(item, "use_auto_parts", text="", icon='UNPINNED' if item.use_auto_parts else 'PINNED', emboss=False)
 
 
-class SINC_PT_generate(bpy.types.Panel):
-    bl_label = "Generate"
-    bl_idname = "SINC_PT_generate"
+class _SincSidebar:
+    """Where every SINC panel lives: the 3D view's sidebar, tab "SINC"."""
     bl_space_type = 'VIEW_3D'
     bl_region_type = 'UI'
     bl_category = "SINC"
+
+
+class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
+    bl_label = "Generate"
+    bl_idname = "SINC_PT_generate"
 
     def draw(self, context):
         layout = self.layout
@@ -55,12 +59,9 @@ class SINC_PT_generate(bpy.types.Panel):
         layout.operator("sinc.import_motion", icon='IMPORT')
 
 
-class SINC_PT_compose(bpy.types.Panel):
+class SINC_PT_compose(_SincSidebar, bpy.types.Panel):
     bl_label = "Compose"
     bl_idname = "SINC_PT_compose"
-    bl_space_type = 'VIEW_3D'
-    bl_region_type = 'UI'
-    bl_category = "SINC"
     bl_options = {'DEFAULT_CLOSED'}
 
     def draw(self, context):
@@ -75,12 +76,9 @@ class SINC_PT_compose(bpy.types.Panel):
         row.operator("sinc.compose", icon='MOD_ARMATURE')
 
 
-class SINC_PT_export(bpy.types.Panel):
+class SINC_PT_export(_SincSidebar, bpy.types.Panel):
     bl_label = "Export"
     bl_idname = "SINC_PT_export"
-    bl_space_type = 'VIEW_3D'
-    bl_region_type = 'UI'
-    bl_category = "SINC"
     bl_options = {'DEFAULT_CLOSED'}
 
     def draw(self, context):
