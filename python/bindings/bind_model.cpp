@@ -38,12 +38,6 @@ py::dict loss_to_dict(const sinc::LossTerms& l) {
   return d;
 }
 
-sinc::ModelConfig config_by_name(const std::string& name) {
-  if (name == "default") return sinc::model_config_default();
-  if (name == "reference") return sinc::model_config_reference();
-  return sinc::model_config_from_file(name);
-}
-
 }  // namespace
 
 void bind_model(py::module_& mod) {
@@ -143,7 +137,7 @@ void bind_model(py::module_& mod) {
       };
     {
       py::gil_scoped_release release;
-      const sinc::ModelConfig cfg = config_by_name(config);
+      const sinc::ModelConfig cfg = sinc::model_config_by_name(config);
       const sinc::Dataset data = sinc::dataset_load(dataset_path);
       auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
       sinc::train_model(data, cfg, p, vectors, callback);

@@ -6,11 +6,7 @@
 
 namespace py = pybind11;
 
-// Registration functions of parts of the core that may land later (model, labeler, ...) are
-// weak: a binding file that is not compiled in leaves its function null and its names absent,
-// so the Python layer can say "not available yet" instead of the module failing to link.
 #define SINC_BIND(name) void name(py::module_&)
-#define SINC_BIND_OPTIONAL(name) __attribute__((weak)) void name(py::module_&)
 
 namespace sinc_py {
 SINC_BIND(bind_log);
@@ -24,14 +20,14 @@ SINC_BIND(bind_armature);
 SINC_BIND(bind_features);
 SINC_BIND(bind_text);
 SINC_BIND(bind_resample);
-SINC_BIND_OPTIONAL(bind_io_npz);
-SINC_BIND_OPTIONAL(bind_io_bvh);
-SINC_BIND_OPTIONAL(bind_load);
-SINC_BIND_OPTIONAL(bind_labeler);
-SINC_BIND_OPTIONAL(bind_compose);
-SINC_BIND_OPTIONAL(bind_render);
-SINC_BIND_OPTIONAL(bind_dataset);
-SINC_BIND_OPTIONAL(bind_model);
+SINC_BIND(bind_io_npz);
+SINC_BIND(bind_io_bvh);
+SINC_BIND(bind_load);
+SINC_BIND(bind_labeler);
+SINC_BIND(bind_compose);
+SINC_BIND(bind_render);
+SINC_BIND(bind_dataset);
+SINC_BIND(bind_model);
 }  // namespace sinc_py
 
 PYBIND11_MODULE(_native, m) {
@@ -49,13 +45,12 @@ PYBIND11_MODULE(_native, m) {
   bind_resample(m);
   bind_features(m);
   bind_text(m);
-  py::list available;
-  for (auto [name, fn] : {std::pair{"io_npz", bind_io_npz}, {"io_bvh", bind_io_bvh}, {"load", bind_load},
-                          {"labeler", bind_labeler}, {"compose", bind_compose},
-                          {"render", bind_render}, {"dataset", bind_dataset}, {"model", bind_model}}) {
-    if (fn == nullptr) continue;
-    fn(m);
-    available.append(name);
-  }
-  m.attr("AVAILABLE") = available;
+  bind_io_npz(m);
+  bind_io_bvh(m);
+  bind_load(m);
+  bind_labeler(m);
+  bind_compose(m);
+  bind_render(m);
+  bind_dataset(m);
+  bind_model(m);
 }

@@ -8,7 +8,6 @@ import numpy.typing as npt
 _Path = Union[str, PathLike[str]]
 _Parts = Union[Mapping[str, bool], Iterable[str]]
 
-AVAILABLE: list[str]
 NUM_BODY_JOINTS: int
 NUM_SMPL_JOINTS: int
 FEATURE_DIM: int

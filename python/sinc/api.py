@@ -26,11 +26,6 @@ JOINT_NAMES: tuple[str, ...] = tuple(_native.joint_names())
 METHODS: tuple[str, ...] = ("sinc", "compose", "single")
 
 
-def _require(feature: str, what: str) -> None:
-    if feature not in _native.AVAILABLE:
-        raise SincError(f"{what} is not available in this build of sinc (native part '{feature}' missing)")
-
-
 def _fspath(path: PathLike) -> str:
     return os.fspath(path)
 
@@ -39,14 +34,12 @@ def _fspath(path: PathLike) -> str:
 
 def load_npz(path: PathLike) -> Motion:
     """Reads an AMASS-style .npz (poses (T, >=66) axis-angle, trans (T, 3), mocap_framerate)."""
-    _require("io_npz", "load_npz")
     return _native.load_npz(_fspath(path))
 
 
 def load_bvh(path: PathLike, fps: float | None = None) -> Motion:
     """Reads a BVH file: our SMPL skeleton directly, known mocap skeletons (Bandai-Namco,
     CMU CC_Base) retargeted to SMPL-22. ``fps`` resamples; None keeps the file's rate."""
-    _require("load", "load_bvh")
     return _native.load_bvh(_fspath(path), 0.0 if fps is None else float(fps))
 
 
@@ -54,14 +47,12 @@ def load_amc(path: PathLike, asf: PathLike | None = None, fps: float | None = No
              source_fps: float = 120.0) -> Motion:
     """Reads an ASF/AMC take (HDM05) retargeted to SMPL-22; the .asf beside it is found
     when ``asf`` is None."""
-    _require("load", "load_amc")
     return _native.load_amc(_fspath(path), None if asf is None else _fspath(asf),
                             0.0 if fps is None else float(fps), float(source_fps))
 
 
 def load(path: PathLike) -> Motion:
     """Any motion file by its extension: .npz, .bvh or .amc."""
-    _require("load", "load")
     return _native.load_motion(_fspath(path))
 
 
@@ -76,7 +67,6 @@ def label_parts(text: str) -> dict[str, float]:
     Returns a dict with exactly the keys global, torso, left_arm, right_arm, left_leg,
     right_leg, each a score in [0, 1]; a part is involved when its score >= 0.5
     (``involved_parts`` applies that rule). compose() accepts this dict as it is."""
-    _require("labeler", "label_parts")
     if not isinstance(text, str):
         raise TypeError("label_parts: text must be a str")
     return _native.label_parts(text)
@@ -111,7 +101,6 @@ def compose(a: Motion, b: Motion, parts_a: Parts | None = None, parts_b: Parts |
     labeler turns into parts; None labels the motion's ``text`` attribute (set by generate).
     ``trim``: "start" (keep the start of the longer motion) or "centered". The result's
     ``compose_info`` attribute says which motion provided each joint."""
-    _require("compose", "compose")
     pa = _parts_of(parts_a, a, "parts_a")
     pb = _parts_of(parts_b, b, "parts_b")
     motion, info = _native.compose(a, b, pa, pb, trim)
@@ -135,8 +124,6 @@ def default_model_path() -> Path | None:
 
 def load_model(path: PathLike | None = None):
     """Loads a model checkpoint (default: the shipped default model). Cached per path."""
-    if "model" not in _native.AVAILABLE:
-        raise SincError("no model yet: this build of sinc has no text-to-motion model support")
     if path is None:
         path = default_model_path()
         if path is None or not Path(path).is_file():
@@ -181,7 +168,6 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
 
 def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int = 160, title: str = "") -> None:
     """A PNG strip of the motion (stick figure, front and side views), without Blender."""
-    _require("render", "write_png_strip")
     _native.write_png_strip(motion, _fspath(path), frames, cell, title)
 
 

@@ -181,8 +181,6 @@ def cmd_data(args) -> int:
 
 def cmd_train(args) -> int:
     import sinc
-    if "model" not in sinc._native.AVAILABLE:
-        raise sinc.SincError("this build of sinc has no model support")
     sinc._native.set_num_threads(args.threads)
     bar = Progress("training", enabled=not args.quiet)
 

@@ -47,11 +47,8 @@ def addon():
 @pytest.fixture
 def model_path():
     import sinc
-    if "model" not in sinc._native.AVAILABLE:
-        pytest.skip("this build of sinc has no model support")
     path = sinc.default_model_path()
-    if path is None or not path.is_file():
-        pytest.skip("no default model shipped yet (models/default/model.sinc)")
+    assert path is not None and path.is_file(), "the shipped default model is missing"
     return str(path)
 
 

@@ -154,8 +154,6 @@ def test_failure_while_building_removes_everything_half_made(addon, bandai_bvh, 
 
 
 def test_action_rows_are_labelled_and_can_be_overridden(addon):
-    if "labeler" not in sinc._native.AVAILABLE:
-        pytest.skip("no labeler in this build")
     bpy.ops.sinc.action_add(text="wave with the right hand")
     item = bpy.context.scene.sinc.actions[0]
     assert list(item.parts) == [n in sinc.involved_parts("wave with the right hand") for n in sinc.PART_NAMES]
@@ -170,8 +168,6 @@ def test_action_rows_are_labelled_and_can_be_overridden(addon):
 
 
 def test_compose_operator_gives_the_api_result(addon, bandai_bvh, bandai_wave_bvh):
-    if "compose" not in sinc._native.AVAILABLE:
-        pytest.skip("no compositor in this build")
     ops = _ops(addon)
     walk = ops.import_to_scene(bpy.context, bandai_bvh, fps=20)
     wave = ops.import_to_scene(bpy.context, bandai_wave_bvh, fps=20)
@@ -243,8 +239,6 @@ def test_compose_method_uses_the_rows_body_parts(addon, model_path):
 
 
 def test_compose_panel_takes_parts_from_the_armature_text(addon, bandai_wave_bvh):
-    if "labeler" not in sinc._native.AVAILABLE:
-        pytest.skip("no labeler in this build")
     obj = _ops(addon).import_to_scene(bpy.context, bandai_wave_bvh, fps=20)
     obj["sinc_text"] = "wave with the right hand"
     s = bpy.context.scene.sinc

@@ -36,9 +36,4 @@ def hdm05_amc():
 @pytest.fixture
 def model():
     import sinc
-    if "model" not in sinc._native.AVAILABLE:
-        pytest.skip("this build of sinc has no model support")
-    path = sinc.default_model_path()
-    if path is None or not path.is_file():
-        pytest.skip("no default model shipped yet (models/default/model.sinc)")
-    return sinc.load_model()
+    return sinc.load_model()  # the shipped default: missing it is a failure, not a skip

@@ -82,13 +82,12 @@ def test_data_build_small(tmp_path):
     assert r.returncode == 0 and "bandai2" in r.stdout
 
 
-def test_generate_without_model_or_with_one(tmp_path):
+def test_generate_with_the_default_model_or_a_missing_one(tmp_path):
+    r = run("generate", "walk", "--model", str(tmp_path / "none.sinc"), "--out", str(tmp_path / "x"))
+    assert r.returncode == 1 and "none.sinc" in r.stderr and "Traceback" not in r.stderr
+    assert not any(tmp_path.iterdir())
     r = run("generate", "walk in a circle", "wave with the right hand", "--seconds", "2", "--out",
             str(tmp_path / "w"), "--format", "npz,bvh")
-    path = sinc.default_model_path()
-    if "model" not in sinc._native.AVAILABLE or path is None or not path.is_file():
-        assert r.returncode == 1 and "no model" in r.stderr
-        return
     assert r.returncode == 0, r.stderr
     m = sinc.load_npz(tmp_path / "w.npz")
     assert np.isfinite(m.poses).all()
@@ -96,22 +95,17 @@ def test_generate_without_model_or_with_one(tmp_path):
 
 
 def test_train_on_a_missing_dataset_fails_cleanly(tmp_path):
-    if "model" not in sinc._native.AVAILABLE:
-        pytest.skip("no model support in this build")
     r = run("train", "--data", str(tmp_path / "none.bin"), "--out", str(tmp_path / "m"), "--max-minutes", "0.1")
     assert r.returncode == 1 and "none.bin" in r.stderr and "Traceback" not in r.stderr
 
 
-def test_eval_without_the_native_tool_or_with_it():
+def test_eval_forwards_to_the_native_tool():
     r = run("eval", "--help")
-    assert r.returncode in (0, 1, 2)
-    assert "Traceback" not in r.stderr
+    assert r.returncode == 0, r.stderr
+    assert "usage: sinc-eval" in r.stdout + r.stderr
 
 
 def test_generate_named_outputs(tmp_path):
-    path = sinc.default_model_path()
-    if "model" not in sinc._native.AVAILABLE or path is None or not path.is_file():
-        pytest.skip("no default model yet")
     r = run("generate", "walk forwards", "--seconds", "1.5", "--out", str(tmp_path / "a.npz"),
             "--bvh", str(tmp_path / "b.bvh"), "--png", str(tmp_path / "c.png"))
     assert r.returncode == 0, r.stderr

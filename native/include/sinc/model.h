@@ -50,6 +50,8 @@ ModelConfig model_config_reference();
 ModelConfig model_config_from_file(const std::string& path);
 // Same from text; `where` names the source in error messages. Validates every field.
 ModelConfig model_config_from_text(const std::string& text, const std::string& where);
+// "default", "reference", or else a config file's path (what `--config` accepts).
+ModelConfig model_config_by_name(const std::string& name_or_path);
 std::string model_config_to_text(const ModelConfig& c);
 
 // Training settings. Defaults live here only; the sinc-train tool reads them.

@@ -66,6 +66,12 @@ void config_validate(const ModelConfig& c, const std::string& where) {
 }
 }  // namespace
 
+ModelConfig model_config_by_name(const std::string& name_or_path) {
+  if (name_or_path == "default") return model_config_default();
+  if (name_or_path == "reference") return model_config_reference();
+  return model_config_from_file(name_or_path);
+}
+
 ModelConfig model_config_from_text(const std::string& text, const std::string& where) {
   ModelConfig c = model_config_default();
   std::istringstream in(text);

@@ -70,6 +70,12 @@ struct Distribution {
   torch::Tensor mu, logvar;
 };
 
+// The shared tail of both encoders: [mu token, logvar token, x] (+ sinusoidal encoding and
+// dropout when `positional`), encoder layers under the padding mask; outputs 0, 1 = mu, logvar.
+Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& mu_token,
+                                 const torch::Tensor& logvar_token, torch::nn::ModuleList& layers,
+                                 bool positional, double dropout, bool training);
+
 // --- text_encoder.cpp ---
 // Frozen word vectors -> Linear(100 -> d) -> [mu token, logvar token, words] -> encoder.
 struct TextEncoderImpl : torch::nn::Module {

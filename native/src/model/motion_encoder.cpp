@@ -15,15 +15,8 @@ MotionEncoderImpl::MotionEncoderImpl(const ModelConfig& c) : dropout(c.dropout) 
 }
 
 Distribution MotionEncoderImpl::forward(const torch::Tensor& features, const torch::Tensor& valid) {
-  const int64_t B = features.size(0), d = mu_token.size(0);
-  auto x = embedding(features);
-  auto tokens = torch::stack({mu_token, logvar_token}).unsqueeze(0).expand({B, 2, d});
-  x = torch::cat({tokens, x}, 1);
-  x = x + sinusoidal_encoding(x.size(1), d).to(x.device()).unsqueeze(0);
-  x = torch::dropout(x, dropout, is_training());
-  auto full_valid = torch::cat({torch::ones({B, 2}, valid.options()), valid}, 1);
-  for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid);
-  return {x.select(1, 0), x.select(1, 1)};
+  return encode_distribution(embedding(features), valid, mu_token, logvar_token, layers, true, dropout,
+                             is_training());
 }
 
 }  // namespace detail

@@ -18,7 +18,7 @@ TextEncoderImpl::TextEncoderImpl(const ModelConfig& c)
 }
 
 Distribution TextEncoderImpl::forward(const torch::Tensor& words, const torch::Tensor& valid_in) {
-  const int64_t B = words.size(0), d = mu_token.size(0);
+  const int64_t d = mu_token.size(0);
   auto x = projection(words);  // [B,L,d]
   // Texts with no known word: slot 0 becomes <unk> and counts as valid.
   auto empty = valid_in.any(1).logical_not();  // [B]
@@ -30,15 +30,8 @@ Distribution TextEncoderImpl::forward(const torch::Tensor& words, const torch::T
     x = torch::where(unk_slot.unsqueeze(-1), unk_token.view({1, 1, d}).expand_as(x), x);
     valid = valid.logical_or(unk_slot);
   }
-  auto tokens = torch::stack({mu_token, logvar_token}).unsqueeze(0).expand({B, 2, d});
-  x = torch::cat({tokens, x}, 1);
-  if (positional_encoding) {
-    x = x + sinusoidal_encoding(x.size(1), d).to(x.device()).unsqueeze(0);
-    x = torch::dropout(x, dropout, is_training());
-  }
-  auto full_valid = torch::cat({torch::ones({B, 2}, valid.options()), valid}, 1);
-  for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid);
-  return {x.select(1, 0), x.select(1, 1)};
+  return encode_distribution(x, valid, mu_token, logvar_token, layers, positional_encoding, dropout,
+                             is_training());
 }
 
 }  // namespace detail

@@ -73,6 +73,21 @@ torch::Tensor EncoderLayerImpl::forward(torch::Tensor x, const torch::Tensor& va
   return norm2(x + torch::dropout(h, dropout, train));
 }
 
+Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& mu_token,
+                                 const torch::Tensor& logvar_token, torch::nn::ModuleList& layers,
+                                 bool positional, double dropout, bool training) {
+  const int64_t B = x.size(0), d = mu_token.size(0);
+  auto tokens = torch::stack({mu_token, logvar_token}).unsqueeze(0).expand({B, 2, d});
+  x = torch::cat({tokens, x}, 1);
+  if (positional) {
+    x = x + sinusoidal_encoding(x.size(1), d).to(x.device()).unsqueeze(0);
+    x = torch::dropout(x, dropout, training);
+  }
+  auto full_valid = torch::cat({torch::ones({B, 2}, valid.options()), valid}, 1);
+  for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid);
+  return {x.select(1, 0), x.select(1, 1)};
+}
+
 DecoderLayerImpl::DecoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, double dropout_)
     : dropout(dropout_) {
   self_attn = register_module("self_attn", Attention(dim, heads, dropout));

@@ -25,9 +25,7 @@ int main(int argc, char** argv) {
       else if (a == "--steps") steps = std::atoi(argv[i + 1]);
       else throw sinc::Error("unknown argument '" + a + "'");
     }
-    sinc::ModelConfig c = config_name == "default"     ? sinc::model_config_default()
-                          : config_name == "reference" ? sinc::model_config_reference()
-                                                       : sinc::model_config_from_file(config_name);
+    sinc::ModelConfig c = sinc::model_config_by_name(config_name);
     torch::manual_seed(0);
     sinc::detail::Vae vae(c);
     vae->train();

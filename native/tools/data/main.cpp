@@ -20,6 +20,7 @@
 #include "sinc/dataset_builder.h"
 #include "sinc/error.h"
 #include "sinc/log.h"
+#include "../tool_args.h"
 
 namespace fs = std::filesystem;
 
@@ -46,16 +47,6 @@ std::vector<std::string> split_commas(const std::string& s) {
   while (std::getline(ss, item, ','))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-double parse_number(const std::string& flag, const std::string& value) {
-  try {
-    size_t used = 0;
-    double v = std::stod(value, &used);
-    if (used == value.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw sinc::Error(flag + ": '" + value + "' is not a number");
 }
 
 // Unpacks <shared>/<name>.tar.xz into <cache>/<name>/ unless that folder exists.
@@ -86,22 +77,18 @@ int cmd_build(const std::vector<std::string>& args) {
   std::string cache = env_cache && *env_cache ? env_cache : "build/data-cache";
   std::string out;
   bool quiet = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw sinc::Error(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--shared") shared = value();
-    else if (a == "--cache") cache = value();
-    else if (a == "--out") out = value();
-    else if (a == "--fps") p.fps = parse_number(a, value());
-    else if (a == "--min-seconds") p.min_seconds = parse_number(a, value());
-    else if (a == "--max-seconds") p.max_seconds = parse_number(a, value());
-    else if (a == "--limit") p.limit_per_dataset = static_cast<int>(parse_number(a, value()));
-    else if (a == "--threads") p.threads = static_cast<int>(parse_number(a, value()));
-    else if (a == "--seed") p.seed = static_cast<uint64_t>(parse_number(a, value()));
-    else if (a == "--datasets") p.datasets = split_commas(value());
+  for (sinc_tools::Args flags(args); flags.next();) {
+    const std::string a = flags.flag();
+    if (a == "--shared") shared = flags.value();
+    else if (a == "--cache") cache = flags.value();
+    else if (a == "--out") out = flags.value();
+    else if (a == "--fps") p.fps = flags.number();
+    else if (a == "--min-seconds") p.min_seconds = flags.number();
+    else if (a == "--max-seconds") p.max_seconds = flags.number();
+    else if (a == "--limit") p.limit_per_dataset = static_cast<int>(flags.number());
+    else if (a == "--threads") p.threads = static_cast<int>(flags.number());
+    else if (a == "--seed") p.seed = static_cast<uint64_t>(flags.number());
+    else if (a == "--datasets") p.datasets = split_commas(flags.value());
     else if (a == "--quiet") quiet = true;
     else throw sinc::Error("unknown option '" + a + "'");
   }

@@ -25,6 +25,7 @@
 #include "sinc/log.h"
 #include "sinc/paths.h"
 #include "sinc/render.h"
+#include "../tool_args.h"
 
 namespace {
 
@@ -38,13 +39,6 @@ void usage() {
                "  --evaluator may be repeated (generate once, score with each).\n"
                "  DATASET default: $SINC_DATA_CACHE/dataset-20fps.bin; unseen pairs default:\n"
                "  <models dir>/unseen-pairs.txt (the file given to sinc-train --exclude-pairs)\n");
-}
-
-double number(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  double x = std::strtod(v, &end);
-  if (!end || *end || !std::isfinite(x)) throw sinc::Error(flag + ": not a number: '" + v + "'");
-  return x;
 }
 
 std::string json_string(const std::string& s) {
@@ -142,33 +136,29 @@ int main(int argc, char** argv) {
     int strips_count = 3;
     sinc::EvalSetParams sp = sinc::eval_set_params_default();
     sinc::EvalParams ep = sinc::eval_params_default();
-    for (int i = 1; i < argc; ++i) {
-      std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw sinc::Error(a + ": missing value");
-        return argv[++i];
-      };
-      if (a == "--model") model_path = value();
-      else if (a == "--evaluator") evaluator_paths.push_back(value());
-      else if (a == "--data") data_path = value();
-      else if (a == "--set") set_name = value();
-      else if (a == "--method") ep.method = sinc::generate_method_from_name(value());
+    for (sinc_tools::Args args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      if (a == "--model") model_path = args.value();
+      else if (a == "--evaluator") evaluator_paths.push_back(args.value());
+      else if (a == "--data") data_path = args.value();
+      else if (a == "--set") set_name = args.value();
+      else if (a == "--method") ep.method = sinc::generate_method_from_name(args.value());
       else if (a == "--template") {
-        const std::string t = value();
+        const std::string t = args.value();
         if (t == "and") sp.text_template = sinc::TEXT_AT_THE_SAME_TIME;
         else if (t == "while") sp.text_template = sinc::TEXT_WHILE;
         else throw sinc::Error("--template: expected 'and' or 'while', got '" + t + "'");
-      } else if (a == "--limit") sp.limit = static_cast<int>(number(a, value()));
-      else if (a == "--seed") { sp.seed = static_cast<uint64_t>(number(a, value())); ep.seed = sp.seed; }
-      else if (a == "--unseen-pairs") { unseen_path = value(); unseen_path_given = true; }
+      } else if (a == "--limit") sp.limit = static_cast<int>(args.number());
+      else if (a == "--seed") { sp.seed = static_cast<uint64_t>(args.number()); ep.seed = sp.seed; }
+      else if (a == "--unseen-pairs") { unseen_path = args.value(); unseen_path_given = true; }
       else if (a == "--sample") ep.sample = true;
-      else if (a == "--max-seconds") sp.max_seconds = number(a, value());
-      else if (a == "--json") json_path = value();
-      else if (a == "--strips") strips_dir = value();
-      else if (a == "--strips-count") strips_count = static_cast<int>(number(a, value()));
+      else if (a == "--max-seconds") sp.max_seconds = args.number();
+      else if (a == "--json") json_path = args.value();
+      else if (a == "--strips") strips_dir = args.value();
+      else if (a == "--strips-count") strips_count = static_cast<int>(args.number());
       else if (a == "--real") real = true;
       else if (a == "--baseline") {
-        baseline = value();
+        baseline = args.value();
         if (baseline != "reference" && baseline != "first-action")
           throw sinc::Error("--baseline: expected 'reference' or 'first-action', got '" + baseline + "'");
       }

@@ -13,6 +13,7 @@
 #include "sinc/log.h"
 #include "sinc/model.h"
 #include "sinc/paths.h"
+#include "../tool_args.h"
 
 namespace {
 void usage() {
@@ -21,12 +22,6 @@ void usage() {
                "         [--seed S] [--mean] [--method sinc|compose|single] --out out.npz\n"
                "  max %.0f s, max %d samples; default model: <models dir>/default/model.sinc\n",
                sinc::kMaxGenerateSeconds, sinc::kMaxGenerateSamples);
-}
-double number(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  double x = std::strtod(v, &end);
-  if (!end || *end) throw sinc::Error(flag + ": not a number: '" + v + "'");
-  return x;
 }
 }  // namespace
 
@@ -38,19 +33,15 @@ int main(int argc, char** argv) {
   try {
     sinc::GenerateParams p = sinc::generate_params_default();
     std::string model_path = sinc::models_dir() + "/default/model.sinc", out;
-    for (int i = 1; i < argc; ++i) {
-      std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw sinc::Error(a + ": missing value");
-        return argv[++i];
-      };
-      if (a == "--model") model_path = value();
-      else if (a == "--seconds") p.seconds = number(a, value());
-      else if (a == "--samples") p.samples = static_cast<int>(number(a, value()));
-      else if (a == "--seed") p.seed = static_cast<uint64_t>(number(a, value()));
+    for (sinc_tools::Args args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      if (a == "--model") model_path = args.value();
+      else if (a == "--seconds") p.seconds = args.number();
+      else if (a == "--samples") p.samples = static_cast<int>(args.number());
+      else if (a == "--seed") p.seed = static_cast<uint64_t>(args.number());
       else if (a == "--mean") p.mean = true;
-      else if (a == "--method") p.method = sinc::generate_method_from_name(value());
-      else if (a == "--out") out = value();
+      else if (a == "--method") p.method = sinc::generate_method_from_name(args.value());
+      else if (a == "--out") out = args.value();
       else if (a == "-h" || a == "--help") { usage(); return 0; }
       else if (a.size() > 1 && a[0] == '-' && a[1] == '-') { usage(); throw sinc::Error("unknown option '" + a + "'"); }
       else p.actions.push_back(a);

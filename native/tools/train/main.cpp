@@ -18,8 +18,10 @@
 #include "loss_plot.h"
 #include "sinc/dataset.h"
 #include "sinc/error.h"
+#include "sinc/eval.h"
 #include "sinc/log.h"
 #include "sinc/model.h"
+#include "../tool_args.h"
 
 namespace {
 
@@ -41,33 +43,6 @@ std::string format_duration(double s) {
   return buf;
 }
 
-std::vector<std::pair<std::string, std::string>> read_exclude_pairs(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw sinc::Error(path + ": cannot open exclude-pairs file");
-  std::vector<std::pair<std::string, std::string>> out;
-  std::string line;
-  int no = 0;
-  while (std::getline(f, line)) {
-    ++no;
-    if (auto h = line.find('#'); h != std::string::npos) line.resize(h);
-    for (char& c : line) if (c == ',' || c == '\t') c = ' ';
-    std::istringstream ls(line);
-    std::string a, b, extra;
-    if (!(ls >> a)) continue;
-    if (!(ls >> b) || (ls >> extra))
-      throw sinc::Error(path + ":" + std::to_string(no) + ": expected two content labels");
-    out.emplace_back(a, b);
-  }
-  return out;
-}
-
-double parse_double(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  double x = std::strtod(v, &end);
-  if (!end || *end || !std::isfinite(x)) throw sinc::Error(flag + ": not a number: '" + v + "'");
-  return x;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,28 +54,24 @@ int main(int argc, char** argv) {
     sinc::TrainParams params = sinc::train_params_default();
     std::string config_name = "default", data_path;
     bool plot_only = false;  // redraw DIR/loss-curve.png from DIR/train.jsonl (e.g. mid-run)
-    for (int i = 1; i < argc; ++i) {
-      std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw sinc::Error(a + ": missing value");
-        return argv[++i];
-      };
-      if (a == "--config") config_name = value();
-      else if (a == "--data") data_path = value();
-      else if (a == "--out") params.out_dir = value();
-      else if (a == "--p-synthetic") params.p_synthetic = parse_double(a, value());
+    for (sinc_tools::Args args(argc, argv); args.next();) {
+      const std::string a = args.flag();
+      if (a == "--config") config_name = args.value();
+      else if (a == "--data") data_path = args.value();
+      else if (a == "--out") params.out_dir = args.value();
+      else if (a == "--p-synthetic") params.p_synthetic = args.number();
       else if (a == "--random-compose") params.random_compose = true;
       else if (a == "--single-only") params.single_only = true;
-      else if (a == "--exclude-pairs") params.exclude_pairs = read_exclude_pairs(value());
-      else if (a == "--epochs") params.epochs = static_cast<int>(parse_double(a, value()));
-      else if (a == "--max-minutes") params.max_minutes = parse_double(a, value());
-      else if (a == "--batch-size") params.batch_size = static_cast<int>(parse_double(a, value()));
-      else if (a == "--max-crop-seconds") params.max_crop_seconds = parse_double(a, value());
-      else if (a == "--checkpoint-minutes") params.checkpoint_minutes = parse_double(a, value());
+      else if (a == "--exclude-pairs") params.exclude_pairs = sinc::content_pairs_read(args.value());
+      else if (a == "--epochs") params.epochs = static_cast<int>(args.number());
+      else if (a == "--max-minutes") params.max_minutes = args.number();
+      else if (a == "--batch-size") params.batch_size = static_cast<int>(args.number());
+      else if (a == "--max-crop-seconds") params.max_crop_seconds = args.number();
+      else if (a == "--checkpoint-minutes") params.checkpoint_minutes = args.number();
       else if (a == "--resume") params.resume = true;
       else if (a == "--plot-only") plot_only = true;
-      else if (a == "--seed") params.seed = static_cast<uint64_t>(parse_double(a, value()));
-      else if (a == "--device") params.device = value();
+      else if (a == "--seed") params.seed = static_cast<uint64_t>(args.number());
+      else if (a == "--device") params.device = args.value();
       else if (a == "-h" || a == "--help") { usage(); return 0; }
       else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
     }
@@ -116,9 +87,7 @@ int main(int argc, char** argv) {
     }
     if (!(params.p_synthetic >= 0 && params.p_synthetic <= 1)) throw sinc::Error("--p-synthetic must be in [0, 1]");
 
-    sinc::ModelConfig config = config_name == "default"     ? sinc::model_config_default()
-                               : config_name == "reference" ? sinc::model_config_reference()
-                                                            : sinc::model_config_from_file(config_name);
+    sinc::ModelConfig config = sinc::model_config_by_name(config_name);
     sinc::Dataset data = sinc::dataset_load(data_path);
     auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
     std::fprintf(stderr, "data %s: %zu clips at %.1f fps; word vectors: %d words\n", data_path.c_str(),
