@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Evaluates every row of docs/RESULTS.md Tables A and B with sinc-eval (same sets, seeds, limit).
 #   scripts/eval-ablations.sh            -> docs/results/<row>.json + the table rows on stdout
-# Environment: BUILD (default build), MODELS (default models/ablations), LIMIT (0 = full sets),
+# Environment: BUILD (default build), MODELS (default build/ablations), LIMIT (0 = full sets),
 # SEED (default 0), TEMPLATE (and|while, default and), RESULTS (default docs/results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
-MODELS=${MODELS:-models/ablations}
+MODELS=${MODELS:-build/ablations}
 LIMIT=${LIMIT:-0}
 SEED=${SEED:-0}
 TEMPLATE=${TEMPLATE:-and}
@@ -33,4 +33,5 @@ single-action+compositing single-only compose
 sinc-p0.5 p05 sinc
 sinc-p1.0 p10 sinc
 random-composition random sinc
+sinc-p0.5-text-pe p05-text-pe sinc
 ROWS

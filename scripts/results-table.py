@@ -28,6 +28,8 @@ def rows(want, args):
             cells = [label, str(s["items"]),
                      f(e["ape_root"]), f(e["ape_traj"]), f(e["ape_local"]), f(e["ape_global"]),
                      f(e["ave_root"]), f(e["ave_traj"]), f(e["ave_local"]), f(e["ave_global"]),
+                     f(e["ape_part"]) if e.get("part_frames") else "-",
+                     f(e["ave_part"]) if e.get("part_frames") else "-",
                      f(s["temos_score"]),
                      f(100 * q["r1"], 1), f(100 * q["r2"], 1), f(100 * q["r3"], 1), f(100 * q["r5"], 1),
                      f(100 * q["r10"], 1), f(q["median_rank"], 1), str(q["candidates"]),

@@ -98,7 +98,8 @@ JointTrack joint_track_align(const JointTrack& in) {
   return out;
 }
 
-PositionalErrors positional_errors(const JointTrack& generated, const JointTrack& reference) {
+PositionalErrors positional_errors(const JointTrack& generated, const JointTrack& reference,
+                                   const std::vector<int>& part_joints) {
   joint_track_validate(generated, "positional_errors: generated");
   joint_track_validate(reference, "positional_errors: reference");
   check(generated.joints == reference.joints, "positional_errors: joint counts differ");
@@ -149,13 +150,31 @@ PositionalErrors positional_errors(const JointTrack& generated, const JointTrack
                     variance(T, [&](int f) { return local(r, lr, f, j); })).norm();
   e.ave_global /= J;
   e.ave_local /= (J - 1);
+
+  if (!part_joints.empty()) {
+    for (int j : part_joints) {
+      check(j >= 1 && j < J, "positional_errors: part joint " + std::to_string(j) + " is not a body joint 1..21");
+      for (int f = 0; f < T; ++f) e.ape_part += (local(g, lg, f, j) - local(r, lr, f, j)).norm();
+      e.ave_part += (variance(T, [&](int f) { return local(g, lg, f, j); }) -
+                     variance(T, [&](int f) { return local(r, lr, f, j); })).norm();
+    }
+    const double n = static_cast<double>(part_joints.size());
+    e.ape_part /= T * n;
+    e.ave_part /= n;
+    e.part_frames = T;
+    e.part_sequences = 1;
+  }
   return e;
 }
 
 PositionalErrors positional_errors_mean(const std::vector<PositionalErrors>& v) {
   PositionalErrors m;
-  double frames = 0, seqs = 0;
+  double frames = 0, seqs = 0, part_frames = 0, part_seqs = 0;
   for (const auto& e : v) {
+    m.ape_part += e.part_frames * e.ape_part;
+    m.ave_part += e.part_sequences * e.ave_part;
+    part_frames += e.part_frames;
+    part_seqs += e.part_sequences;
     const double w = e.frames;
     m.ape_root += w * e.ape_root;
     m.ape_traj += w * e.ape_traj;
@@ -175,8 +194,12 @@ PositionalErrors positional_errors_mean(const std::vector<PositionalErrors>& v) 
   if (seqs > 0) {
     m.ave_root /= seqs; m.ave_traj /= seqs; m.ave_local /= seqs; m.ave_global /= seqs;
   }
+  if (part_frames > 0) m.ape_part /= part_frames;
+  if (part_seqs > 0) m.ave_part /= part_seqs;
   m.frames = static_cast<int>(frames);
   m.sequences = static_cast<int>(seqs);
+  m.part_frames = static_cast<int>(part_frames);
+  m.part_sequences = static_cast<int>(part_seqs);
   return m;
 }
 

@@ -237,6 +237,7 @@ TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
     refs.push_back(it.reference);
     firsts.push_back(it.first_action);
     EXPECT_EQ(it.first_action.frames(), it.reference.frames()) << it.id;
+    EXPECT_FALSE(it.second_action_joints.empty()) << it.id;  // B's arm/torso joints
   }
   const EvalResult r = evaluate_motions(evaluator, items, refs, eval_params_default(), "real");
   EXPECT_NEAR(r.positional.ape_global, 0.0, 1e-9);
@@ -246,6 +247,10 @@ TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
   const EvalResult f = evaluate_motions(evaluator, items, firsts, eval_params_default(), "first");
   EXPECT_NEAR(f.positional.ape_traj, 0.0, 1e-9);
   EXPECT_GT(f.positional.ape_local, 0.01);
+  // ... and the error on B's joints sees it more sharply than the all-joint mean
+  EXPECT_GT(f.positional.ape_part, f.positional.ape_local);
+  EXPECT_NEAR(r.positional.ape_part, 0.0, 1e-9);
+  EXPECT_EQ(r.positional.part_sequences, static_cast<int>(items.size()));
   refs.pop_back();
   EXPECT_THROW(evaluate_motions(evaluator, items, refs, eval_params_default(), "x"), Error);
 }

@@ -6,6 +6,7 @@
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/metrics.h"
+#include "sinc/parts.h"
 #include "sinc/rotations.h"
 #include "sinc/skeleton.h"
 
@@ -146,6 +147,28 @@ TEST(Metrics, LocalErrorSeesALimbButNotTheTrajectory) {
   EXPECT_GT(e.ape_global, 0.01);
   EXPECT_NEAR(e.ape_root, 0, 1e-9);
   EXPECT_NEAR(e.ape_traj, 0, 1e-9);
+}
+
+TEST(Metrics, PartErrorSeesOnlyTheSelectedJoints) {
+  const Motion ref = swinging_motion(40);
+  Motion gen = ref;
+  for (int t = 0; t < 40; ++t) gen.set_axis_angle(t, SMPL_RIGHT_SHOULDER, Vec3(0, 0, 1.2));  // arm raised
+  const JointTrack g = joint_track_from_motion(gen), r = joint_track_from_motion(ref);
+  const PositionalErrors right = positional_errors(g, r, part_joints(PART_RIGHT_ARM));
+  const PositionalErrors left = positional_errors(g, r, part_joints(PART_LEFT_ARM));
+  const PositionalErrors none = positional_errors(g, r);
+  // the raised arm's joints moved: their error is larger than the all-joint local mean
+  EXPECT_GT(right.ape_part, right.ape_local);
+  EXPECT_NEAR(left.ape_part, 0, 1e-9);
+  EXPECT_NEAR(left.ave_part, 0, 1e-9);
+  EXPECT_EQ(right.part_frames, 40);
+  EXPECT_EQ(none.part_frames, 0);
+  EXPECT_EQ(none.part_sequences, 0);
+  EXPECT_THROW(positional_errors(g, r, {0}), Error);  // the pelvis is not a local joint
+  // set mean: only sequences with parts count
+  const PositionalErrors m = positional_errors_mean({right, none, left});
+  EXPECT_NEAR(m.ape_part, right.ape_part / 2, 1e-12);
+  EXPECT_EQ(m.part_sequences, 2);
 }
 
 TEST(Metrics, SetMeanWeightsApeByFramesAndAveBySequences) {

@@ -64,6 +64,8 @@ struct EvalItem {
   Motion reference;                  // ground truth (a composite for pairs), dataset fps
   Motion first_action;               // pairs: clip A alone on the reference's frames (a motion
                                      // that ignores B's action; baseline); single: empty
+  std::vector<int> second_action_joints;  // pairs: the body joints of B's ground-truth parts
+                                          // (scored as ape_part / ave_part); single: empty
 };
 // Throws sinc::Error when the split has nothing usable (or, for (c), no listed pair can be
 // built; the message lists the pairs and why).

@@ -58,12 +58,18 @@ JointTrack joint_track_align(const JointTrack& t);
 struct PositionalErrors {
   double ape_root = 0, ape_traj = 0, ape_local = 0, ape_global = 0;
   double ave_root = 0, ave_traj = 0, ave_local = 0, ave_global = 0;
-  int frames = 0;     // frames compared (weights APE in a set mean)
-  int sequences = 0;  // 1 for one pair; the count in a set mean
+  // "local" restricted to the given part joints (pairs: the joints of the second action B):
+  // does the motion do B's movement? Not part of TEMOS; 0 with part_sequences 0 when unused.
+  double ape_part = 0, ave_part = 0;
+  int frames = 0;          // frames compared (weights APE in a set mean)
+  int sequences = 0;       // 1 for one pair; the count in a set mean
+  int part_frames = 0, part_sequences = 0;  // the same for ape_part / ave_part
 };
 // Aligns both, compares the first min(len) frames (at least 2: AVE needs a variance).
-// Both tracks must have the same fps and joint count.
-PositionalErrors positional_errors(const JointTrack& generated, const JointTrack& reference);
+// Both tracks must have the same fps and joint count. `part_joints` (body joints 1..21, may
+// be empty) selects the joints of ape_part / ave_part.
+PositionalErrors positional_errors(const JointTrack& generated, const JointTrack& reference,
+                                   const std::vector<int>& part_joints = {});
 // Set mean: APE weighted by frames, AVE by sequences. Empty input -> all zero.
 PositionalErrors positional_errors_mean(const std::vector<PositionalErrors>& per_sequence);
 

@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "sinc/compose.h"
+#include "sinc/parts.h"
+#include "sinc/skeleton.h"
 #include "sinc/error.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
@@ -64,6 +66,8 @@ EvalItem make_pair_item(const Clip& a, const Clip& b, const EvalSetParams& p) {
   const int common = ref.frames();
   const int begin = (a.motion.frames() - common) / 2;
   it.first_action = center_crop(a.motion.slice(begin, begin + common), frames_for(p.max_seconds, ref.fps));
+  for (int j = 1; j < kNumBodyJoints; ++j)
+    if (b.parts.has(joint_part(j))) it.second_action_joints.push_back(j);
   return it;
 }
 
@@ -298,7 +302,8 @@ EvalResult evaluate_motions(const Model& evaluator, const std::vector<EvalItem>&
     ir.content = it.content;
     ir.text = it.text;
     ir.frames = frames;
-    ir.positional = positional_errors(joint_track_from_motion(gen), joint_track_from_motion(ref));
+    ir.positional = positional_errors(joint_track_from_motion(gen), joint_track_from_motion(ref),
+                                      it.second_action_joints);
     ir.animator = animator_metrics(joint_track_from_motion(gen));
     pos.push_back(ir.positional);
     anim.push_back(ir.animator);

@@ -61,7 +61,8 @@ std::string positional_json(const sinc::PositionalErrors& e) {
   return "{\"ape_root\": " + fmt(e.ape_root, 5) + ", \"ape_traj\": " + fmt(e.ape_traj, 5) + ", \"ape_local\": " +
          fmt(e.ape_local, 5) + ", \"ape_global\": " + fmt(e.ape_global, 5) + ", \"ave_root\": " + fmt(e.ave_root, 5) +
          ", \"ave_traj\": " + fmt(e.ave_traj, 5) + ", \"ave_local\": " + fmt(e.ave_local, 5) + ", \"ave_global\": " +
-         fmt(e.ave_global, 5) + ", \"frames\": " + std::to_string(e.frames) + "}";
+         fmt(e.ave_global, 5) + ", \"ape_part\": " + fmt(e.ape_part, 5) + ", \"ave_part\": " + fmt(e.ave_part, 5) +
+         ", \"frames\": " + std::to_string(e.frames) + ", \"part_frames\": " + std::to_string(e.part_frames) + "}";
 }
 
 std::string animator_json(const sinc::AnimatorMetrics& a) {
@@ -74,12 +75,17 @@ std::string animator_json(const sinc::AnimatorMetrics& a) {
 
 const char* kHeader =
     "| set | method | n | APE root | APE traj | APE local | APE global | AVE root | AVE traj | AVE local | "
-    "AVE global | TEMOS | R@1 | R@2 | R@3 | R@5 | R@10 | MedR | cands | skate m/s | skate % | pen. mm | jitter m/s3 |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
+    "AVE global | APE B | AVE B | TEMOS | R@1 | R@2 | R@3 | R@5 | R@10 | MedR | cands | skate m/s | skate % | pen. mm | jitter m/s3 |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|";
 
 std::string animator_cells(const sinc::AnimatorMetrics& a) {
   return fmt(a.foot_skate_speed) + " | " + fmt(100 * a.foot_skate_ratio, 1) + " | " + fmt(1000 * a.penetration_mean, 2) +
          " | " + fmt(a.jitter, 1) + " |";
+}
+
+// "APE B | AVE B" of pairs; dashes where the set has no second action (single actions).
+std::string part_cells(const sinc::PositionalErrors& e) {
+  return e.part_frames > 0 ? fmt(e.ape_part) + " | " + fmt(e.ave_part) + " | " : std::string("- | - | ");
 }
 
 std::string result_row(const sinc::EvalResult& r) {
@@ -87,7 +93,7 @@ std::string result_row(const sinc::EvalResult& r) {
   const auto& q = r.retrieval;
   return "| " + r.set_name + " | " + r.method + " | " + std::to_string(r.items) + " | " + fmt(e.ape_root) + " | " +
          fmt(e.ape_traj) + " | " + fmt(e.ape_local) + " | " + fmt(e.ape_global) + " | " + fmt(e.ave_root) + " | " +
-         fmt(e.ave_traj) + " | " + fmt(e.ave_local) + " | " + fmt(e.ave_global) + " | " + fmt(r.temos_score) + " | " +
+         fmt(e.ave_traj) + " | " + fmt(e.ave_local) + " | " + fmt(e.ave_global) + " | " + part_cells(e) + fmt(r.temos_score) + " | " +
          fmt(100 * q.r1, 1) + " | " + fmt(100 * q.r2, 1) + " | " + fmt(100 * q.r3, 1) + " | " + fmt(100 * q.r5, 1) +
           " | " + fmt(100 * q.r10, 1) + " | " + fmt(q.median_rank, 1) + " | " + std::to_string(q.candidates) + " | " +
          animator_cells(r.animator);
