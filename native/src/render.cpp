@@ -67,13 +67,6 @@ const Glyph& glyph_for(char c) {
   return kFont[0];
 }
 
-struct Rgb {
-  unsigned char r, g, b;
-};
-Rgb rgb_of(unsigned hex) {
-  return {static_cast<unsigned char>(hex >> 16), static_cast<unsigned char>(hex >> 8), static_cast<unsigned char>(hex)};
-}
-
 // Bone colours by body part: left side cool, right side warm, torso dark.
 unsigned part_colour(BodyPart p) {
   switch (p) {
@@ -87,62 +80,6 @@ unsigned part_colour(BodyPart p) {
   return 0x000000;
 }
 
-struct Canvas {
-  int width, height;
-  std::vector<unsigned char> rgb;
-  Canvas(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(w) * h * 3, 255) {}
-
-  void put(int x, int y, Rgb c) {
-    if (x < 0 || y < 0 || x >= width || y >= height) return;
-    unsigned char* p = &rgb[(static_cast<size_t>(y) * width + x) * 3];
-    p[0] = c.r; p[1] = c.g; p[2] = c.b;
-  }
-  void rect(int x0, int y0, int x1, int y1, Rgb c) {
-    for (int y = std::max(0, y0); y < std::min(height, y1); ++y)
-      for (int x = std::max(0, x0); x < std::min(width, x1); ++x) put(x, y, c);
-  }
-  void disc(double cx, double cy, double r, Rgb c) {
-    const int x0 = static_cast<int>(std::floor(cx - r)), x1 = static_cast<int>(std::ceil(cx + r));
-    const int y0 = static_cast<int>(std::floor(cy - r)), y1 = static_cast<int>(std::ceil(cy + r));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) put(x, y, c);
-  }
-  void ring(double cx, double cy, double r, double thickness, Rgb c) {
-    const double ro = r + thickness / 2, ri = std::max(0.0, r - thickness / 2);
-    const int x0 = static_cast<int>(std::floor(cx - ro)), x1 = static_cast<int>(std::ceil(cx + ro));
-    const int y0 = static_cast<int>(std::floor(cy - ro)), y1 = static_cast<int>(std::ceil(cy + ro));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-        if (d2 <= ro * ro && d2 >= ri * ri) put(x, y, c);
-      }
-  }
-  // Thick segment: discs stamped every half pixel (radius = thickness / 2).
-  void line(double x0, double y0, double x1, double y1, double thickness, Rgb c) {
-    const double len = std::hypot(x1 - x0, y1 - y0);
-    const int steps = std::max(1, static_cast<int>(std::ceil(len * 2)));
-    if (steps > 100000) return;  // off-canvas garbage; nothing sensible to draw
-    for (int i = 0; i <= steps; ++i) {
-      const double t = static_cast<double>(i) / steps;
-      disc(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, thickness / 2, c);
-    }
-  }
-  // Text at pixel (x, y) top-left; returns the width drawn.
-  int text(int x, int y, const std::string& s, Rgb c, int scale = 2) {
-    int cx = x;
-    for (char ch : s) {
-      const Glyph& g = glyph_for(ch);
-      for (int r = 0; r < 5; ++r)
-        for (int k = 0; k < 3; ++k)
-          if (g.rows[r][k] == '#') rect(cx + k * scale, y + r * scale, cx + (k + 1) * scale, y + (r + 1) * scale, c);
-      cx += 4 * scale;
-    }
-    return cx - x;
-  }
-};
-
-int text_width(const std::string& s, int scale = 2) { return static_cast<int>(s.size()) * 4 * scale; }
 
 void put_u32_be(std::string& out, uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<char>((v >> s) & 0xff));
@@ -216,14 +153,14 @@ void draw_strip(const Figure& fig, const std::string& path, const StripParams& p
   const int width = n * p.cell;
   const int height = band + static_cast<int>(views.size()) * p.cell;
   check(static_cast<long long>(width) * height <= 64LL * 1024 * 1024, "write_png_strip: image too large");
-  Canvas cv(width, height);
+  RgbImage cv(width, height);
 
-  const Rgb ink = rgb_of(0x202020), grey = rgb_of(0x9a9a9a), faint = rgb_of(0xcfcfcf), grid = rgb_of(0xe6e6e6);
-  cv.rect(0, 0, width, band, rgb_of(0xf0f0f0));
+  const unsigned ink = 0x202020, grey = 0x9a9a9a, faint = 0xcfcfcf, grid = 0xe6e6e6;
+  cv.rect(0, 0, width, band, 0xf0f0f0);
   if (!p.title.empty()) cv.text(4, 4, p.title, ink);
   char info[96];
   std::snprintf(info, sizeof info, "%d FRAMES  %.4g FPS  %.2f S", fig.frames, fig.fps, fig.fps > 0 ? fig.frames / fig.fps : 0.0);
-  cv.text(width - text_width(info) - 4, 4, info, grey);
+  cv.text(width - RgbImage::text_width(info) - 4, 4, info, grey);
 
   const double thickness = std::max(2.0, p.cell / 60.0);
   for (size_t vi = 0; vi < views.size(); ++vi) {
@@ -266,21 +203,21 @@ void draw_strip(const Figure& fig, const std::string& path, const StripParams& p
       for (int j : bones) {
         const Vec3& a = fig.at(t, fig.parents[j]);
         const Vec3& b = fig.at(t, j);
-        cv.line(px(a), py(a), px(b), py(b), thickness, rgb_of(fig.bone_colour[j]));
+        cv.line(px(a), py(a), px(b), py(b), thickness, fig.bone_colour[j]);
       }
       for (int j = 0; j < fig.joints; ++j)
         if (fig.shown(j)) cv.disc(px(fig.at(t, j)), py(fig.at(t, j)), thickness * 0.7, ink);
       if (fig.head >= 0) {
         const Vec3& h = fig.at(t, fig.head);
-        cv.ring(px(h), py(h), fig.head_radius * scale, thickness, rgb_of(part_colour(PART_TORSO)));
+        cv.ring(px(h), py(h), fig.head_radius * scale, thickness, part_colour(PART_TORSO));
       }
       // Labels last so the figure never hides them.
       const std::string number = std::to_string(t);
-      cv.text(x0 + p.cell - text_width(number) - 3, y0 + 3, number, ink);
+      cv.text(x0 + p.cell - RgbImage::text_width(number) - 3, y0 + 3, number, ink);
       if (c == 0) cv.text(x0 + 4, y0 + 3, view.label, grey);
     }
   }
-  write_png_rgb(path, width, height, cv.rgb);
+  cv.write_png(path);
 }
 
 // Source skeletons have arbitrary names: guess the side and limb from common conventions
@@ -348,6 +285,72 @@ void write_png_rgb(const std::string& path, int width, int height, const std::ve
   if (!out) throw Error("write_png_rgb: cannot write '" + path + "'");
   out.write(png.data(), static_cast<std::streamsize>(png.size()));
   if (!out) throw Error("write_png_rgb: write failed for '" + path + "'");
+}
+
+RgbImage::RgbImage(int width, int height, unsigned background) : width_(width), height_(height) {
+  check(width > 0 && height > 0 && static_cast<long long>(width) * height <= 64LL * 1024 * 1024,
+        "RgbImage: bad size " + std::to_string(width) + "x" + std::to_string(height));
+  rgb_.resize(static_cast<size_t>(width) * height * 3);
+  for (size_t i = 0; i < rgb_.size(); i += 3) {
+    rgb_[i] = static_cast<unsigned char>(background >> 16);
+    rgb_[i + 1] = static_cast<unsigned char>(background >> 8);
+    rgb_[i + 2] = static_cast<unsigned char>(background);
+  }
+}
+
+void RgbImage::put(int x, int y, unsigned colour) {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
+  unsigned char* p = &rgb_[(static_cast<size_t>(y) * width_ + x) * 3];
+  p[0] = static_cast<unsigned char>(colour >> 16);
+  p[1] = static_cast<unsigned char>(colour >> 8);
+  p[2] = static_cast<unsigned char>(colour);
+}
+
+void RgbImage::rect(int x0, int y0, int x1, int y1, unsigned colour) {
+  for (int y = std::max(0, y0); y < std::min(height_, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(width_, x1); ++x) put(x, y, colour);
+}
+
+void RgbImage::disc(double cx, double cy, double r, unsigned colour) {
+  const int x0 = static_cast<int>(std::floor(cx - r)), x1 = static_cast<int>(std::ceil(cx + r));
+  const int y0 = static_cast<int>(std::floor(cy - r)), y1 = static_cast<int>(std::ceil(cy + r));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) put(x, y, colour);
+}
+
+void RgbImage::ring(double cx, double cy, double r, double thickness, unsigned colour) {
+  const double ro = r + thickness / 2, ri = std::max(0.0, r - thickness / 2);
+  const int x0 = static_cast<int>(std::floor(cx - ro)), x1 = static_cast<int>(std::ceil(cx + ro));
+  const int y0 = static_cast<int>(std::floor(cy - ro)), y1 = static_cast<int>(std::ceil(cy + ro));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      if (d2 <= ro * ro && d2 >= ri * ri) put(x, y, colour);
+    }
+}
+
+// Thick segment: discs stamped every half pixel (radius = thickness / 2).
+void RgbImage::line(double x0, double y0, double x1, double y1, double thickness, unsigned colour) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  const int steps = std::max(1, static_cast<int>(std::ceil(len * 2)));
+  if (!(len <= 50000)) return;  // off-canvas garbage (or NaN): nothing sensible to draw
+  for (int i = 0; i <= steps; ++i) {
+    const double t = static_cast<double>(i) / steps;
+    disc(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, thickness / 2, colour);
+  }
+}
+
+int RgbImage::text(int x, int y, const std::string& s, unsigned colour, int scale) {
+  int cx = x;
+  for (char ch : s) {
+    const Glyph& g = glyph_for(ch);
+    for (int r = 0; r < 5; ++r)
+      for (int k = 0; k < 3; ++k)
+        if (g.rows[r][k] == '#') rect(cx + k * scale, y + r * scale, cx + (k + 1) * scale, y + (r + 1) * scale, colour);
+    cx += 4 * scale;
+  }
+  return cx - x;
 }
 
 void write_png_strip(const Motion& m, const std::string& path, const StripParams& params) {

@@ -362,6 +362,24 @@ TEST_F(ModelTest, ResumeContinuesExactly) {
   for (auto& p : pa) EXPECT_TRUE(torch::equal(p.value(), pb[p.key()])) << p.key();
 }
 
+TEST_F(ModelTest, ResumeTakesTheNewLearningRate) {
+  // A resume with a near-zero rate must leave the checkpoint's weights (almost) as they were:
+  // the rate saved in the optimiser state does not win over the one asked for.
+  sinc::Dataset data = tiny_dataset();
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.batch_size = 2;
+  tp.log_every_steps = 0;
+  tp.epochs = 2;
+  tp.out_dir = temp_dir("lr");
+  sinc::Model at_two = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  tp.epochs = 4;
+  tp.resume = true;
+  tp.learning_rate = 1e-12;
+  sinc::Model frozen = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  auto pa = at_two.impl().vae->named_parameters(), pb = frozen.impl().vae->named_parameters();
+  for (auto& p : pa) EXPECT_LT((p.value() - pb[p.key()]).abs().max().item<float>(), 1e-6) << p.key();
+}
+
 TEST_F(ModelTest, ConfigTextRoundTripAndErrors) {
   auto ref = sinc::model_config_reference();
   auto back = sinc::model_config_from_text(sinc::model_config_to_text(ref), "ref");

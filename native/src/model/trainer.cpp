@@ -157,6 +157,10 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   if (resuming) {
     state = read_state(state_path);
     torch::load(optimizer, optim_path);
+    // The saved state carries the learning rate it ran with; the one asked for now wins (the
+    // same value keeps the resume exact; another one continues with a new rate, e.g. decay).
+    for (auto& group : optimizer.param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(params.learning_rate);
     if (std::filesystem::exists(rng_path)) {
       torch::Tensor rng_state;
       torch::load(rng_state, rng_path);
@@ -165,12 +169,16 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       gen.set_state(rng_state);
     }
     log_message(SINC_LOG_INFO, "train: resumed at epoch " + std::to_string(state.epoch) + " step " +
-                                   std::to_string(state.global_step));
+                                   std::to_string(state.global_step) + ", learning rate " +
+                                   std::to_string(params.learning_rate));
   }
   const Normalizer& norm = impl.normalizer;
 
   std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
   if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
+  if (resuming)
+    log << "{\"type\":\"resume\",\"step\":" << state.global_step << ",\"learning_rate\":" << params.learning_rate
+        << "}\n";
   if (!resuming) log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
                      << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
                      << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")

@@ -1,6 +1,6 @@
 // Loss-curve PNG from a train.jsonl, log scale: training loss per logged step (light blue) and
 // its moving average (dark blue), validation loss per epoch (red). Grid lines at 1, 2, 5 x 10^k
-// (darker at powers of ten). No text: the plot has no font.
+// (darker at powers of ten), labelled, with step ticks and a legend (sinc::RgbImage).
 #pragma once
 #include <string>
 
