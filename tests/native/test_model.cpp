@@ -344,13 +344,19 @@ TEST_F(ModelTest, PaddingDoesNotChangeTheTextEncoding) {
   for (int k = 0; k < 64; ++k) EXPECT_NEAR(alone[k], batched[k], 1e-5);
 }
 
-TEST_F(ModelTest, ResumeContinuesExactly) {
-  sinc::Dataset data = tiny_dataset();
+// Quick training settings for the resume tests: batch 2, no step log.
+sinc::TrainParams quick_train_params(const std::string& out_dir, int epochs) {
   sinc::TrainParams tp = sinc::train_params_default();
   tp.batch_size = 2;
   tp.log_every_steps = 0;
-  tp.epochs = 4;
-  tp.out_dir = temp_dir("straight");
+  tp.epochs = epochs;
+  tp.out_dir = out_dir;
+  return tp;
+}
+
+TEST_F(ModelTest, ResumeContinuesExactly) {
+  sinc::Dataset data = tiny_dataset();
+  sinc::TrainParams tp = quick_train_params(temp_dir("straight"), 4);
   sinc::Model straight = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
   tp.out_dir = temp_dir("resumed");
   tp.epochs = 2;
@@ -366,11 +372,7 @@ TEST_F(ModelTest, ResumeTakesTheNewLearningRate) {
   // A resume with a near-zero rate must leave the checkpoint's weights (almost) as they were:
   // the rate saved in the optimiser state does not win over the one asked for.
   sinc::Dataset data = tiny_dataset();
-  sinc::TrainParams tp = sinc::train_params_default();
-  tp.batch_size = 2;
-  tp.log_every_steps = 0;
-  tp.epochs = 2;
-  tp.out_dir = temp_dir("lr");
+  sinc::TrainParams tp = quick_train_params(temp_dir("lr"), 2);
   sinc::Model at_two = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
   tp.epochs = 4;
   tp.resume = true;
