@@ -13,7 +13,7 @@ import sys
 def rows(want, args):
     out = []
     for arg in args:
-        label, spec = arg.split("=", 1)
+        label, spec = arg.rsplit("=", 1)  # labels may hold "=" ("p = 0.5"), paths do not
         path, _, evaluator = spec.partition(":")
         with open(path) as f:
             data = json.load(f)
