@@ -5,7 +5,7 @@
 #                                             (default: all but p05-text-pe)
 # Environment: BUILD (build dir with sinc-train, default build), MINUTES (wall-clock budget per
 # model, default 120), EPOCHS (if set: an epoch budget instead, the same for every row whatever
-# the machine's load; MINUTES is then ignored), SEED (default 0), OUT (default models/ablations), JOBS (parallel trainings,
+# the machine's load; MINUTES is then ignored), SEED (default 0), OUT (default build/ablations; not committed), JOBS (parallel trainings,
 # default 1: SPEC §7, one core per training), SINC_DATA_CACHE.
 # Each run resumes when its folder already holds resume.* (so it can continue across sessions).
 set -euo pipefail
@@ -16,7 +16,7 @@ EPOCHS=${EPOCHS:-}
 BUDGET="--max-minutes $MINUTES"
 [ -n "$EPOCHS" ] && BUDGET="--epochs $EPOCHS --max-minutes 0"
 SEED=${SEED:-0}
-OUT=${OUT:-models/ablations}
+OUT=${OUT:-build/ablations}
 JOBS=${JOBS:-1}
 DATA=${SINC_DATA_CACHE:-build/data-cache}/dataset-20fps.bin
 EXCLUDE=models/unseen-pairs.txt
