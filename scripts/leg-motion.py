@@ -9,6 +9,8 @@ For each prompt it generates motions and measures, beside the same numbers on re
   along facing pelvis travel (m) projected on the frame-0 facing direction: negative = backwards
   foot slide   mean horizontal speed (m/s) of the lower of the two foot joints (the stance
                foot): well below the pelvis speed for real steps, equal to it for gliding legs
+The "(reconstructed)" rows pass each real clip through the motion encoder and decoder
+(sinc.reconstruct): legs that stay flat there are the decoder's, not the text side's.
 
     PYTHONPATH=python /usr/bin/python3 scripts/leg-motion.py [--model M.sinc] [--samples 4]
         [--json out.json]   (real clips from $SINC_DATA_CACHE, default build/data-cache)
@@ -99,7 +101,11 @@ def main() -> int:
     for name, file in REAL.items():
         path = os.path.join(base, file)
         if os.path.exists(path):
-            results[name] = leg_numbers(sinc.load_bvh(path, fps=model.fps))
+            real = sinc.load_bvh(path, fps=model.fps)
+            real = real.slice(0, min(real.frames, model.config["max_frames"]))
+            results[name] = leg_numbers(real)
+            # the motion branch: can the decoder reproduce this clip's gait from its latent?
+            results[name.replace("(real)", "(reconstructed)")] = leg_numbers(sinc.reconstruct(real, model=model))
     for actions in PROMPTS:
         motions = sinc.generate(actions, seconds=args.seconds, samples=args.samples, seed=args.seed, model=model)
         results[" + ".join(actions)] = mean_of([leg_numbers(m) for m in motions])

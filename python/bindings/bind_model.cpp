@@ -83,6 +83,22 @@ void bind_model(py::module_& mod) {
         const py::ssize_t n = static_cast<py::ssize_t>(texts.size());
         return to_numpy(std::move(z), {n, n ? static_cast<py::ssize_t>(z.size()) / n : 0});
       }, py::arg("texts"), "(N, latent_dim) latent means of texts.")
+      .def("encode_motion", [](const sinc::Model& model, const std::vector<sinc::Motion>& motions) {
+        std::vector<float> z;
+        {
+          py::gil_scoped_release release;
+          z = model.encode_motion_mean(motions);
+        }
+        const py::ssize_t n = static_cast<py::ssize_t>(motions.size());
+        return to_numpy(std::move(z), {n, static_cast<py::ssize_t>(z.size()) / n});
+      }, py::arg("motions"), "(N, latent_dim) latent means of motions (at the model's fps) from the motion encoder.")
+      .def("decode", [](const sinc::Model& model, const py::object& z_in, int frames) {
+        const int64_t d = model.config().latent_dim;
+        CArray<float> z = require_array<float>(z_in, "z", {-1, d});
+        std::vector<float> flat(z.data(), z.data() + z.size());
+        py::gil_scoped_release release;
+        return model.decode(flat, frames);
+      }, py::arg("z"), py::arg("frames"), "Motions decoded from latents z of shape (N, latent_dim), frames long.")
       .def_property_readonly("config", [](const sinc::Model& m) { return config_to_dict(m.config()); })
       .def_property_readonly("fps", [](const sinc::Model& m) { return m.config().fps; })
       .def_property_readonly("parameter_count", &sinc::Model::parameter_count)

@@ -23,7 +23,7 @@ from ._native import (  # noqa: E402,F401
 from .api import (  # noqa: E402,F401
     PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, involved_parts,
     PART_THRESHOLD,
-    compose, load_model, default_model_path, generate, write_png_strip,
+    compose, load_model, default_model_path, generate, reconstruct, write_png_strip,
 )
 
 __version__ = "0.1.0"

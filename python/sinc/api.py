@@ -166,6 +166,19 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
     return motions
 
 
+def reconstruct(motion: Motion, model=None) -> Motion:
+    """The motion passed through the model's motion encoder (latent mean) and decoder, at the
+    model's frame rate: what the model can represent of a real clip (a diagnostic for training)."""
+    if model is None:
+        model = load_model()
+    if abs(motion.fps - model.fps) > 1e-6:
+        motion = motion.resample(model.fps)
+    z = model.encode_motion([motion])
+    out = model.decode(z, motion.frames)[0]
+    out.text = getattr(motion, "text", "")
+    return out
+
+
 def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int = 160, title: str = "") -> None:
     """A PNG strip of the motion (stick figure, front and side views), without Blender."""
     _native.write_png_strip(motion, _fspath(path), frames, cell, title)
@@ -174,5 +187,5 @@ def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int =
 __all__ = [
     "Motion", "SincError", "PART_NAMES", "JOINT_NAMES", "METHODS",
     "load", "load_npz", "load_bvh", "load_amc", "label_parts", "involved_parts", "PART_THRESHOLD", "compose",
-    "load_model", "default_model_path", "generate", "write_png_strip",
+    "load_model", "default_model_path", "generate", "reconstruct", "write_png_strip",
 ]

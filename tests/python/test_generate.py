@@ -45,3 +45,37 @@ def test_generate_rejects_absurd_values(model, kwargs):
 def test_compose_method_runs(model):
     m = sinc.generate(["walk forwards", "wave with the right hand"], seconds=1.5, method="compose")[0]
     assert m.frames > 0
+
+
+def _pelvis_travel(motion) -> float:
+    p = sinc.forward_kinematics(motion)[:, 0, :2]
+    return float(np.linalg.norm(p[-1] - p[0]))
+
+
+def test_reconstruct_goes_through_the_motion_branch(model, walk_bvh, wave_bvh):
+    walk = sinc.load_bvh(walk_bvh).slice(0, 150)  # 5 s at the file's 30 fps
+    wave = sinc.load_bvh(wave_bvh).slice(0, 150)
+    rec_walk, rec_wave = sinc.reconstruct(walk, model=model), sinc.reconstruct(wave, model=model)
+    assert rec_walk.fps == model.fps and rec_walk.frames == walk.resample(model.fps).frames
+    assert np.isfinite(rec_walk.poses).all()
+    # the latent carries what the clip does: the walk travels, the wave stays put
+    assert _pelvis_travel(walk) > 2.0 and _pelvis_travel(wave) < 0.5
+    assert _pelvis_travel(rec_walk) > 2.0 and _pelvis_travel(rec_wave) < 0.5
+    z = model.encode_motion([walk.resample(model.fps), wave.resample(model.fps)])
+    assert z.shape == (2, model.config["latent_dim"])
+    np.testing.assert_array_equal(model.decode(z[:1], 10)[0].poses, model.decode(z[:1], 10)[0].poses)
+
+
+def test_reconstruct_and_decode_reject_bad_input(model, walk_bvh):
+    walk = sinc.load_bvh(walk_bvh)
+    with pytest.raises(sinc.SincError, match="fps"):
+        model.encode_motion([walk])  # the file's 30 fps, not the model's
+    with pytest.raises(sinc.SincError, match="no motion"):
+        model.encode_motion([])
+    with pytest.raises(sinc.SincError, match="frames"):
+        n = model.config["max_frames"] + 1
+        model.encode_motion([sinc.Motion(np.zeros((n, 22, 3)), np.zeros((n, 3)), model.fps)])
+    with pytest.raises(sinc.SincError, match="z"):
+        model.decode(np.zeros((1, 3), np.float32), 10)
+    with pytest.raises(sinc.SincError, match="frames"):
+        model.decode(np.zeros((1, model.config["latent_dim"]), np.float32), 0)

@@ -1,5 +1,6 @@
 // The VAE assembly (text encoder, motion encoder, decoder) and the Model handle: creation,
 // checkpoint load/save, encoding and decoding.
+#include <cmath>
 #include <unordered_map>
 
 #include "model_impl.h"
@@ -119,8 +120,16 @@ std::vector<float> Model::encode_text_mean(const std::vector<std::string>& texts
 
 std::vector<float> Model::encode_motion_mean(const std::vector<Motion>& motions) const {
   check(impl_->normalizer.valid(), "encode_motion_mean: model has no normalisation statistics");
+  check(!motions.empty(), "encode_motion_mean: no motion given");
   std::vector<detail::Sample> samples;
   for (const auto& m : motions) {
+    // The encoder learned one frame rate; a clip at another rate would read as faster/slower.
+    check(std::abs(m.fps - impl_->config.fps) < 1e-6,
+          "encode_motion_mean: motion is at " + std::to_string(m.fps) + " fps, the model at " +
+              std::to_string(impl_->config.fps) + " fps (resample it first)");
+    check(m.frames() >= 1 && m.frames() <= impl_->config.max_frames,
+          "encode_motion_mean: motion has " + std::to_string(m.frames()) + " frames, must be in [1, " +
+              std::to_string(impl_->config.max_frames) + "]");
     detail::Sample s;
     s.features = motion_to_features(m);
     s.frames = m.frames();
