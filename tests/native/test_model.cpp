@@ -14,6 +14,7 @@
 #include <random>
 
 #include "model/model_impl.h"
+#include "model/training_data.h"
 #include "sinc/error.h"
 #include "sinc/features.h"
 #include "sinc/model.h"
@@ -396,3 +397,27 @@ TEST_F(ModelTest, ConfigTextRoundTripAndErrors) {
 }
 
 }  // namespace
+
+// Crops: random start by default; --crop-from-start anchors every crop at frame 0.
+TEST_F(ModelTest, CropsStartAtFrameZeroOnlyWhenAsked) {
+  sinc::Dataset data = tiny_dataset();
+  std::vector<const sinc::Clip*> clips = {&data.clips[0]};
+  sinc::Labeler labeler(tiny_vectors());
+  const sinc::Normalizer none;  // invalid: features stay unnormalised
+  const auto from_start = sinc::motion_to_features(data.clips[0].motion.slice(0, 25));
+  for (bool anchored : {false, true}) {
+    sinc::detail::SampleSettings s;
+    s.p_synthetic = 0.0;
+    s.crop_from_start = anchored;
+    sinc::detail::SampleMaker maker(clips, s, labeler);
+    int at_start = 0;
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      std::mt19937_64 rng(seed);
+      auto sample = maker.make(0, rng, none, 25);
+      ASSERT_EQ(sample.frames, 25);
+      at_start += sample.features == from_start ? 1 : 0;
+    }
+    if (anchored) EXPECT_EQ(at_start, 20);
+    else EXPECT_LT(at_start, 5);  // 16 possible starts: a few draws may hit frame 0
+  }
+}

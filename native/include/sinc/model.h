@@ -68,6 +68,9 @@ struct TrainParams {
   double weight_decay = 0.01;          // AdamW default
   double min_crop_seconds = 1.5;       // one crop length per batch, uniform in [min, max] seconds
   double max_crop_seconds = 7.0;       //   (longer clips are cropped, shorter kept whole)
+  bool crop_from_start = false;        // crops begin at frame 0 (as the reference, which keeps
+                                       //   clips whole up to 300 frames): the gait's phase is
+                                       //   then anchored to the clip start instead of random
   double checkpoint_minutes = 10.0;    // checkpoint (model + resume state) at most this often,
                                        //   at the end always; <= 0: after every epoch
   bool save_best = true;               // model-best.sinc whenever the validation loss improves

@@ -129,7 +129,7 @@ Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames
     const int hi = std::min(frames, settings_.max_crop_frames);
     len = std::uniform_int_distribution<int>(lo, hi)(rng);
   }
-  const int start = std::uniform_int_distribution<int>(0, frames - len)(rng);
+  const int start = settings_.crop_from_start ? 0 : std::uniform_int_distribution<int>(0, frames - len)(rng);
   return m.slice(start, start + len);
 }
 

@@ -130,6 +130,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                                       static_cast<int>(std::lround(params.max_crop_seconds * config.fps)));
   settings.p_synthetic = params.single_only ? 0.0 : params.p_synthetic;
   settings.random_compose = params.random_compose;
+  settings.crop_from_start = params.crop_from_start;
   settings.exclude_pairs = params.exclude_pairs;
   Labeler labeler(vectors);
   auto train_clips = data.split("train");
@@ -182,6 +183,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   if (!resuming) log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
                      << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
                      << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
+                     << ",\"crop_from_start\":" << (params.crop_from_start ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 
   auto save_all = [&]() {

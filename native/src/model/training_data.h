@@ -18,6 +18,7 @@ struct SampleSettings {
   int min_crop_frames = 20, max_crop_frames = 120;
   double p_synthetic = 0.5;
   bool random_compose = false;
+  bool crop_from_start = false;  // crops begin at the clip's first frame (see TrainParams)
   std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels, unordered
 };
 

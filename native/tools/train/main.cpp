@@ -29,7 +29,7 @@ void usage() {
   std::fprintf(stderr,
                "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
-               "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S]\n"
+               "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
       else if (a == "--max-minutes") params.max_minutes = args.number();
       else if (a == "--batch-size") params.batch_size = static_cast<int>(args.number());
       else if (a == "--max-crop-seconds") params.max_crop_seconds = args.number();
+      else if (a == "--crop-from-start") params.crop_from_start = true;
       else if (a == "--learning-rate") params.learning_rate = args.number();
       else if (a == "--checkpoint-minutes") params.checkpoint_minutes = args.number();
       else if (a == "--resume") params.resume = true;
