@@ -196,7 +196,8 @@ def cmd_train(args) -> int:
 
     sinc._native.train(args.data, args.out, args.config, -1.0 if args.max_minutes is None else args.max_minutes,
                        args.epochs or 0, args.batch_size or 0, -1.0 if args.p_synthetic is None else args.p_synthetic,
-                       args.single_only, args.random_compose, args.seed, args.resume, progress)
+                       args.single_only, args.random_compose, args.seed, args.resume, progress,
+                       crop_from_start=args.crop_from_start)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -282,6 +283,8 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--p-synthetic", type=float, help="probability of a synthetic pair (default 0.5)")
     t.add_argument("--single-only", action="store_true", help="no synthetic pairs")
     t.add_argument("--random-compose", action="store_true", help="random part sets (ablation)")
+    t.add_argument("--crop-from-start", action="store_true",
+                   help="crops begin at each clip's first frame (anchors the gait phase)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")
     t.add_argument("--threads", type=int, default=1)
