@@ -4,7 +4,8 @@
     scripts/results-table.py SET "LABEL=results.json[:EVALUATOR_SUBSTRING]" ...
 
 SET is single, pairs or unseen; the optional substring picks one evaluator's rows when the
-file was written with several --evaluator flags.
+file was written with several --evaluator flags. Files written without an evaluator give
+dashes in the TEMOS and retrieval columns.
 """
 import json
 import sys
@@ -18,7 +19,7 @@ def rows(want, args):
         with open(path) as f:
             data = json.load(f)
         for s in data["sets"]:
-            if s["set"] != want or (evaluator and evaluator not in s.get("evaluator", "")):
+            if s["set"] != want or (evaluator and evaluator not in (s.get("evaluator") or "")):
                 continue
             e, q, a = s["positional"], s["retrieval"], s["animator"]
 
@@ -30,9 +31,10 @@ def rows(want, args):
                      f(e["ave_root"]), f(e["ave_traj"]), f(e["ave_local"]), f(e["ave_global"]),
                      f(e["ape_part"]) if e.get("part_frames") else "-",
                      f(e["ave_part"]) if e.get("part_frames") else "-",
-                     f(s["temos_score"]),
-                     f(100 * q["r1"], 1), f(100 * q["r2"], 1), f(100 * q["r3"], 1), f(100 * q["r5"], 1),
-                     f(100 * q["r10"], 1), f(q["median_rank"], 1), str(q["candidates"]),
+                     *(["-"] * 8 if q is None else  # no evaluator: no TEMOS score or retrieval
+                       [f(s["temos_score"]),
+                        f(100 * q["r1"], 1), f(100 * q["r2"], 1), f(100 * q["r3"], 1), f(100 * q["r5"], 1),
+                        f(100 * q["r10"], 1), f(q["median_rank"], 1), str(q["candidates"])]),
                      f(a["foot_skate_speed"]), f(100 * a["foot_skate_ratio"], 1),
                      f(1000 * a["penetration_mean"], 2), f(a["jitter"], 1)]
             out.append("| " + " | ".join(cells) + " |")

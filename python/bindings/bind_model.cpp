@@ -114,7 +114,7 @@ void bind_model(py::module_& mod) {
   mod.def("train", [](const std::string& dataset_path, const std::string& out_dir, const std::string& config,
                       double max_minutes, int epochs, int batch_size, double p_synthetic, bool single_only,
                       bool random_compose, uint64_t seed, bool resume, const py::object& progress,
-                      bool crop_from_start) {
+                      bool crop_from_start, const std::string& init_from) {
     if (out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::TrainParams p = sinc::train_params_default();
     p.out_dir = out_dir;
@@ -125,6 +125,7 @@ void bind_model(py::module_& mod) {
     p.single_only = single_only;
     p.random_compose = random_compose;
     p.crop_from_start = crop_from_start;
+    p.init_from = init_from;
     p.seed = seed;
     p.resume = resume;
     sinc::TrainCallback callback;
@@ -164,7 +165,7 @@ void bind_model(py::module_& mod) {
   }, py::arg("dataset"), py::arg("out_dir"), py::arg("config") = "default", py::arg("max_minutes") = -1.0,
      py::arg("epochs") = 0, py::arg("batch_size") = 0, py::arg("p_synthetic") = -1.0, py::arg("single_only") = false,
      py::arg("random_compose") = false, py::arg("seed") = 0, py::arg("resume") = false, py::arg("progress") = py::none(),
-     py::arg("crop_from_start") = false,
+     py::arg("crop_from_start") = false, py::arg("init_from") = "",
      "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
      "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
 }

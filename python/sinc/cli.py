@@ -197,7 +197,7 @@ def cmd_train(args) -> int:
     sinc._native.train(args.data, args.out, args.config, -1.0 if args.max_minutes is None else args.max_minutes,
                        args.epochs or 0, args.batch_size or 0, -1.0 if args.p_synthetic is None else args.p_synthetic,
                        args.single_only, args.random_compose, args.seed, args.resume, progress,
-                       crop_from_start=args.crop_from_start)
+                       crop_from_start=args.crop_from_start, init_from=args.init_from or "")
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -285,6 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--random-compose", action="store_true", help="random part sets (ablation)")
     t.add_argument("--crop-from-start", action="store_true",
                    help="crops begin at each clip's first frame (anchors the gait phase)")
+    t.add_argument("--init-from", help="start from this checkpoint's weights (fresh optimiser)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")
     t.add_argument("--threads", type=int, default=1)

@@ -202,7 +202,7 @@ TEST(Evaluate, ScoresEveryItemWithinRange) {
   EvalSetParams sp = eval_set_params_default();
   sp.pair_count = 6;
   const auto items = eval_set_build(d, EVAL_SET_PAIRS, sp);
-  const EvalResult r = evaluate(model, evaluator, items, eval_params_default());
+  const EvalResult r = evaluate(model, &evaluator, items, eval_params_default());
   EXPECT_EQ(r.items, 6);
   EXPECT_EQ(r.per_item.size(), 6u);
   EXPECT_GT(r.positional.ape_global, 0.0);
@@ -220,10 +220,19 @@ TEST(Evaluate, ScoresEveryItemWithinRange) {
     EXPECT_LE(r.per_item[i].retrieval_rank, static_cast<int>(texts.size()));
   }
   // Deterministic: the mean z, fixed negatives.
-  const EvalResult again = evaluate(model, evaluator, items, eval_params_default());
+  const EvalResult again = evaluate(model, &evaluator, items, eval_params_default());
   EXPECT_EQ(again.temos_score, r.temos_score);
   EXPECT_EQ(again.positional.ape_global, r.positional.ape_global);
-  EXPECT_THROW(evaluate(model, evaluator, {}, eval_params_default()), Error);
+  EXPECT_THROW(evaluate(model, &evaluator, {}, eval_params_default()), Error);
+  EXPECT_TRUE(r.evaluator_scored);
+  // Without an evaluator: the same positional and animator numbers, no TEMOS/retrieval.
+  const EvalResult bare = evaluate(model, nullptr, items, eval_params_default());
+  EXPECT_FALSE(bare.evaluator_scored);
+  EXPECT_EQ(bare.positional.ape_global, r.positional.ape_global);
+  EXPECT_EQ(bare.positional.ape_part, r.positional.ape_part);
+  EXPECT_EQ(bare.animator.jitter, r.animator.jitter);
+  EXPECT_EQ(bare.retrieval.queries, 0);
+  EXPECT_EQ(bare.per_item.size(), 6u);
 }
 
 TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
@@ -239,12 +248,12 @@ TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
     EXPECT_EQ(it.first_action.frames(), it.reference.frames()) << it.id;
     EXPECT_FALSE(it.second_action_joints.empty()) << it.id;  // B's arm/torso joints
   }
-  const EvalResult r = evaluate_motions(evaluator, items, refs, eval_params_default(), "real");
+  const EvalResult r = evaluate_motions(&evaluator, items, refs, eval_params_default(), "real");
   EXPECT_NEAR(r.positional.ape_global, 0.0, 1e-9);
   EXPECT_NEAR(r.positional.ave_global, 0.0, 1e-9);
   EXPECT_NEAR(r.temos_score, 1.0, 1e-6);
   // A alone keeps A's legs and trajectory but lacks B's arm: only the local error sees it.
-  const EvalResult f = evaluate_motions(evaluator, items, firsts, eval_params_default(), "first");
+  const EvalResult f = evaluate_motions(&evaluator, items, firsts, eval_params_default(), "first");
   EXPECT_NEAR(f.positional.ape_traj, 0.0, 1e-9);
   EXPECT_GT(f.positional.ape_local, 0.01);
   // ... and the error on B's joints sees it more sharply than the all-joint mean
@@ -252,7 +261,7 @@ TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
   EXPECT_NEAR(r.positional.ape_part, 0.0, 1e-9);
   EXPECT_EQ(r.positional.part_sequences, static_cast<int>(items.size()));
   refs.pop_back();
-  EXPECT_THROW(evaluate_motions(evaluator, items, refs, eval_params_default(), "x"), Error);
+  EXPECT_THROW(evaluate_motions(&evaluator, items, refs, eval_params_default(), "x"), Error);
 }
 
 TEST(Evaluate, ReferenceAnimatorMetricsOfStandingClipsDoNotSkate) {

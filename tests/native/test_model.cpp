@@ -383,6 +383,32 @@ TEST_F(ModelTest, ResumeTakesTheNewLearningRate) {
   for (auto& p : pa) EXPECT_LT((p.value() - pb[p.key()]).abs().max().item<float>(), 1e-6) << p.key();
 }
 
+TEST_F(ModelTest, InitFromStartsAtTheCheckpointsWeights) {
+  // Fresh optimiser, step 0, but the checkpoint's weights and normaliser: with a near-zero
+  // rate the result is the checkpoint; a different architecture is refused by name.
+  sinc::Dataset data = tiny_dataset();
+  sinc::TrainParams tp = quick_train_params(temp_dir("init-src"), 2);
+  sinc::Model source = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  sinc::TrainParams ft = quick_train_params(temp_dir("init-dst"), 1);
+  ft.init_from = tp.out_dir + "/model.sinc";
+  ft.learning_rate = 1e-12;
+  ft.seed = 5;  // a fresh model with this seed would differ from the source
+  sinc::Model tuned = sinc::train_model(data, tiny_config(), ft, tiny_vectors());
+  auto pa = source.impl().vae->named_parameters(), pb = tuned.impl().vae->named_parameters();
+  for (auto& p : pa) EXPECT_LT((p.value() - pb[p.key()]).abs().max().item<float>(), 1e-6) << p.key();
+  EXPECT_EQ(source.normalizer().mean, tuned.normalizer().mean);
+  sinc::ModelConfig other = tiny_config();
+  other.name = "tiny-wide";
+  other.ff_size = 256;
+  ft.out_dir = temp_dir("init-bad");
+  try {
+    sinc::train_model(data, other, ft, tiny_vectors());
+    FAIL() << "a config mismatch must be refused";
+  } catch (const sinc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("differs from the config"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ModelTest, ConfigTextRoundTripAndErrors) {
   auto ref = sinc::model_config_reference();
   auto back = sinc::model_config_from_text(sinc::model_config_to_text(ref), "ref");

@@ -4,7 +4,7 @@
 //   sinc::Dataset data = sinc::dataset_load(path);
 //   sinc::EvalSetParams sp = sinc::eval_set_params_default();
 //   std::vector<sinc::EvalItem> items = sinc::eval_set_build(data, sinc::EVAL_SET_PAIRS, sp);
-//   sinc::EvalResult r = sinc::evaluate(model, evaluator, items, sinc::eval_params_default());
+//   sinc::EvalResult r = sinc::evaluate(model, &evaluator, items, sinc::eval_params_default());
 //
 // Test sets, all drawn from the "test" split only, fixed by the seed:
 //   single  (a) every test clip (references longer than max_seconds are centre-cropped);
@@ -18,7 +18,8 @@
 // prefix), so limited runs compare like with like.
 //
 // The evaluator (SPEC §5) is a model trained on real single actions only; its motion encoder's
-// mean gives the TEMOS score, its text and motion encoders the retrieval ranks.
+// mean gives the TEMOS score, its text and motion encoders the retrieval ranks. Without one
+// (evaluator == nullptr) those two are not computed; the positional and animator metrics are.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -100,6 +101,7 @@ struct EvalResult {
   std::string method;                // "sinc" | "compose" | "single"
   int items = 0;
   PositionalErrors positional;       // set mean (TEMOS weighting)
+  bool evaluator_scored = false;     // temos_score and retrieval hold values (an evaluator was given)
   double temos_score = 0;            // mean over items
   RetrievalScores retrieval;
   AnimatorMetrics animator;          // generated motions
@@ -110,12 +112,12 @@ struct EvalResult {
 
 // Generates every item at its reference length, then scores it. progress(done, total) is
 // called after each item (optional). Throws sinc::Error on an empty item list.
-EvalResult evaluate(const Model& model, const Model& evaluator, const std::vector<EvalItem>& items,
+EvalResult evaluate(const Model& model, const Model* evaluator, const std::vector<EvalItem>& items,
                     const EvalParams& p, const std::function<void(int, int)>& progress = {});
 
 // Scores one motion per item (any fps; generated, or a baseline such as the references
 // themselves) with everything evaluate() reports; `method` names the motions' source.
-EvalResult evaluate_motions(const Model& evaluator, const std::vector<EvalItem>& items,
+EvalResult evaluate_motions(const Model* evaluator, const std::vector<EvalItem>& items,
                             const std::vector<Motion>& motions, const EvalParams& p, const std::string& method);
 
 // Animator metrics of the references themselves (the "real motion" row).

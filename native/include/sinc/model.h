@@ -77,6 +77,9 @@ struct TrainParams {
   int log_every_steps = 20;            // JSONL line every N steps
   uint64_t seed = 0;                   // data order, crops, pairing, text templates, torch init
   bool resume = false;                 // continue from out_dir/resume.* when present
+  std::string init_from;               // start from this checkpoint's weights and normaliser
+                                       //   (fresh optimiser, step 0; config must match);
+                                       //   ignored when resuming
   std::string device = "cpu";          // "cpu" or "cuda" (only when torch::cuda::is_available())
   int max_val_clips = 256;             // validation subset (deterministic) per epoch
 };

@@ -243,7 +243,7 @@ AnimatorMetrics evaluate_reference_animator(const std::vector<EvalItem>& items) 
   return animator_metrics_mean(per);
 }
 
-EvalResult evaluate(const Model& model, const Model& evaluator, const std::vector<EvalItem>& items,
+EvalResult evaluate(const Model& model, const Model* evaluator, const std::vector<EvalItem>& items,
                     const EvalParams& p, const std::function<void(int, int)>& progress) {
   check(!items.empty(), "evaluate: no items");
   const auto start = std::chrono::steady_clock::now();
@@ -271,20 +271,19 @@ EvalResult evaluate(const Model& model, const Model& evaluator, const std::vecto
   return r;
 }
 
-EvalResult evaluate_motions(const Model& evaluator, const std::vector<EvalItem>& items,
+EvalResult evaluate_motions(const Model* evaluator, const std::vector<EvalItem>& items,
                             const std::vector<Motion>& motions, const EvalParams& p, const std::string& method) {
   check(!items.empty(), "evaluate: no items");
   check(motions.size() == items.size(), "evaluate: " + std::to_string(motions.size()) + " motions for " +
                                             std::to_string(items.size()) + " items");
   check(p.retrieval_candidates >= 2, "evaluate: retrieval needs at least 2 candidates");
   const auto start = std::chrono::steady_clock::now();
-  const double eval_fps = evaluator.config().fps;
   const int n = static_cast<int>(items.size());
-  const int d = evaluator.config().latent_dim;
 
   EvalResult r;
   r.method = method;
   r.items = n;
+  r.evaluator_scored = evaluator != nullptr;
   std::vector<PositionalErrors> pos;
   std::vector<AnimatorMetrics> anim;
   std::vector<float> gen_mu;
@@ -307,16 +306,25 @@ EvalResult evaluate_motions(const Model& evaluator, const std::vector<EvalItem>&
     ir.animator = animator_metrics(joint_track_from_motion(gen));
     pos.push_back(ir.positional);
     anim.push_back(ir.animator);
-    // The evaluator sees both at its own rate.
-    const auto mu = evaluator.encode_motion_mean({at_fps(gen, eval_fps), at_fps(ref, eval_fps)});
-    gen_mu.insert(gen_mu.end(), mu.begin(), mu.begin() + d);
-    ir.temos_score = temos_score(mu.data(), mu.data() + d, d);
-    r.temos_score += ir.temos_score;
+    if (evaluator) {
+      // The evaluator sees both at its own rate.
+      const double eval_fps = evaluator->config().fps;
+      const int d = evaluator->config().latent_dim;
+      const auto mu = evaluator->encode_motion_mean({at_fps(gen, eval_fps), at_fps(ref, eval_fps)});
+      gen_mu.insert(gen_mu.end(), mu.begin(), mu.begin() + d);
+      ir.temos_score = temos_score(mu.data(), mu.data() + d, d);
+      r.temos_score += ir.temos_score;
+    }
     r.per_item.push_back(std::move(ir));
   }
   r.temos_score /= n;
   r.positional = positional_errors_mean(pos);
   r.animator = animator_metrics_mean(anim);
+  if (!evaluator) {
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  }
+  const int d = evaluator->config().latent_dim;
 
   // Retrieval: each generated motion against its own text and 31 texts of other contents,
   // drawn with a fixed seed; every query gets the same number of candidates.
@@ -344,7 +352,7 @@ EvalResult evaluate_motions(const Model& evaluator, const std::vector<EvalItem>&
     log_message(SINC_LOG_WARN, "evaluate: only " + std::to_string(negatives) +
                                    " texts of other contents per query; retrieval uses " +
                                    std::to_string(negatives + 1) + " candidates");
-  const std::vector<float> text_mu = evaluator.encode_text_mean(texts);
+  const std::vector<float> text_mu = evaluator->encode_text_mean(texts);
   std::mt19937_64 rng(p.seed ^ 0xA5A5A5A5ull);
   std::vector<std::vector<double>> sim(n);
   for (int i = 0; i < n; ++i) {

@@ -146,8 +146,16 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   const bool resuming = params.resume && std::filesystem::exists(model_path) &&
                         std::filesystem::exists(state_path) && std::filesystem::exists(optim_path);
   ResumeState state;
-  Model model = resuming ? Model::load(model_path, vectors) : Model(config, vectors, params.seed);
-  if (!resuming) model.set_normalizer(Normalizer::fit(train_set.all_features()));
+  const bool initialising = !resuming && !params.init_from.empty();
+  Model model = resuming       ? Model::load(model_path, vectors)
+                : initialising ? Model::load(params.init_from, vectors)
+                               : Model(config, vectors, params.seed);
+  if (initialising && model_config_to_text(model.config()) != model_config_to_text(config))
+    throw Error("train: --init-from " + params.init_from + " has config '" + model.config().name +
+                "', which differs from the config asked for ('" + config.name + "')");
+  // A new model fits the normaliser; a resumed or initialised one keeps the statistics its
+  // weights were trained with.
+  if (!resuming && !initialising) model.set_normalizer(Normalizer::fit(train_set.all_features()));
   auto& impl = model.impl();
   impl.vae->to(device);
   impl.device = device;
@@ -184,6 +192,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
                      << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
                      << ",\"crop_from_start\":" << (params.crop_from_start ? "true" : "false")
+                     << ",\"init_from\":\"" << (initialising ? params.init_from : "") << "\""
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 
   auto save_all = [&]() {

@@ -1,5 +1,5 @@
 // sinc-eval: the paper's evaluation (SPEC §5) on our fixed test sets.
-//   sinc-eval --model M --evaluator E [--data DATASET] [--set single|pairs|unseen|all]
+//   sinc-eval --model M [--evaluator E] [--data DATASET] [--set single|pairs|unseen|all]
 //             [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]
 //             [--unseen-pairs FILE] [--sample] [--json out.json] [--strips DIR]
 //   sinc-eval --real [--data DATASET] [--set ...] [--limit N]   (animator metrics of real motions)
@@ -7,7 +7,8 @@
 //             generated: the references themselves = the metrics' ceiling; first-action = clip A
 //             alone, without B's action, on pairs)
 // Prints one markdown table row per set (the columns of docs/RESULTS.md); progress on stderr.
-// --evaluator may be repeated: the motions are generated once and scored by each (rows "E1", "E2").
+// --evaluator may be repeated: the motions are generated once and scored by each (rows "E1", "E2");
+// without one, the TEMOS and retrieval columns are dashes (null in the JSON).
 #include <ATen/Parallel.h>
 
 #include <algorithm>
@@ -31,12 +32,13 @@ namespace {
 
 void usage() {
   std::fprintf(stderr,
-               "usage: sinc-eval --model M --evaluator E [--data DATASET] [--set single|pairs|unseen|all]\n"
+               "usage: sinc-eval --model M [--evaluator E] [--data DATASET] [--set single|pairs|unseen|all]\n"
                "         [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]\n"
                "         [--unseen-pairs FILE] [--sample] [--max-seconds S] [--json out.json] [--strips DIR]\n"
                "       sinc-eval --real [--data DATASET] [--set ...] [--limit N] [--json out.json]\n"
                "       sinc-eval --baseline reference|first-action --evaluator E [--set ...] [--limit N]\n"
-               "  --evaluator may be repeated (generate once, score with each).\n"
+               "  --evaluator may be repeated (generate once, score with each); without one, TEMOS score\n"
+               "  and retrieval are not computed.\n"
                "  DATASET default: $SINC_DATA_CACHE/dataset-20fps.bin; unseen pairs default:\n"
                "  <models dir>/unseen-pairs.txt (the file given to sinc-train --exclude-pairs)\n");
 }
@@ -88,15 +90,31 @@ std::string part_cells(const sinc::PositionalErrors& e) {
   return e.part_frames > 0 ? fmt(e.ape_part) + " | " + fmt(e.ave_part) + " | " : std::string("- | - | ");
 }
 
+// "TEMOS | R@1 ... | cands | " of a scored result; dashes without an evaluator.
+std::string evaluator_cells(const sinc::EvalResult& r) {
+  if (!r.evaluator_scored) return "- | - | - | - | - | - | - | - | ";
+  const auto& q = r.retrieval;
+  return fmt(r.temos_score) + " | " + fmt(100 * q.r1, 1) + " | " + fmt(100 * q.r2, 1) + " | " + fmt(100 * q.r3, 1) +
+         " | " + fmt(100 * q.r5, 1) + " | " + fmt(100 * q.r10, 1) + " | " + fmt(q.median_rank, 1) + " | " +
+         std::to_string(q.candidates) + " | ";
+}
+
 std::string result_row(const sinc::EvalResult& r) {
   const auto& e = r.positional;
-  const auto& q = r.retrieval;
   return "| " + r.set_name + " | " + r.method + " | " + std::to_string(r.items) + " | " + fmt(e.ape_root) + " | " +
          fmt(e.ape_traj) + " | " + fmt(e.ape_local) + " | " + fmt(e.ape_global) + " | " + fmt(e.ave_root) + " | " +
-         fmt(e.ave_traj) + " | " + fmt(e.ave_local) + " | " + fmt(e.ave_global) + " | " + part_cells(e) + fmt(r.temos_score) + " | " +
-         fmt(100 * q.r1, 1) + " | " + fmt(100 * q.r2, 1) + " | " + fmt(100 * q.r3, 1) + " | " + fmt(100 * q.r5, 1) +
-          " | " + fmt(100 * q.r10, 1) + " | " + fmt(q.median_rank, 1) + " | " + std::to_string(q.candidates) + " | " +
-         animator_cells(r.animator);
+         fmt(e.ave_traj) + " | " + fmt(e.ave_local) + " | " + fmt(e.ave_global) + " | " + part_cells(e) +
+         evaluator_cells(r) + animator_cells(r.animator);
+}
+
+// JSON "temos_score" and "retrieval" members: null when no evaluator scored the motions.
+std::string evaluator_json(const sinc::EvalResult& r) {
+  if (!r.evaluator_scored) return "\"temos_score\": null,\n  \"retrieval\": null";
+  const auto& q = r.retrieval;
+  return "\"temos_score\": " + fmt(r.temos_score, 5) + ",\n  \"retrieval\": {\"r1\": " + fmt(q.r1, 4) +
+         ", \"r2\": " + fmt(q.r2, 4) + ", \"r3\": " + fmt(q.r3, 4) + ", \"r5\": " + fmt(q.r5, 4) + ", \"r10\": " +
+         fmt(q.r10, 4) + ", \"median_rank\": " + fmt(q.median_rank, 1) + ", \"candidates\": " +
+         std::to_string(q.candidates) + "}";
 }
 
 std::string safe_name(std::string s) {
@@ -105,17 +123,21 @@ std::string safe_name(std::string s) {
   return s.substr(0, 80);
 }
 
-// Strips of the lowest- and highest-scoring items (generated above, reference below).
+// Strips of the lowest- and highest-scoring items (generated above, reference below): by TEMOS
+// score, or by global APE (low = good) without an evaluator.
 void write_strips(const std::string& dir, const sinc::EvalResult& r, const std::vector<sinc::EvalItem>& items,
                   int count) {
   std::filesystem::create_directories(dir);
   std::vector<int> order(r.per_item.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return r.per_item[a].temos_score < r.per_item[b].temos_score; });
+  auto badness = [&](int i) {
+    return r.evaluator_scored ? -r.per_item[i].temos_score : r.per_item[i].positional.ape_global;
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return badness(a) > badness(b); });
   auto write = [&](int i, const std::string& tag) {
     sinc::StripParams sp;
-    sp.title = r.per_item[i].text + "  (TEMOS " + fmt(r.per_item[i].temos_score) + ")";
+    sp.title = r.per_item[i].text + (r.evaluator_scored ? "  (TEMOS " + fmt(r.per_item[i].temos_score) + ")"
+                                                        : "  (APE " + fmt(r.per_item[i].positional.ape_global) + " m)");
     const std::string stem = dir + "/" + r.set_name + "-" + safe_name(r.method) + "-" + tag + "-" + safe_name(r.per_item[i].text);
     sinc::write_png_strip(r.motions[i], stem + "-generated.png", sp);
     sp.title = "reference: " + items[i].id;
@@ -188,9 +210,9 @@ int main(int argc, char** argv) {
         }
         sp.unseen_pairs = sinc::content_pairs_read(unseen_path);
       }
-    if (!real && (evaluator_paths.empty() || (model_path.empty() && baseline.empty()))) {
+    if (!real && model_path.empty() && baseline.empty()) {
       usage();
-      throw sinc::Error("--model (or --baseline) and --evaluator are required (or --real)");
+      throw sinc::Error("--model (or --baseline) is required (or --real)");
     }
 
     const sinc::Dataset data = sinc::dataset_load(data_path);
@@ -213,6 +235,9 @@ int main(int argc, char** argv) {
       if (baseline.empty()) model = std::make_unique<sinc::Model>(sinc::Model::load(model_path));
       std::vector<sinc::Model> evaluators;
       for (const auto& e : evaluator_paths) evaluators.push_back(sinc::Model::load(e));
+      // No evaluator: one unscored pass (positional and animator metrics only).
+      const size_t passes = std::max<size_t>(1, evaluators.size());
+      auto evaluator_at = [&](size_t k) { return evaluators.empty() ? nullptr : &evaluators[k]; };
       ep.keep_motions = true;
       std::printf("%s\n", kHeader);
       for (auto s : sets) {
@@ -227,18 +252,18 @@ int main(int argc, char** argv) {
         }
         sinc::EvalResult first;
         if (model) {
-          first = sinc::evaluate(*model, evaluators[0], items, set_ep, [&](int done, int total) {
+          first = sinc::evaluate(*model, evaluator_at(0), items, set_ep, [&](int done, int total) {
             std::fprintf(stderr, "\r%s: %d/%d", sinc::eval_set_name(s), done, total);
           });
         } else {
           std::vector<sinc::Motion> motions;
           for (const auto& it : items)
             motions.push_back(baseline == "first-action" && it.first_action.frames() > 0 ? it.first_action : it.reference);
-          first = sinc::evaluate_motions(evaluators[0], items, motions, set_ep, "real:" + baseline);
+          first = sinc::evaluate_motions(evaluator_at(0), items, motions, set_ep, "real:" + baseline);
           first.motions = motions;
         }
-        for (size_t k = 0; k < evaluators.size(); ++k) {
-        sinc::EvalResult r = k == 0 ? first : sinc::evaluate_motions(evaluators[k], items, first.motions, set_ep, first.method);
+        for (size_t k = 0; k < passes; ++k) {
+        sinc::EvalResult r = k == 0 ? first : sinc::evaluate_motions(evaluator_at(k), items, first.motions, set_ep, first.method);
         r.set_name = sinc::eval_set_name(s);
         if (evaluators.size() > 1) r.method += " E" + std::to_string(k + 1);
         std::fprintf(stderr, "  (%.1f s)\n", r.seconds);
@@ -249,18 +274,16 @@ int main(int argc, char** argv) {
         for (const auto& it : r.per_item)
           items_json += std::string(items_json.empty() ? "" : ",\n    ") + "{\"id\": " + json_string(it.id) +
                         ", \"content\": " + json_string(it.content) + ", \"text\": " + json_string(it.text) +
-                        ", \"frames\": " + std::to_string(it.frames) + ", \"temos_score\": " + fmt(it.temos_score, 5) +
-                        ", \"retrieval_rank\": " + std::to_string(it.retrieval_rank) +
+                        ", \"frames\": " + std::to_string(it.frames) + ", \"temos_score\": " +
+                        (r.evaluator_scored ? fmt(it.temos_score, 5) : "null") + ", \"retrieval_rank\": " +
+                        (r.evaluator_scored ? std::to_string(it.retrieval_rank) : "null") +
                         ", \"positional\": " + positional_json(it.positional) + "}";
-        const auto& q = r.retrieval;
         json_sets.push_back(
-            "{\"set\": " + json_string(r.set_name) + ", \"evaluator\": " + json_string(evaluator_paths[k]) +
+            "{\"set\": " + json_string(r.set_name) + ", \"evaluator\": " +
+            (evaluators.empty() ? std::string("null") : json_string(evaluator_paths[k])) +
             ", \"method\": " + json_string(r.method) + ", \"items\": " +
             std::to_string(r.items) + ", \"seconds\": " + fmt(r.seconds, 1) + ",\n  \"positional\": " +
-            positional_json(r.positional) + ",\n  \"temos_score\": " + fmt(r.temos_score, 5) +
-            ",\n  \"retrieval\": {\"r1\": " + fmt(q.r1, 4) + ", \"r2\": " + fmt(q.r2, 4) + ", \"r3\": " + fmt(q.r3, 4) +
-            ", \"r5\": " + fmt(q.r5, 4) + ", \"r10\": " + fmt(q.r10, 4) + ", \"median_rank\": " + fmt(q.median_rank, 1) +
-            ", \"candidates\": " + std::to_string(q.candidates) + "},\n  \"animator\": " + animator_json(r.animator) +
+            positional_json(r.positional) + ",\n  " + evaluator_json(r) + ",\n  \"animator\": " + animator_json(r.animator) +
             ",\n  \"per_item\": [\n    " + items_json + "]}");
         }
       }

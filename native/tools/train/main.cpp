@@ -1,7 +1,8 @@
 // sinc-train: trains the SINC VAE on a dataset built by `sinc-data build`.
 //   sinc-train --config default|reference|FILE --data DATASET --out DIR [--p-synthetic 0.5]
 //              [--random-compose] [--single-only] [--exclude-pairs FILE] [--epochs N]
-//              [--max-minutes M] [--batch-size B] [--resume] [--seed S] [--device cpu|cuda]
+//              [--max-minutes M] [--batch-size B] [--crop-from-start] [--init-from M.sinc] [--resume]
+//              [--seed S] [--device cpu|cuda]
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
 // loss-curve.png and resume.* files.
@@ -30,6 +31,7 @@ void usage() {
                "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
+               "         [--init-from MODEL.sinc]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
       else if (a == "--batch-size") params.batch_size = static_cast<int>(args.number());
       else if (a == "--max-crop-seconds") params.max_crop_seconds = args.number();
       else if (a == "--crop-from-start") params.crop_from_start = true;
+      else if (a == "--init-from") params.init_from = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();
       else if (a == "--checkpoint-minutes") params.checkpoint_minutes = args.number();
       else if (a == "--resume") params.resume = true;
