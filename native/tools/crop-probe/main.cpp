@@ -5,7 +5,7 @@
 // measures the legs of the reconstructions. The experiment of models/default/README.md.
 //
 //   sinc-crop-probe --data DATASET --out DIR --crop start|random [--epochs 1000] [--seed 0]
-//                   [--dataset bandai1] [--style normal]
+//                   [--dataset bandai1] [--style normal|any]
 //                   [--contents walk,run,walk-back,wave-right-hand,raise-up-both-hands]
 #include <ATen/Parallel.h>
 
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     sinc::Dataset probe;
     probe.fps = all.fps;
     for (const auto& c : all.clips) {
-      if (c.dataset != dataset || c.style != style || !wanted.count(c.content)) continue;
+      if (c.dataset != dataset || (style != "any" && c.style != style) || !wanted.count(c.content)) continue;
       sinc::Clip k = c;
       k.split = "train";
       probe.clips.push_back(k);
