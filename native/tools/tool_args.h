@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,15 @@ inline double parse_number(const std::string& flag, const std::string& text) {
   if (text.empty() || !end || *end || !std::isfinite(x))
     throw sinc::Error(flag + ": not a number: '" + text + "'");
   return x;
+}
+
+// "a,b,,c" -> {"a", "b", "c"} (empty items dropped), for list-valued flags.
+inline std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 // Walks the arguments one flag at a time: for (Args args(argc, argv); args.next();) ...

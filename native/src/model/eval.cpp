@@ -271,6 +271,58 @@ EvalResult evaluate(const Model& model, const Model* evaluator, const std::vecto
   return r;
 }
 
+namespace {
+// Retrieval: each generated motion (its evaluator mean in gen_mu) against its own text and 31
+// texts of other contents, drawn with a fixed seed; every query gets the same number of
+// candidates. Fills r.retrieval and each item's rank.
+void score_retrieval(const Model& evaluator, const std::vector<EvalItem>& items, const std::vector<float>& gen_mu,
+                     const EvalParams& p, EvalResult& r) {
+  const int n = static_cast<int>(items.size());
+  const int d = evaluator.config().latent_dim;
+  std::vector<std::string> texts;
+  std::vector<std::string> text_content;
+  std::map<std::string, int> text_index;
+  auto add_text = [&](const std::string& text, const std::string& content) {
+    if (text_index.emplace(text, static_cast<int>(texts.size())).second) {
+      texts.push_back(text);
+      text_content.push_back(content);
+    }
+  };
+  for (const auto& it : items) add_text(it.text, it.content);
+  for (const auto& [text, content] : p.negative_pool) add_text(text, content);
+  std::vector<std::vector<int>> pools(n);
+  size_t smallest = texts.size();
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < static_cast<int>(texts.size()); ++k)
+      if (text_content[k] != items[i].content) pools[i].push_back(k);
+    smallest = std::min(smallest, pools[i].size());
+  }
+  const int negatives = std::min(p.retrieval_candidates - 1, static_cast<int>(smallest));
+  check(negatives >= 1, "evaluate: retrieval needs texts of at least two different contents");
+  if (negatives < p.retrieval_candidates - 1)
+    log_message(SINC_LOG_WARN, "evaluate: only " + std::to_string(negatives) +
+                                   " texts of other contents per query; retrieval uses " +
+                                   std::to_string(negatives + 1) + " candidates");
+  const std::vector<float> text_mu = evaluator.encode_text_mean(texts);
+  std::mt19937_64 rng(p.seed ^ 0xA5A5A5A5ull);
+  std::vector<std::vector<double>> sim(n);
+  for (int i = 0; i < n; ++i) {
+    std::vector<int>& pool = pools[i];
+    std::shuffle(pool.begin(), pool.end(), rng);
+    pool.resize(negatives);
+    pool.insert(pool.begin(), text_index[items[i].text]);
+    for (int k : pool) sim[i].push_back(cosine_similarity(gen_mu.data() + static_cast<size_t>(i) * d,
+                                                          text_mu.data() + static_cast<size_t>(k) * d, d));
+  }
+  r.retrieval = retrieval_scores(sim);
+  for (int i = 0; i < n; ++i) {
+    int rank = 1;
+    for (size_t k = 1; k < sim[i].size(); ++k) rank += sim[i][k] >= sim[i][0];
+    r.per_item[i].retrieval_rank = rank;
+  }
+}
+}  // namespace
+
 EvalResult evaluate_motions(const Model* evaluator, const std::vector<EvalItem>& items,
                             const std::vector<Motion>& motions, const EvalParams& p, const std::string& method) {
   check(!items.empty(), "evaluate: no items");
@@ -320,55 +372,7 @@ EvalResult evaluate_motions(const Model* evaluator, const std::vector<EvalItem>&
   r.temos_score /= n;
   r.positional = positional_errors_mean(pos);
   r.animator = animator_metrics_mean(anim);
-  if (!evaluator) {
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return r;
-  }
-  const int d = evaluator->config().latent_dim;
-
-  // Retrieval: each generated motion against its own text and 31 texts of other contents,
-  // drawn with a fixed seed; every query gets the same number of candidates.
-  std::vector<std::string> texts;
-  std::vector<std::string> text_content;
-  std::map<std::string, int> text_index;
-  auto add_text = [&](const std::string& text, const std::string& content) {
-    if (text_index.emplace(text, static_cast<int>(texts.size())).second) {
-      texts.push_back(text);
-      text_content.push_back(content);
-    }
-  };
-  for (const auto& it : items) add_text(it.text, it.content);
-  for (const auto& [text, content] : p.negative_pool) add_text(text, content);
-  std::vector<std::vector<int>> pools(n);
-  size_t smallest = texts.size();
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < static_cast<int>(texts.size()); ++k)
-      if (text_content[k] != items[i].content) pools[i].push_back(k);
-    smallest = std::min(smallest, pools[i].size());
-  }
-  const int negatives = std::min(p.retrieval_candidates - 1, static_cast<int>(smallest));
-  check(negatives >= 1, "evaluate: retrieval needs texts of at least two different contents");
-  if (negatives < p.retrieval_candidates - 1)
-    log_message(SINC_LOG_WARN, "evaluate: only " + std::to_string(negatives) +
-                                   " texts of other contents per query; retrieval uses " +
-                                   std::to_string(negatives + 1) + " candidates");
-  const std::vector<float> text_mu = evaluator->encode_text_mean(texts);
-  std::mt19937_64 rng(p.seed ^ 0xA5A5A5A5ull);
-  std::vector<std::vector<double>> sim(n);
-  for (int i = 0; i < n; ++i) {
-    std::vector<int>& pool = pools[i];
-    std::shuffle(pool.begin(), pool.end(), rng);
-    pool.resize(negatives);
-    pool.insert(pool.begin(), text_index[items[i].text]);
-    for (int k : pool) sim[i].push_back(cosine_similarity(gen_mu.data() + static_cast<size_t>(i) * d,
-                                                          text_mu.data() + static_cast<size_t>(k) * d, d));
-  }
-  r.retrieval = retrieval_scores(sim);
-  for (int i = 0; i < n; ++i) {
-    int rank = 1;
-    for (size_t k = 1; k < sim[i].size(); ++k) rank += sim[i][k] >= sim[i][0];
-    r.per_item[i].retrieval_rank = rank;
-  }
+  if (evaluator) score_retrieval(*evaluator, items, gen_mu, p, r);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

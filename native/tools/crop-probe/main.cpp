@@ -11,24 +11,11 @@
 
 #include <cstdio>
 #include <set>
-#include <sstream>
 
 #include "sinc/dataset.h"
 #include "sinc/error.h"
 #include "sinc/model.h"
 #include "../tool_args.h"
-
-namespace {
-
-std::set<std::string> split_commas(const std::string& s) {
-  std::set<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.insert(item);
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   at::set_num_threads(1);
@@ -52,7 +39,8 @@ int main(int argc, char** argv) {
     sinc::check(!data_path.empty() && !out.empty(), "--data and --out are required");
     sinc::check(crop == "start" || crop == "random", "--crop: 'start' or 'random'");
     sinc::check(epochs >= 1 && epochs <= 100000, "--epochs: must be in [1, 100000]");
-    const std::set<std::string> wanted = split_commas(contents);
+    const std::vector<std::string> list = sinc_tools::split_commas(contents);
+    const std::set<std::string> wanted(list.begin(), list.end());
 
     const sinc::Dataset all = sinc::dataset_load(data_path);
     sinc::Dataset probe;

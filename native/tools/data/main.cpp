@@ -40,14 +40,6 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-std::vector<std::string> split_commas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 // Unpacks <shared>/<name>.tar.xz into <cache>/<name>/ unless that folder exists.
 void ensure_unpacked(const std::string& shared, const std::string& cache, const std::string& name, bool quiet) {
@@ -88,7 +80,7 @@ int cmd_build(const std::vector<std::string>& args) {
     else if (a == "--limit") p.limit_per_dataset = static_cast<int>(flags.number());
     else if (a == "--threads") p.threads = static_cast<int>(flags.number());
     else if (a == "--seed") p.seed = static_cast<uint64_t>(flags.number());
-    else if (a == "--datasets") p.datasets = split_commas(flags.value());
+    else if (a == "--datasets") p.datasets = sinc_tools::split_commas(flags.value());
     else if (a == "--quiet") quiet = true;
     else throw sinc::Error("unknown option '" + a + "'");
   }
