@@ -30,6 +30,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--method", default="sinc", choices=("sinc", "compose", "single"))
     p.add_argument("--model", default=None, help="model checkpoint (default: the shipped model)")
+    p.add_argument("--no-foot-lock", action="store_true", help="the model's raw legs (no foot-contact clean-up)")
     p.add_argument("--spacing", type=float, default=1.5)
     p.add_argument("--out", required=True, help="the .blend to write")
     p.add_argument("--npz", help="also write AMASS .npz")
@@ -63,6 +64,14 @@ def _ensure_addon():
     parent, name = os.path.split(here)
     if parent not in sys.path:
         sys.path.insert(0, parent)
+    # From a source checkout (after `make demo`) the package lives in <repo>/python: the README's
+    # batch command then works as typed, without PYTHONPATH.
+    package_dir = os.path.join(parent, "python")
+    if os.path.isfile(os.path.join(package_dir, "sinc", "__init__.py")) and package_dir not in sys.path:
+        try:
+            import sinc  # noqa: F401 - an installed package wins
+        except ImportError:
+            sys.path.insert(0, package_dir)
     import importlib
     module = importlib.import_module(name)
     module.register()
@@ -138,8 +147,8 @@ def _render(scene, path: str, engine: str, resolution) -> str:
 
 def run(args: argparse.Namespace) -> None:
     import bpy
+    addon = _ensure_addon()  # first: an installed add-on brings its own copy of the package
     import sinc
-    addon = _ensure_addon()
     from importlib import import_module
     armature = import_module(addon.__name__ + ".armature")
     generation = import_module(addon.__name__ + ".generation")
@@ -152,7 +161,8 @@ def run(args: argparse.Namespace) -> None:
         text = " + ".join(os.path.splitext(os.path.basename(p))[0] for p in args.motion)
     else:
         text, motions = generation.generate_motions(args.action, seconds=args.seconds, samples=args.samples,
-                                                    seed=args.seed, method=args.method, model_path=args.model)
+                                                    seed=args.seed, method=args.method, model_path=args.model,
+                                                    foot_lock=not args.no_foot_lock)
     t1 = time.perf_counter()
     armatures = armature.add_motions(context, motions, text, spacing=args.spacing)
     t2 = time.perf_counter()

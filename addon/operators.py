@@ -25,17 +25,18 @@ def generate_settings(context) -> dict:
     p = prefs.preferences(context)
     rows = [a for a in s.actions if a.text.strip()]
     return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
-                samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method],
+                samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
                 model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
                 threads=(p.threads if p else None))
 
 
 def generate_to_scene(context, *, actions, parts=None, seconds=5.0, samples=1, seed=0, method="sinc",
-                      model_path=None, threads=None, spacing=1.5, with_mesh=True):
+                      model_path=None, threads=None, spacing=1.5, with_mesh=True, foot_lock=True):
     """Generates and adds one keyed SMPL armature per sample. Returns the armatures."""
     from . import armature, generation
     text, motions = generation.generate_motions(actions, parts, seconds=seconds, samples=samples, seed=seed,
-                                                method=method, model_path=model_path, threads=threads)
+                                                method=method, model_path=model_path, threads=threads,
+                                                foot_lock=foot_lock)
     return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh)
 
 

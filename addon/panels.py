@@ -54,6 +54,7 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         col.prop(s, "seed")
         layout.prop(s, "method")
         layout.prop(s, "spacing")
+        layout.prop(s, "use_foot_lock")
         layout.prop(s, "use_mannequin")
         layout.operator("sinc.generate", icon='PLAY')
         layout.operator("sinc.import_motion", icon='IMPORT')

@@ -86,6 +86,10 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
     method: EnumProperty(name="Method", items=METHOD_ITEMS, default='SINC')
     spacing: FloatProperty(name="Spacing", description="Distance between samples along X", default=1.5,
                            min=0.0, max=20.0, unit='LENGTH')
+    use_foot_lock: BoolProperty(name="Foot lock",
+                                description="Pin the feet where the model predicts ground contact (leg IK); "
+                                            "off shows the model's raw legs",
+                                default=True)
     use_mannequin: BoolProperty(name="Mannequin", description="Add a skinned mannequin mesh coloured by body part",
                                 default=True)
     # Compose panel

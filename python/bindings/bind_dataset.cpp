@@ -1,4 +1,6 @@
 // The training dataset: build it from the unpacked archives, summarise it.
+#include <algorithm>
+
 #include "common.h"
 #include "sinc/dataset.h"
 #include "sinc/dataset_builder.h"
@@ -50,6 +52,31 @@ void bind_dataset(py::module_& mod) {
     return sinc::format_summary(sinc::summarize_dataset(sinc::dataset_load(path)), per_label);
   }, py::arg("path"), py::arg("per_label") = false, "Summary table of a dataset file.");
   mod.def("dataset_archive_name", &sinc::dataset_archive_name, py::arg("dataset"));
+  mod.def("dataset_clips", [](const std::string& path, const std::string& split,
+                              const std::vector<std::string>& contents) {
+    sinc::Dataset d;
+    {
+      py::gil_scoped_release release;
+      d = sinc::dataset_load(path);
+    }
+    py::list out;
+    for (const auto& c : d.clips) {
+      if (!split.empty() && c.split != split) continue;
+      if (!contents.empty() && std::find(contents.begin(), contents.end(), c.content) == contents.end()) continue;
+      py::dict row;
+      row["id"] = c.id;
+      row["dataset"] = c.dataset;
+      row["split"] = c.split;
+      row["content"] = c.content;
+      row["style"] = c.style;
+      row["texts"] = c.texts;
+      row["motion"] = c.motion;
+      out.append(row);
+    }
+    return out;
+  }, py::arg("path"), py::arg("split") = "", py::arg("contents") = std::vector<std::string>{},
+     "Clips of a dataset file as dicts (id, dataset, split, content, style, texts, motion), optionally\n"
+     "only one split ('train', 'val', 'test') and some content labels.");
 }
 
 }  // namespace sinc_py

@@ -22,6 +22,7 @@ py::dict config_to_dict(const sinc::ModelConfig& c) {
   d["text_positional_encoding"] = c.text_positional_encoding;
   d["fps"] = c.fps;
   d["max_frames"] = c.max_frames;
+  d["contact_outputs"] = c.contact_outputs;
   return d;
 }
 
@@ -35,6 +36,7 @@ py::dict loss_to_dict(const sinc::LossTerms& l) {
   d["kl_text_motion"] = l.kl_text_motion;
   d["kl_motion_text"] = l.kl_motion_text;
   d["latent"] = l.latent;
+  d["contacts"] = l.contacts;
   return d;
 }
 
@@ -55,13 +57,14 @@ void bind_model(py::module_& mod) {
         return std::make_shared<sinc::Model>(sinc::Model::load(p));
       }, py::arg("path"), "Loads a checkpoint (model.sinc); the word-vector store is found beside it or in the models dir.")
       .def("generate", [](const sinc::Model& model, const std::vector<std::string>& actions, double seconds, int samples,
-                          uint64_t seed, const std::string& method, bool mean) {
+                          uint64_t seed, const std::string& method, bool mean, bool foot_lock) {
         sinc::GenerateParams p = sinc::generate_params_default();
         p.actions = actions;
         p.seconds = seconds;
         p.samples = samples;
         p.seed = seed;
         p.mean = mean;
+        p.foot_lock = foot_lock;
         p.method = sinc::generate_method_from_name(method);
         if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
         if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
@@ -71,9 +74,10 @@ void bind_model(py::module_& mod) {
         py::gil_scoped_release release;
         return model.generate(p);
       }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
-         py::arg("method") = "sinc", py::arg("mean") = false,
+         py::arg("method") = "sinc", py::arg("mean") = false, py::arg("foot_lock") = true,
          "Motions for simultaneous actions: method 'sinc' (one joint text), 'compose' (each action alone, then\n"
-         "composited by the labeler's parts) or 'single' (actions joined with 'while').")
+         "composited by the labeler's parts) or 'single' (actions joined with 'while'). foot_lock pins the\n"
+         "feet where the model predicts contact (two-bone leg IK).")
       .def("encode_text", [](const sinc::Model& model, const std::vector<std::string>& texts) {
         std::vector<float> z;
         {
@@ -114,7 +118,9 @@ void bind_model(py::module_& mod) {
   mod.def("train", [](const std::string& dataset_path, const std::string& out_dir, const std::string& config,
                       double max_minutes, int epochs, int batch_size, double p_synthetic, bool single_only,
                       bool random_compose, uint64_t seed, bool resume, const py::object& progress,
-                      bool crop_from_start, const std::string& init_from) {
+                      bool crop_from_start, const std::string& init_from, const std::string& text_recon,
+                      const std::string& motion_latent, const std::vector<std::string>& contents,
+                      const std::vector<std::string>& focus, int focus_repeat, int health_every) {
     if (out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::TrainParams p = sinc::train_params_default();
     p.out_dir = out_dir;
@@ -126,6 +132,13 @@ void bind_model(py::module_& mod) {
     p.random_compose = random_compose;
     p.crop_from_start = crop_from_start;
     p.init_from = init_from;
+    p.text_recon = text_recon;
+    p.motion_latent = motion_latent;
+    p.train_contents = contents;
+    p.focus_contents = focus;
+    p.focus_repeat = focus_repeat;
+    if (health_every >= 0) p.health_every_steps = health_every;
+    sinc::train_params_validate(p);
     p.seed = seed;
     p.resume = resume;
     sinc::TrainCallback callback;
@@ -165,7 +178,9 @@ void bind_model(py::module_& mod) {
   }, py::arg("dataset"), py::arg("out_dir"), py::arg("config") = "default", py::arg("max_minutes") = -1.0,
      py::arg("epochs") = 0, py::arg("batch_size") = 0, py::arg("p_synthetic") = -1.0, py::arg("single_only") = false,
      py::arg("random_compose") = false, py::arg("seed") = 0, py::arg("resume") = false, py::arg("progress") = py::none(),
-     py::arg("crop_from_start") = false, py::arg("init_from") = "",
+     py::arg("crop_from_start") = false, py::arg("init_from") = "", py::arg("text_recon") = "full",
+     py::arg("motion_latent") = "sample", py::arg("contents") = std::vector<std::string>(),
+     py::arg("focus") = std::vector<std::string>(), py::arg("focus_repeat") = 1, py::arg("health_every") = -1,
      "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
      "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
 }

@@ -16,6 +16,7 @@ SINC_BIND(bind_parts);
 SINC_BIND(bind_rotations);
 SINC_BIND(bind_motion);
 SINC_BIND(bind_kinematics);
+SINC_BIND(bind_gait);
 SINC_BIND(bind_armature);
 SINC_BIND(bind_features);
 SINC_BIND(bind_text);
@@ -41,6 +42,7 @@ PYBIND11_MODULE(_native, m) {
   bind_rotations(m);
   bind_motion(m);  // before every binding that takes or returns Motion
   bind_kinematics(m);
+  bind_gait(m);
   bind_armature(m);
   bind_resample(m);
   bind_features(m);

@@ -89,7 +89,7 @@ def cmd_generate(args) -> int:
         sinc._native.set_num_threads(args.threads)
     t0 = time.perf_counter()
     motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
-                            method=args.method, model=model, mean=args.mean)
+                            method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock)
     elapsed = time.perf_counter() - t0
     for i, m in enumerate(motions):
         for kind, path in _generate_outputs(args, len(motions), i):
@@ -179,6 +179,10 @@ def cmd_data(args) -> int:
     return EXIT_OK
 
 
+def _split_commas(text: str | None) -> list[str]:
+    return [t.strip() for t in (text or "").split(",") if t.strip()]
+
+
 def cmd_train(args) -> int:
     import sinc
     sinc._native.set_num_threads(args.threads)
@@ -197,7 +201,10 @@ def cmd_train(args) -> int:
     sinc._native.train(args.data, args.out, args.config, -1.0 if args.max_minutes is None else args.max_minutes,
                        args.epochs or 0, args.batch_size or 0, -1.0 if args.p_synthetic is None else args.p_synthetic,
                        args.single_only, args.random_compose, args.seed, args.resume, progress,
-                       crop_from_start=args.crop_from_start, init_from=args.init_from or "")
+                       crop_from_start=args.crop_from_start, init_from=args.init_from or "",
+                       text_recon=args.text_recon, motion_latent=args.motion_latent,
+                       contents=_split_commas(args.contents), focus=_split_commas(args.focus),
+                       focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -231,6 +238,8 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--method", choices=("sinc", "compose", "single"), default="sinc")
     g.add_argument("--mean", action="store_true", help="use the latent mean (deterministic)")
+    g.add_argument("--no-foot-lock", action="store_true",
+                   help="the model's raw legs (default: feet pinned where the model predicts contact)")
     g.add_argument("--model", help="model checkpoint (default: the shipped model)")
     g.add_argument("--threads", type=int, default=1)
     g.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
@@ -286,6 +295,14 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--crop-from-start", action="store_true",
                    help="crops begin at each clip's first frame (anchors the gait phase)")
     t.add_argument("--init-from", help="start from this checkpoint's weights (fresh optimiser)")
+    t.add_argument("--text-recon", choices=("full", "encoder", "off"), default="full",
+                   help="text-branch reconstruction trains encoder+decoder (full), the text encoder only, or is off")
+    t.add_argument("--motion-latent", choices=("sample", "mean"), default="sample",
+                   help="the motion branch decodes a posterior sample or its mean")
+    t.add_argument("--contents", help="train only on these content labels (comma-separated)")
+    t.add_argument("--focus", help="oversample these content labels (comma-separated) ...")
+    t.add_argument("--focus-repeat", type=int, default=1, help="... this many times per epoch")
+    t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")
     t.add_argument("--threads", type=int, default=1)

@@ -17,6 +17,7 @@
 #include "model/training_data.h"
 #include "sinc/error.h"
 #include "sinc/features.h"
+#include "sinc/foot_contact.h"
 #include "sinc/model.h"
 #include "sinc/skeleton.h"
 
@@ -150,6 +151,7 @@ TEST_F(ModelTest, OverfitsAHandfulOfClips) {
     const auto& clip = data.clips[i];
     sinc::GenerateParams p = params_for(clip.texts[0], 2.0, 1);
     p.mean = true;
+    p.foot_lock = false;  // the model's own output is what is compared
     auto gen = model.generate(p);
     ASSERT_EQ(gen[0].frames(), 40);
     auto fg = sinc::motion_to_features(gen[0]);
@@ -446,4 +448,140 @@ TEST_F(ModelTest, CropsStartAtFrameZeroOnlyWhenAsked) {
     if (anchored) EXPECT_EQ(at_start, 20);
     else EXPECT_LT(at_start, 5);  // 16 possible starts: a few draws may hit frame 0
   }
+}
+
+namespace {
+// One collated batch of the tiny clips (normalised with the model's statistics).
+sinc::detail::Batch tiny_batch(const sinc::Model& model, const sinc::Dataset& data) {
+  std::vector<const sinc::Clip*> clips;
+  for (const auto& c : data.clips) clips.push_back(&c);
+  sinc::detail::SampleSettings s;
+  s.p_synthetic = 0.0;
+  s.crop_from_start = true;
+  sinc::Labeler labeler(tiny_vectors());
+  sinc::detail::SampleMaker maker(clips, s, labeler);
+  std::vector<sinc::detail::Sample> samples;
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < maker.size(); ++i) samples.push_back(maker.make(i, rng, model.normalizer(), 30));
+  return sinc::detail::collate(samples, *tiny_vectors(), torch::kCPU);
+}
+
+std::map<std::string, torch::Tensor> decoder_gradients(sinc::Model& model, const sinc::detail::Batch& batch,
+                                                       const sinc::detail::LossSettings& settings) {
+  auto& vae = *model.impl().vae;
+  vae.train();
+  vae.zero_grad();
+  at::Generator gen = at::detail::createCPUGenerator(11);
+  sinc::detail::compute_loss(vae, batch, gen, settings).total.backward();
+  std::map<std::string, torch::Tensor> out;
+  for (auto& p : vae.decoder->named_parameters()) out[p.key()] = p.value().grad().clone();
+  return out;
+}
+}  // namespace
+
+// text_recon "encoder": the text branch's reconstruction reaches the text encoder, never the
+// decoder, so the decoder's gradient is exactly the motion branch's ("off").
+TEST_F(ModelTest, EncoderOnlyTextReconstructionLeavesTheDecoderToTheMotionBranch) {
+  sinc::ModelConfig c = tiny_config();
+  c.dropout = 0.0;  // deterministic forward passes
+  sinc::Model model(c, tiny_vectors(), 2);
+  sinc::Dataset data = tiny_dataset();
+  std::vector<std::vector<float>> f;
+  for (auto& clip : data.clips) f.push_back(sinc::motion_to_features(clip.motion));
+  model.set_normalizer(sinc::Normalizer::fit(f));
+  const auto batch = tiny_batch(model, data);
+  sinc::detail::LossSettings encoder_only{sinc::detail::TextRecon::EncoderOnly, true};
+  sinc::detail::LossSettings off{sinc::detail::TextRecon::Off, true};
+  sinc::detail::LossSettings full{sinc::detail::TextRecon::Full, true};
+  auto g_encoder = decoder_gradients(model, batch, encoder_only);
+  auto g_off = decoder_gradients(model, batch, off);
+  auto g_full = decoder_gradients(model, batch, full);
+  double differs_from_full = 0;
+  for (auto& [name, g] : g_off) {
+    EXPECT_LT((g_encoder[name] - g).abs().max().item<float>(), 1e-6) << name;
+    differs_from_full = std::max(differs_from_full, (g_full[name] - g).abs().max().item<double>());
+  }
+  EXPECT_GT(differs_from_full, 1e-4);  // the reference objective does train the decoder from text
+  // The text encoder still learns in "encoder" mode and not at all in "off" mode.
+  auto& vae = *model.impl().vae;
+  vae.zero_grad();
+  sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), encoder_only).total.backward();
+  EXPECT_GT(vae.text_encoder->projection->weight.grad().abs().sum().item<float>(), 0.f);
+  vae.zero_grad();
+  sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), off).total.backward();
+  auto g = vae.text_encoder->projection->weight.grad();
+  EXPECT_TRUE(!g.defined() || g.abs().sum().item<float>() == 0.f);
+  // The decoder's parameters are trainable again afterwards.
+  for (auto& p : vae.decoder->parameters()) EXPECT_TRUE(p.requires_grad());
+}
+
+TEST_F(ModelTest, ContactOutputsAreTrainedAndDecoded) {
+  sinc::Model model = fresh_model();
+  ASSERT_EQ(model.config().contact_outputs, 4);
+  const auto batch = tiny_batch(model, tiny_dataset());
+  EXPECT_EQ(batch.contacts.size(2), sinc::kNumContacts);
+  auto out = sinc::detail::compute_loss(*model.impl().vae, batch, at::detail::createCPUGenerator(1));
+  EXPECT_GT(out.terms.contacts, 0.0);  // BCE of random logits
+  std::vector<float> z(2 * 64, 0.1f);
+  std::vector<std::vector<float>> contacts;
+  auto motions = model.decode(z, 25, true, &contacts);
+  ASSERT_EQ(contacts.size(), 2u);
+  ASSERT_EQ(contacts[0].size(), 25u * sinc::kNumContacts);
+  for (float p : contacts[0]) EXPECT_TRUE(p >= 0.f && p <= 1.f);
+  // Foot lock is on by default and can be turned off; both are deterministic.
+  auto params = params_for("walk forward");
+  auto locked = flatten(model.generate(params));
+  params.foot_lock = false;
+  auto raw = flatten(model.generate(params));
+  EXPECT_EQ(raw, flatten(model.generate(params)));
+  EXPECT_EQ(locked.size(), raw.size());
+  // A config text written before contact outputs existed means 0 (old checkpoints load).
+  auto old = sinc::model_config_from_text("name old\nlatent_dim 64\n", "old");
+  EXPECT_EQ(old.contact_outputs, 0);
+  EXPECT_THROW(sinc::model_config_from_text("contact_outputs 3\n", "x"), sinc::Error);
+}
+
+TEST_F(ModelTest, TrainingOptionsAreChecked) {
+  sinc::TrainParams tp = sinc::train_params_default();
+  sinc::train_params_validate(tp);
+  tp.text_recon = "decoder";
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  tp = sinc::train_params_default();
+  tp.motion_latent = "median";
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  tp = sinc::train_params_default();
+  tp.focus_repeat = 0;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  // --contents naming no clip is an error that names the labels.
+  tp = quick_train_params(temp_dir("contents"), 1);
+  tp.train_contents = {"moonwalk"};
+  try {
+    sinc::train_model(tiny_dataset(), tiny_config(), tp, tiny_vectors());
+    FAIL() << "no clip with the label";
+  } catch (const sinc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("moonwalk"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ModelTest, HealthLinesGoToTheTrainingLog) {
+  sinc::TrainParams tp = quick_train_params(temp_dir("health"), 1);
+  tp.health_every_steps = 1;
+  tp.text_recon = "encoder";
+  tp.motion_latent = "mean";
+  sinc::train_model(tiny_dataset(), tiny_config(), tp, tiny_vectors());
+  std::ifstream log(tp.out_dir + "/train.jsonl");
+  std::string line;
+  int health = 0;
+  bool config_names_options = false;
+  while (std::getline(log, line)) {
+    if (line.find("\"type\":\"config\"") != std::string::npos)
+      config_names_options = line.find("\"text_recon\":\"encoder\"") != std::string::npos &&
+                             line.find("\"motion_latent\":\"mean\"") != std::string::npos;
+    if (line.find("\"type\":\"health\"") == std::string::npos) continue;
+    ++health;
+    EXPECT_NE(line.find("\"walk forward\":{\"thigh_swing_deg\":"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"cadence\":"), std::string::npos) << line;
+  }
+  EXPECT_TRUE(config_names_options);
+  EXPECT_EQ(health, 2);  // 4 train clips at batch 2: two steps
 }

@@ -41,6 +41,10 @@ struct ModelConfig {
   bool text_positional_encoding = false;  // SINC code: none on the text side; TEMOS: yes
   double fps = 20.0;                   // model frame rate (training data is resampled to it)
   int max_frames = 400;                // longest sequence the model generates (20 s at 20 fps)
+  // Foot-contact outputs of the decoder (sinc/foot_contact.h: L/R ankle, L/R foot), trained on
+  // labels from the real data and used by foot lock; 0 for models trained before they existed
+  // (a config text without the key means 0).
+  int contact_outputs = 0;
 };
 // CPU default (chosen by measured throughput, see models/default/README.md).
 ModelConfig model_config_default();
@@ -82,13 +86,37 @@ struct TrainParams {
                                        //   ignored when resuming
   std::string device = "cpu";          // "cpu" or "cuda" (only when torch::cuda::is_available())
   int max_val_clips = 256;             // validation subset (deterministic) per epoch
+  // How the objective reaches the decoder (issue "Motion that steps"). With random crop
+  // phases a text cannot know the gait's phase, so its reconstruction through the shared
+  // decoder teaches the decoder to output the phase average (straight legs):
+  //   "full"    text-branch reconstruction trains text encoder and decoder (the reference);
+  //   "encoder" it trains the text encoder only (the decoder is shaped by the motion branch);
+  //   "off"     no text-branch terms at all (a motion autoencoder, e.g. a first stage).
+  std::string text_recon = "full";
+  // What the motion branch decodes: "sample" z ~ N(mu, sigma) (the reference) or "mean" z = mu
+  // (posterior noise measured to swamp the gait's phase).
+  std::string motion_latent = "sample";
+  // Train only on clips with these content labels (empty = all); the normaliser is still fitted
+  // on the whole train split, so a later stage on all clips keeps the same statistics.
+  std::vector<std::string> train_contents;
+  bool normalizer_on_contents = false;  // fit the normaliser on the train_contents clips instead
+  // Clips with these content labels appear focus_repeat times per epoch (oversampling).
+  std::vector<std::string> focus_contents;
+  int focus_repeat = 1;
+  // Every N steps a "health" line in train.jsonl: latent spread across crop offsets against
+  // sigma, and the gait figures (sinc/gait.h) of reconstructed walks/runs and of text prompts
+  // decoded from their mean. 0 = never.
+  int health_every_steps = 250;
 };
+// Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
+void train_params_validate(const TrainParams& p);
 TrainParams train_params_default();
 
 // Loss terms of one step (SPEC §4 weights applied in `total`).
 struct LossTerms {
   double total = 0, recons_text = 0, recons_motion = 0;
   double kl_text = 0, kl_motion = 0, kl_text_motion = 0, kl_motion_text = 0, latent = 0;
+  double contacts = 0;  // foot-contact BCE of both branches (0 for models without contact outputs)
 };
 
 struct TrainProgress {
@@ -121,6 +149,9 @@ struct GenerateParams {
   bool mean = false;                   // true: use mu (deterministic, samples identical)
   GenerateMethod method = GENERATE_SINC;
   bool fast = true;                    // exact speed-ups (single-token cross-attention, cached block)
+  // Foot lock (sinc/foot_contact.h) with the model's contact outputs; models without them use
+  // contacts estimated from the motion's own feet (height and speed).
+  bool foot_lock = true;
 };
 GenerateParams generate_params_default();
 
@@ -143,7 +174,10 @@ class Model {
   // Text -> latent mean (samples x latent_dim floats) and decoding a latent; for tests/eval.
   std::vector<float> encode_text_mean(const std::vector<std::string>& texts) const;
   std::vector<float> encode_motion_mean(const std::vector<Motion>& motions) const;
-  std::vector<Motion> decode(const std::vector<float>& z, int frames, bool fast = true) const;
+  // contacts (optional): per motion, frames * 4 foot-contact probabilities (sinc/foot_contact.h);
+  // left empty for a model without contact outputs.
+  std::vector<Motion> decode(const std::vector<float>& z, int frames, bool fast = true,
+                             std::vector<std::vector<float>>* contacts = nullptr) const;
 
   const ModelConfig& config() const;
   const Normalizer& normalizer() const;

@@ -4,6 +4,7 @@
 
 #include "sinc/compose.h"
 #include "sinc/error.h"
+#include "sinc/foot_contact.h"
 #include "sinc/resample.h"
 #include "sinc/text.h"
 #include "training_data.h"
@@ -62,12 +63,16 @@ Batch collate(const std::vector<Sample>& samples, const WordVectors& v, torch::D
   const int64_t B = static_cast<int64_t>(samples.size());
   auto f = torch::zeros({B, longest, kFeatureDim});
   auto valid = torch::zeros({B, longest}, torch::kBool);
+  auto contacts = torch::zeros({B, longest, kNumContacts});
   for (int64_t i = 0; i < B; ++i) {
     const auto& s = samples[i];
     std::memcpy(f[i].data_ptr<float>(), s.features.data(), s.features.size() * sizeof(float));
+    if (!s.contacts.empty())
+      std::memcpy(contacts[i].data_ptr<float>(), s.contacts.data(), s.contacts.size() * sizeof(float));
     valid[i].narrow(0, 0, s.frames).fill_(true);
   }
   b.features = f.to(device);
+  b.contacts = contacts.to(device);
   b.valid = valid.to(device);
   fill_words(b, texts, v, device);
   return b;
@@ -177,6 +182,7 @@ Sample SampleMaker::make(int index, std::mt19937_64& rng, const Normalizer& norm
   }
   s.frames = motion.frames();
   s.features = motion_to_features(motion);
+  s.contacts = foot_contact_labels(joint_track_from_motion(motion));
   if (norm.valid()) norm.apply(s.features.data(), s.frames);
   return s;
 }

@@ -17,6 +17,7 @@ ModelConfig model_config_default() {
   c.text_layers = 4;
   c.motion_layers = 3;
   c.decoder_layers = 3;
+  c.contact_outputs = 4;
   return c;
 }
 
@@ -29,6 +30,7 @@ ModelConfig model_config_reference() {
   c.text_layers = 6;
   c.motion_layers = 6;
   c.decoder_layers = 6;
+  c.contact_outputs = 4;
   return c;
 }
 
@@ -45,7 +47,8 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "dropout " << c.dropout << "\n"
     << "text_positional_encoding " << (c.text_positional_encoding ? 1 : 0) << "\n"
     << "fps " << c.fps << "\n"
-    << "max_frames " << c.max_frames << "\n";
+    << "max_frames " << c.max_frames << "\n"
+    << "contact_outputs " << c.contact_outputs << "\n";
   return s.str();
 }
 
@@ -63,6 +66,7 @@ void config_validate(const ModelConfig& c, const std::string& where) {
   if (!(c.dropout >= 0 && c.dropout < 1)) bad("dropout", "must be in [0, 1)");
   if (!(c.fps > 0 && c.fps <= 240)) bad("fps", "must be in (0, 240]");
   if (c.max_frames < 2 || c.max_frames > 100000) bad("max_frames", "must be in [2, 100000]");
+  if (c.contact_outputs != 0 && c.contact_outputs != 4) bad("contact_outputs", "must be 0 or 4");
 }
 }  // namespace
 
@@ -74,6 +78,7 @@ ModelConfig model_config_by_name(const std::string& name_or_path) {
 
 ModelConfig model_config_from_text(const std::string& text, const std::string& where) {
   ModelConfig c = model_config_default();
+  c.contact_outputs = 0;  // absent in files written before contact outputs existed
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -97,6 +102,7 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
       else if (key == "text_positional_encoding") c.text_positional_encoding = std::stoi(value) != 0;
       else if (key == "fps") c.fps = std::stod(value);
       else if (key == "max_frames") c.max_frames = std::stoi(value);
+      else if (key == "contact_outputs") c.contact_outputs = std::stoi(value);
       else throw Error(where + ":" + std::to_string(line_no) + ": unknown key '" + key + "'");
     } catch (const std::logic_error&) {
       throw Error(where + ":" + std::to_string(line_no) + ": bad value '" + value + "' for '" + key + "'");
@@ -115,6 +121,20 @@ ModelConfig model_config_from_file(const std::string& path) {
 }
 
 TrainParams train_params_default() { return TrainParams(); }
+
+void train_params_validate(const TrainParams& p) {
+  auto one_of = [](const std::string& v, std::initializer_list<const char*> ok) {
+    for (const char* o : ok) if (v == o) return true;
+    return false;
+  };
+  if (!one_of(p.text_recon, {"full", "encoder", "off"}))
+    throw Error("train: text_recon must be full, encoder or off, got '" + p.text_recon + "'");
+  if (!one_of(p.motion_latent, {"sample", "mean"}))
+    throw Error("train: motion_latent must be sample or mean, got '" + p.motion_latent + "'");
+  if (p.focus_repeat < 1 || p.focus_repeat > 100)
+    throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
+  if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
+}
 GenerateParams generate_params_default() { return GenerateParams(); }
 
 GenerateMethod generate_method_from_name(const std::string& name) {

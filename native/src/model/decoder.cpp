@@ -1,5 +1,5 @@
 // Motion decoder: one query per frame = sinusoidal positional encoding, memory = z (one
-// token), transformer decoder, Linear(d -> 135), padded frames set to 0.
+// token), transformer decoder, Linear(d -> 135 + contact outputs), padded frames set to 0.
 #include "model_impl.h"
 
 namespace sinc {
@@ -9,7 +9,7 @@ MotionDecoderImpl::MotionDecoderImpl(const ModelConfig& c) : dim(c.latent_dim), 
   layers = register_module("layers", torch::nn::ModuleList());
   for (int i = 0; i < c.decoder_layers; ++i)
     layers->push_back(DecoderLayer(c.latent_dim, c.num_heads, c.ff_size, c.dropout));
-  final_layer = register_module("final_layer", torch::nn::Linear(c.latent_dim, kFeatureDim));
+  final_layer = register_module("final_layer", torch::nn::Linear(c.latent_dim, kFeatureDim + c.contact_outputs));
 }
 
 torch::Tensor MotionDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast) {

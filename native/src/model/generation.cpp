@@ -6,14 +6,17 @@
 #include "model_impl.h"
 #include "sinc/compose.h"
 #include "sinc/error.h"
+#include "sinc/foot_contact.h"
 #include "sinc/labeler.h"
 #include "sinc/text.h"
 
 namespace sinc {
 
 namespace {
-std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normalizer& norm, double fps) {
-  auto cpu = out.to(torch::kCPU).contiguous();
+// Decoder output [B,T,135 + C] -> motions; contact probabilities (frames * 4 each) when C > 0.
+std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normalizer& norm, double fps,
+                                        std::vector<std::vector<float>>* contacts) {
+  auto cpu = out.to(torch::kCPU).narrow(-1, 0, kFeatureDim).contiguous();
   const int64_t B = cpu.size(0), T = cpu.size(1);
   std::vector<Motion> motions;
   for (int64_t i = 0; i < B; ++i) {
@@ -21,13 +24,22 @@ std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normaliz
     norm.inverse(f.data(), static_cast<int>(T));
     motions.push_back(features_to_motion(f.data(), static_cast<int>(T), fps));
   }
+  if (contacts) {
+    contacts->clear();
+    if (out.size(-1) > kFeatureDim) {
+      auto p = torch::sigmoid(out.to(torch::kCPU).narrow(-1, kFeatureDim, kNumContacts)).contiguous();
+      for (int64_t i = 0; i < B; ++i)
+        contacts->emplace_back(p[i].data_ptr<float>(), p[i].data_ptr<float>() + T * kNumContacts);
+    }
+  }
   return motions;
 }
 
 bool blank(const std::string& s) { return s.find_first_not_of(" \t\r\n") == std::string::npos; }
 }  // namespace
 
-std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool fast) const {
+std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool fast,
+                                  std::vector<std::vector<float>>* contacts) const {
   const int64_t d = impl_->config.latent_dim;
   check(!z.empty() && z.size() % d == 0, "decode: z must hold a multiple of latent_dim floats");
   check(frames >= 1 && frames <= impl_->config.max_frames,
@@ -45,7 +57,7 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
     auto valid = torch::ones({B, frames}, torch::TensorOptions().dtype(torch::kBool).device(impl_->device));
     out = impl_->vae->decoder->forward(zt, valid, false);
   }
-  return features_to_motions(out, impl_->normalizer, impl_->config.fps);
+  return features_to_motions(out, impl_->normalizer, impl_->config.fps, contacts);
 }
 
 std::vector<Motion> Model::generate(const GenerateParams& p) const {
@@ -111,12 +123,15 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
       double eps = p.mean ? 0.0 : normal(rng);
       z[s * d + k] = static_cast<float>(mu[k] + std::exp(0.5 * logvar[k]) * eps);
     }
-  if (p.mean) {  // one decode, copied: identical samples (batched rows can differ in the last bit)
-    z.resize(d);
-    std::vector<Motion> one = decode(z, frames, p.fast);
-    return std::vector<Motion>(p.samples, one[0]);
-  }
-  return decode(z, frames, p.fast);
+  if (p.mean) z.resize(d);  // one decode, copied: identical samples (batched rows can differ in the last bit)
+  std::vector<std::vector<float>> contacts;
+  std::vector<Motion> motions = decode(z, frames, p.fast, &contacts);
+  if (p.foot_lock)
+    for (size_t i = 0; i < motions.size(); ++i)
+      motions[i] = foot_lock(motions[i], contacts.empty() ? foot_contact_labels(joint_track_from_motion(motions[i]))
+                                                          : contacts[i]);
+  if (p.mean) return std::vector<Motion>(p.samples, motions[0]);
+  return motions;
 }
 
 }  // namespace sinc

@@ -9,13 +9,24 @@ namespace {
 constexpr double kWeightRecons = 1.0;
 constexpr double kWeightKl = 3.2e-4;
 constexpr double kWeightLatent = 1e-5;
+constexpr double kWeightContacts = 1.0;  // not in the reference: foot-contact outputs (ours)
 
-// Smooth-L1 (beta 1) averaged over valid frames only (padding does not dilute the loss).
-torch::Tensor masked_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target,
-                               const torch::Tensor& valid) {
-  auto per = torch::smooth_l1_loss(pred, target, at::Reduction::None, 1.0);  // [B,T,F]
+torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid) {  // per [B,T,F]
   auto w = valid.unsqueeze(-1).to(per.dtype());
   return (per * w).sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
+}
+
+// Smooth-L1 (beta 1) of the feature channels, averaged over valid frames only (padding does not
+// dilute the loss); the decoder's contact logits (channels past 135) are scored by BCE.
+torch::Tensor masked_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target,
+                               const torch::Tensor& valid) {
+  return masked_mean(torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0), valid);
+}
+
+torch::Tensor masked_contact_bce(const torch::Tensor& pred, const torch::Tensor& labels, const torch::Tensor& valid) {
+  if (pred.size(-1) <= kFeatureDim) return torch::zeros({}, pred.options());
+  auto logits = pred.narrow(-1, kFeatureDim, pred.size(-1) - kFeatureDim);
+  return masked_mean(torch::binary_cross_entropy_with_logits(logits, labels, {}, {}, at::Reduction::None), valid);
 }
 
 torch::Tensor reparameterise(const Distribution& d, c10::optional<at::Generator> gen) {
@@ -36,25 +47,58 @@ torch::Tensor kl_standard(const Distribution& q) {
   return 0.5 * (torch::exp(q.logvar) + q.mu.pow(2) - 1.0 - q.logvar);
 }
 
-LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> gen) {
-  auto text = vae.text_encoder->forward(batch.words, batch.word_valid);
-  auto motion = vae.motion_encoder->forward(batch.features, batch.valid);
-  auto z_text = reparameterise(text, gen);
-  auto z_motion = reparameterise(motion, gen);
-  auto out_text = vae.decoder->forward(z_text, batch.valid, true);
-  auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
+LossSettings loss_settings_from(const TrainParams& p) {
+  LossSettings s;
+  s.text_recon = p.text_recon == "encoder" ? TextRecon::EncoderOnly
+                 : p.text_recon == "off"   ? TextRecon::Off
+                                           : TextRecon::Full;
+  s.motion_mean = p.motion_latent == "mean";
+  return s;
+}
 
-  auto rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
+namespace {
+// The decoder run with its parameters outside the graph: the gradient reaches z (the text
+// encoder) but not the decoder's weights.
+torch::Tensor decode_frozen(MotionDecoderImpl& decoder, const torch::Tensor& z, const torch::Tensor& valid) {
+  std::vector<torch::Tensor> params = decoder.parameters();
+  for (auto& p : params) p.set_requires_grad(false);
+  auto out = decoder.forward(z, valid, true);
+  for (auto& p : params) p.set_requires_grad(true);
+  return out;
+}
+}  // namespace
+
+LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> gen,
+                        const LossSettings& settings) {
+  const bool with_text = settings.text_recon != TextRecon::Off;
+  Distribution text;
+  torch::Tensor z_text;
+  if (with_text) {  // drawn before the motion's noise, as the reference orders them
+    text = vae.text_encoder->forward(batch.words, batch.word_valid);
+    z_text = reparameterise(text, gen);
+  }
+  auto motion = vae.motion_encoder->forward(batch.features, batch.valid);
+  auto z_motion = settings.motion_mean ? motion.mu : reparameterise(motion, gen);
+  auto zero = torch::zeros({}, motion.mu.options());
+  torch::Tensor rec_t = zero, kl_t = zero, kl_tm = zero, kl_mt = zero, lat = zero, contacts = zero;
+  if (with_text) {
+    auto out_text = settings.text_recon == TextRecon::Full ? vae.decoder->forward(z_text, batch.valid, true)
+                                                           : decode_frozen(*vae.decoder, z_text, batch.valid);
+    rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
+    contacts = masked_contact_bce(out_text, batch.contacts, batch.valid);
+    kl_t = kl_standard(text).mean();
+    kl_tm = kl_normal(text, motion).mean();
+    kl_mt = kl_normal(motion, text).mean();
+    lat = torch::smooth_l1_loss(z_text, z_motion, at::Reduction::Mean, 1.0);
+  }
+  auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
   auto rec_m = masked_smooth_l1(out_motion, batch.features, batch.valid);
-  auto kl_t = kl_standard(text).mean();
   auto kl_m = kl_standard(motion).mean();
-  auto kl_tm = kl_normal(text, motion).mean();
-  auto kl_mt = kl_normal(motion, text).mean();
-  auto lat = torch::smooth_l1_loss(z_text, z_motion, at::Reduction::Mean, 1.0);
+  contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +
-              kWeightLatent * lat;
+              kWeightLatent * lat + kWeightContacts * contacts;
   auto v = [](const torch::Tensor& t) { return t.detach().item<double>(); };
   out.terms.total = v(out.total);
   out.terms.recons_text = v(rec_t);
@@ -64,6 +108,7 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   out.terms.kl_text_motion = v(kl_tm);
   out.terms.kl_motion_text = v(kl_mt);
   out.terms.latent = v(lat);
+  out.terms.contacts = v(contacts);
   return out;
 }
 

@@ -105,7 +105,8 @@ TORCH_MODULE(MotionEncoder);
 // --- decoder.cpp ---
 struct MotionDecoderImpl : torch::nn::Module {
   MotionDecoderImpl(const ModelConfig& c);
-  // z [B,d], valid [B,T] -> features [B,T,135], padded frames 0. Reference path (training).
+  // z [B,d], valid [B,T] -> [B,T,135 + contact_outputs]: features, then contact logits;
+  // padded frames 0. Reference path (training).
   torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast = true);
   // Inference, all samples the same length, eval mode: first self-attention block cached per
   // length (it sees only positional encodings) plus the single-key cross-attention.
@@ -127,15 +128,25 @@ struct Batch {
   torch::Tensor valid;       // [B,T] bool
   torch::Tensor words;       // [B,L,100]
   torch::Tensor word_valid;  // [B,L] bool
+  torch::Tensor contacts;    // [B,T,4] 0/1 foot-contact labels (sinc/foot_contact.h), zero padded
 };
 struct LossOutput {
   torch::Tensor total;
   LossTerms terms;
 };
 struct VaeImpl;
+// Which terms reach which module (TrainParams::text_recon / motion_latent).
+enum class TextRecon { Full, EncoderOnly, Off };
+struct LossSettings {
+  TextRecon text_recon = TextRecon::Full;
+  bool motion_mean = false;  // the motion branch decodes mu instead of a sample
+};
+LossSettings loss_settings_from(const TrainParams& p);
 // SPEC §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,
-// latent smooth-L1 at 1e-5. generator may be undefined (global RNG).
-LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> generator);
+// latent smooth-L1 at 1e-5. generator may be undefined (global RNG). The default settings are
+// the reference objective.
+LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> generator,
+                        const LossSettings& settings = LossSettings());
 torch::Tensor kl_normal(const Distribution& q, const Distribution& p);  // elementwise
 torch::Tensor kl_standard(const Distribution& q);
 
@@ -168,6 +179,7 @@ struct Sample {
   int frames = 0;
   std::string text;
   bool synthetic = false;
+  std::vector<float> contacts;  // frames * 4 labels of the (composed) motion; may be empty
 };
 // Words of a text as frozen vectors (known words only).
 std::vector<std::vector<float>> text_word_vectors(const WordVectors& v, const std::string& text);

@@ -10,6 +10,7 @@
 #include "sinc/error.h"
 #include "sinc/log.h"
 #include "training_data.h"
+#include "training_health.h"
 
 namespace sinc {
 
@@ -29,14 +30,15 @@ std::string terms_json(const LossTerms& t) {
   s << "{\"total\":" << t.total << ",\"recons_text\":" << t.recons_text
     << ",\"recons_motion\":" << t.recons_motion << ",\"kl_text\":" << t.kl_text
     << ",\"kl_motion\":" << t.kl_motion << ",\"kl_text_motion\":" << t.kl_text_motion
-    << ",\"kl_motion_text\":" << t.kl_motion_text << ",\"latent\":" << t.latent << "}";
+    << ",\"kl_motion_text\":" << t.kl_motion_text << ",\"latent\":" << t.latent
+    << ",\"contacts\":" << t.contacts << "}";
   return s.str();
 }
 
 void accumulate(LossTerms& sum, const LossTerms& t, double w) {
   sum.total += w * t.total; sum.recons_text += w * t.recons_text; sum.recons_motion += w * t.recons_motion;
   sum.kl_text += w * t.kl_text; sum.kl_motion += w * t.kl_motion; sum.kl_text_motion += w * t.kl_text_motion;
-  sum.kl_motion_text += w * t.kl_motion_text; sum.latent += w * t.latent;
+  sum.kl_motion_text += w * t.kl_motion_text; sum.latent += w * t.latent; sum.contacts += w * t.contacts;
 }
 
 LossTerms scaled(LossTerms t, double f) {
@@ -78,7 +80,7 @@ ResumeState read_state(const std::string& path) {
 
 LossTerms validate(detail::VaeImpl& vae, const detail::SampleMaker& val, const Normalizer& norm,
                    const WordVectors& vectors, int batch_size, int max_clips, uint64_t seed,
-                   torch::Device device) {
+                   torch::Device device, const detail::LossSettings& settings) {
   torch::NoGradGuard no_grad;
   vae.eval();
   LossTerms sum;
@@ -93,12 +95,29 @@ LossTerms validate(detail::VaeImpl& vae, const detail::SampleMaker& val, const N
     auto batch = detail::collate(samples, vectors, device);
     c10::optional<at::Generator> g;
     if (device.is_cpu()) g = gen;
-    auto out = detail::compute_loss(vae, batch, g);
+    auto out = detail::compute_loss(vae, batch, g, settings);
     accumulate(sum, out.terms, static_cast<double>(samples.size()));
     done += static_cast<int>(samples.size());
   }
   vae.train();
   return scaled(sum, done ? 1.0 / done : 0.0);
+}
+bool contains(const std::vector<std::string>& list, const std::string& x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+std::string json_list(const std::vector<std::string>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ",\"" : "\"") + v[i] + "\"";
+  return s + "]";
+}
+
+// Normaliser statistics over whole clips at the model's frame rate.
+Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps) {
+  std::vector<std::vector<float>> features;
+  for (const Clip* c : clips)
+    features.push_back(motion_to_features(std::abs(c->motion.fps - fps) < 1e-9 ? c->motion : resample(c->motion, fps)));
+  return Normalizer::fit(features);
 }
 }  // namespace
 
@@ -109,6 +128,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   check(params.learning_rate > 0, "train: learning_rate must be > 0");
   check(params.min_crop_seconds > 0 && params.max_crop_seconds >= params.min_crop_seconds,
         "train: need 0 < min_crop_seconds <= max_crop_seconds");
+  train_params_validate(params);
+  const detail::LossSettings loss_settings = detail::loss_settings_from(params);
   torch::Device device(torch::kCPU);
   if (params.device == "cuda") {
     check(torch::cuda::is_available(), "train: --device cuda requested but this LibTorch has no usable CUDA");
@@ -133,9 +154,19 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   settings.crop_from_start = params.crop_from_start;
   settings.exclude_pairs = params.exclude_pairs;
   Labeler labeler(vectors);
-  auto train_clips = data.split("train");
+  const auto all_train_clips = data.split("train");
+  auto train_clips = all_train_clips;
   auto val_clips = data.split("val");
   check(!train_clips.empty(), "train: dataset has no 'train' clips");
+  if (!params.train_contents.empty()) {
+    auto keep = [&](const Clip* c) { return contains(params.train_contents, c->content); };
+    train_clips.erase(std::remove_if(train_clips.begin(), train_clips.end(), [&](const Clip* c) { return !keep(c); }),
+                      train_clips.end());
+    val_clips.erase(std::remove_if(val_clips.begin(), val_clips.end(), [&](const Clip* c) { return !keep(c); }),
+                    val_clips.end());
+    check(!train_clips.empty(), "train: no 'train' clip has one of the --contents labels " +
+                                    json_list(params.train_contents));
+  }
   detail::SampleMaker train_set(train_clips, settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -155,7 +186,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                 "', which differs from the config asked for ('" + config.name + "')");
   // A new model fits the normaliser; a resumed or initialised one keeps the statistics its
   // weights were trained with.
-  if (!resuming && !initialising) model.set_normalizer(Normalizer::fit(train_set.all_features()));
+  if (!resuming && !initialising) model.set_normalizer(
+      fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips, config.fps));
   auto& impl = model.impl();
   impl.vae->to(device);
   impl.device = device;
@@ -193,6 +225,11 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
                      << ",\"crop_from_start\":" << (params.crop_from_start ? "true" : "false")
                      << ",\"init_from\":\"" << (initialising ? params.init_from : "") << "\""
+                     << ",\"text_recon\":\"" << params.text_recon << "\",\"motion_latent\":\""
+                     << params.motion_latent << "\",\"contents\":" << json_list(params.train_contents)
+                     << ",\"focus_contents\":" << json_list(params.focus_contents)
+                     << ",\"focus_repeat\":" << params.focus_repeat
+                     << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 
   auto save_all = [&]() {
@@ -206,8 +243,15 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     impl.vae->train();
   };
 
-  const int n = train_set.size();
+  // One epoch's clip indices: focus clips repeated (oversampled), the rest once.
+  std::vector<int> epoch_clips_base;
+  for (int i = 0; i < train_set.size(); ++i) {
+    const int times = contains(params.focus_contents, train_clips[i]->content) ? params.focus_repeat : 1;
+    for (int k = 0; k < times; ++k) epoch_clips_base.push_back(i);
+  }
+  const int n = static_cast<int>(epoch_clips_base.size());
   const int64_t steps_per_epoch = (n + params.batch_size - 1) / params.batch_size;
+  const detail::HealthProbe probe = detail::health_probe_make(train_clips, config.fps);
   const auto t0 = Clock::now();
   const double elapsed_before = state.elapsed_s;
   auto session_s = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -217,8 +261,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   impl.vae->train();
 
   for (; state.epoch < params.epochs && !stop; ++state.epoch) {
-    std::vector<int> order(n);
-    std::iota(order.begin(), order.end(), 0);
+    std::vector<int> order = epoch_clips_base;
     std::mt19937_64 order_rng(mix(params.seed, 0xE0000000ull + state.epoch));
     std::shuffle(order.begin(), order.end(), order_rng);
     LossTerms epoch_sum;
@@ -233,7 +276,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
         samples.push_back(train_set.make(order[i], rng, norm, crop));
       auto batch = detail::collate(samples, *vectors, device);
       optimizer.zero_grad();
-      auto out = detail::compute_loss(*impl.vae, batch, c10::nullopt);
+      auto out = detail::compute_loss(*impl.vae, batch, c10::nullopt, loss_settings);
       if (!std::isfinite(out.terms.total))
         throw Error("train: loss is not finite at step " + std::to_string(state.global_step));
       out.total.backward();
@@ -258,6 +301,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
         log << "{\"type\":\"step\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
             << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
             << ",\"loss\":" << terms_json(out.terms) << "}\n" << std::flush;
+      if (params.health_every_steps > 0 && (state.global_step + 1) % params.health_every_steps == 0)
+        log << detail::health_json(model, probe, state.global_step + 1) << "\n" << std::flush;
       if (params.checkpoint_minutes > 0 && session_s() - last_checkpoint >= params.checkpoint_minutes * 60.0) {
         ++state.step_in_epoch; ++state.global_step;  // the saved state is "after this step"
         save_all();
@@ -274,7 +319,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
     pr.loss = scaled(epoch_sum, epoch_clips ? 1.0 / epoch_clips : 0.0);
     if (val_set) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
-                                        params.max_val_clips, params.seed, device);
+                                        params.max_val_clips, params.seed, device, loss_settings);
     log << "{\"type\":\"epoch\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
         << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
         << ",\"train\":" << terms_json(pr.loss);

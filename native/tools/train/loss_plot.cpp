@@ -34,79 +34,134 @@ double nice_spacing(double span, int target) {
 }
 }  // namespace
 
+namespace {
+struct Series {
+  std::vector<std::pair<double, double>> points;
+  unsigned colour;
+  double width;
+  bool dots;
+  const char* label;
+};
+
+// One chart of `series` over steps [0, xmax] in the image band [top, top + height): a log
+// scale with grid lines at 1, 2, 5 x 10^k, or a linear one from 0 with "nice" ticks.
+void draw_panel(sinc::RgbImage& img, int top, int height, double xmax, const std::vector<Series>& series,
+                bool log_scale, const std::string& title) {
+  const int W = img.width(), L = 60, R = 20, T = top + 30, B = top + height - 40;
+  const unsigned ink = 0x202020, grey = 0x707070;
+  img.text(L, top + 8, title, ink);
+  double ymin = 1e30, ymax = -1e30;
+  for (const auto& s : series)
+    for (auto [x, y] : s.points) { ymin = std::min(ymin, y); ymax = std::max(ymax, y); }
+  if (ymin > ymax) { img.text(L + 20, (T + B) / 2, "NOTHING LOGGED YET", grey); return; }
+  double lo, hi;
+  if (log_scale) {
+    lo = std::floor(std::log10(ymin));
+    hi = std::ceil(std::log10(ymax));
+    if (hi <= lo) hi = lo + 1;
+  } else {
+    lo = 0;
+    hi = std::max(1e-9, ymax) * 1.1;
+  }
+  auto X = [&](double x) { return L + (W - L - R) * x / xmax; };
+  auto Y = [&](double y) {
+    const double v = log_scale ? std::log10(std::max(y, 1e-30)) : y;
+    return T + (B - T) * (hi - v) / (hi - lo);
+  };
+  auto hline = [&](double y, unsigned colour) {
+    img.line(L, Y(y), W - R, Y(y), 1, colour);
+    const std::string label = short_number(y);
+    img.text(L - 6 - sinc::RgbImage::text_width(label), static_cast<int>(Y(y)) - 5, label, grey);
+  };
+  if (log_scale) {
+    for (double e = lo; e <= hi; e += 1)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double y = m * std::pow(10.0, e);
+        if (std::log10(y) > hi + 1e-9) break;
+        hline(y, m == 1.0 ? 0xB0B0B0 : 0xE4E4E4);
+      }
+  } else {
+    const double step = nice_spacing(hi, 5);
+    for (double y = 0; y <= hi + 1e-9; y += step) hline(y, 0xD8D8D8);
+  }
+  const double spacing = nice_spacing(xmax, 8);
+  for (double st = 0; st <= xmax + 1e-9; st += spacing) {
+    img.line(X(st), B, X(st), B + 4, 1, ink);
+    const std::string label = short_number(st);
+    img.text(static_cast<int>(X(st)) - sinc::RgbImage::text_width(label) / 2, B + 8, label, grey);
+  }
+  img.text(W - R - sinc::RgbImage::text_width("STEP"), B + 28, "STEP", ink);
+  img.line(L, T, L, B, 1, ink);
+  img.line(L, B, W - R, B, 1, ink);
+  for (const auto& s : series) {
+    for (size_t i = 0; i < s.points.size(); ++i) {
+      if (s.dots) img.disc(X(s.points[i].first), Y(s.points[i].second), 3.5, s.colour);
+      if (i) img.line(X(s.points[i - 1].first), Y(s.points[i - 1].second), X(s.points[i].first),
+                      Y(s.points[i].second), s.width, s.colour);
+    }
+  }
+  int x = W - R - 60;  // legend, right to left along the title line
+  for (auto it = series.rbegin(); it != series.rend(); ++it) {
+    x -= sinc::RgbImage::text_width(it->label) + 36;
+    img.line(x, top + 14, x + 20, top + 14, 2.5, it->colour);
+    img.text(x + 24, top + 10, it->label, ink);
+  }
+}
+
+// Exponential moving average (batches differ in crop length, so the raw loss is noisy).
+std::vector<std::pair<double, double>> smoothed(const std::vector<std::pair<double, double>>& v) {
+  std::vector<std::pair<double, double>> out;
+  double ema = v.empty() ? 0 : v[0].second;
+  for (const auto& [x, y] : v) {
+    ema = 0.9 * ema + 0.1 * y;
+    out.emplace_back(x, ema);
+  }
+  return out;
+}
+}  // namespace
+
 void write_loss_curve(const std::string& jsonl_path, const std::string& png_path) {
   std::ifstream f(jsonl_path);
   if (!f) throw sinc::Error(jsonl_path + ": cannot open training log");
-  std::vector<std::pair<double, double>> train, val;
+  std::vector<std::pair<double, double>> train, val, swing_real, swing_recon, swing_text;
   std::string line;
   while (std::getline(f, line)) {
+    const double s = json_number(line, "step");
+    if (!std::isfinite(s)) continue;
     if (line.find("\"type\":\"step\"") != std::string::npos) {
-      double s = json_number(line, "step"), l = json_number(line, "total", line.find("\"loss\""));
-      if (std::isfinite(s) && std::isfinite(l) && l > 0) train.emplace_back(s, l);
+      double l = json_number(line, "total", line.find("\"loss\""));
+      if (std::isfinite(l) && l > 0) train.emplace_back(s, l);
     } else if (line.find("\"type\":\"epoch\"") != std::string::npos) {
       auto v = line.find("\"val\"");
       if (v == std::string::npos) continue;
-      double s = json_number(line, "step"), l = json_number(line, "total", v);
-      if (std::isfinite(s) && std::isfinite(l) && l > 0) val.emplace_back(s, l);
+      double l = json_number(line, "total", v);
+      if (std::isfinite(l) && l > 0) val.emplace_back(s, l);
+    } else if (line.find("\"type\":\"health\"") != std::string::npos) {
+      auto add = [&](std::vector<std::pair<double, double>>& to, const char* section) {
+        const auto at = line.find(section);
+        if (at == std::string::npos) return;
+        const double v = json_number(line, "thigh_swing_deg", at);
+        if (std::isfinite(v)) to.emplace_back(s, v);
+      };
+      add(swing_real, "\"real\"");
+      add(swing_recon, "\"reconstructed\"");
+      add(swing_text, "\"walk forward\"");
     }
   }
-  const int W = 900, H = 500, L = 60, R = 20, T = 30, B = 40;
-  const unsigned ink = 0x202020, grey = 0x707070, train_raw = 0xA8C4EC, train_avg = 0x1F4FA0, val_colour = 0xD03030;
+  const int W = 900, H = 860;
   sinc::RgbImage img(W, H);
-  img.text(L, 8, "TOTAL LOSS, LOG SCALE", ink);
-  if (train.empty()) {
-    img.text(L + 20, H / 2, "NO LOGGED STEPS YET", grey);
-    img.write_png(png_path);
-    return;
-  }
-  double xmax = 1, ymin = 1e30, ymax = -1e30;
-  for (auto* series : {&train, &val})
-    for (auto [x, y] : *series) { xmax = std::max(xmax, x); ymin = std::min(ymin, y); ymax = std::max(ymax, y); }
-  double lo = std::floor(std::log10(ymin)), hi = std::ceil(std::log10(ymax));
-  if (hi <= lo) hi = lo + 1;
-  auto X = [&](double x) { return L + (W - L - R) * x / xmax; };
-  auto Y = [&](double y) { return T + (H - T - B) * (hi - std::log10(y)) / (hi - lo); };
-  // Horizontal grid at 1, 2, 5 x 10^k (darker at powers of ten), labelled on the left.
-  for (double e = lo; e <= hi; e += 1)
-    for (double m : {1.0, 2.0, 5.0}) {
-      const double y = m * std::pow(10.0, e);
-      if (std::log10(y) > hi + 1e-9) break;
-      img.line(L, Y(y), W - R, Y(y), 1, m == 1.0 ? 0xB0B0B0 : 0xE4E4E4);
-      const std::string label = short_number(y);
-      img.text(L - 6 - sinc::RgbImage::text_width(label), static_cast<int>(Y(y)) - 5, label, grey);
-    }
-  // Step ticks along the bottom.
-  const double spacing = nice_spacing(xmax, 8);
-  for (double s = 0; s <= xmax + 1e-9; s += spacing) {
-    img.line(X(s), H - B, X(s), H - B + 4, 1, ink);
-    const std::string label = short_number(s);
-    img.text(static_cast<int>(X(s)) - sinc::RgbImage::text_width(label) / 2, H - B + 8, label, grey);
-  }
-  img.text(W - R - sinc::RgbImage::text_width("STEP"), H - 12, "STEP", ink);
-  img.line(L, T, L, H - B, 1, ink);
-  img.line(L, H - B, W - R, H - B, 1, ink);
-  for (size_t i = 1; i < train.size(); ++i)
-    img.line(X(train[i - 1].first), Y(train[i - 1].second), X(train[i].first), Y(train[i].second), 1, train_raw);
-  // Exponential moving average over logged steps (batches differ in crop length, so raw is noisy).
-  double ema = train[0].second, prev_x = train[0].first, prev_y = ema;
-  for (size_t i = 1; i < train.size(); ++i) {
-    ema = 0.9 * ema + 0.1 * train[i].second;
-    img.line(X(prev_x), Y(prev_y), X(train[i].first), Y(ema), 2.5, train_avg);
-    prev_x = train[i].first;
-    prev_y = ema;
-  }
-  for (size_t i = 0; i < val.size(); ++i) {
-    img.disc(X(val[i].first), Y(val[i].second), 3.5, val_colour);
-    if (i) img.line(X(val[i - 1].first), Y(val[i - 1].second), X(val[i].first), Y(val[i].second), 2.5, val_colour);
-  }
-  // Legend, top right.
-  int x = W - R - 330;
-  img.line(x, 14, x + 20, 14, 1, train_raw);
-  x += 24 + img.text(x + 24, 10, "TRAIN", ink);
-  img.line(x + 12, 14, x + 32, 14, 2.5, train_avg);
-  x += 36 + img.text(x + 36, 10, "TRAIN AVG", ink);
-  img.line(x + 12, 14, x + 32, 14, 2.5, val_colour);
-  img.text(x + 36, 10, "VAL / EPOCH", ink);
+  double xmax = 1;
+  for (auto* v : {&train, &val, &swing_text})
+    for (auto [x, y] : *v) xmax = std::max(xmax, x);
+  draw_panel(img, 0, 500, xmax,
+             {{train, 0xA8C4EC, 1, false, "TRAIN"}, {smoothed(train), 0x1F4FA0, 2.5, false, "TRAIN AVG"},
+              {val, 0xD03030, 2.5, true, "VAL / EPOCH"}},
+             true, "TOTAL LOSS, LOG SCALE");
+  draw_panel(img, 500, 360, xmax,
+             {{swing_real, 0x909090, 1.5, false, "REAL PROBE CROPS"},
+              {swing_recon, 0x1F4FA0, 2.5, true, "RECONSTRUCTED"},
+              {swing_text, 0xD03030, 2.5, true, "TEXT WALK FORWARD"}},
+             false, "GAIT HEALTH: THIGH SWING, DEGREES");
   img.write_png(png_path);
 }
 

@@ -1,0 +1,122 @@
+#include "sinc/foot_contact.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sinc/error.h"
+#include "sinc/kinematics.h"
+#include "sinc/rotations.h"
+#include "sinc/skeleton.h"
+
+namespace sinc {
+
+std::vector<float> foot_contact_labels(const JointTrack& t, const ContactParams& p) {
+  joint_track_validate(t, "foot_contact_labels");
+  std::vector<float> out(static_cast<size_t>(t.frames) * kNumContacts, 0.f);
+  for (int f = 0; f < t.frames; ++f) {
+    const int a = std::max(0, f - 1), b = std::min(t.frames - 1, f + 1);
+    for (int c = 0; c < kNumContacts; ++c) {
+      const int j = kContactJoints[c];
+      const double height = c < 2 ? p.ankle_height : p.foot_height;
+      double speed = 0;
+      if (b > a) {
+        const Vec3 d = t.at(b, j) - t.at(a, j);
+        speed = std::hypot(d.x(), d.y()) * t.fps / (b - a);
+      }
+      out[static_cast<size_t>(f) * kNumContacts + c] = (t.at(f, j).z() < height && speed < p.contact_speed) ? 1.f : 0.f;
+    }
+  }
+  return out;
+}
+
+namespace {
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+struct Pin {
+  double weight = 0;
+  Vec3 at = Vec3::Zero();
+};
+
+// Per frame, the strongest pin of one ankle (weight 0 = free).
+std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, int joint, const std::vector<float>& contacts,
+                            int column, const FootLockParams& p) {
+  std::vector<Pin> pins(frames);
+  int f = 0;
+  while (f < frames) {
+    if (contacts[static_cast<size_t>(f) * kNumContacts + column] <= p.threshold) { ++f; continue; }
+    int e = f;
+    while (e + 1 < frames && contacts[static_cast<size_t>(e + 1) * kNumContacts + column] > p.threshold) ++e;
+    if (e - f + 1 >= p.min_frames) {
+      Vec3 mean = Vec3::Zero();
+      for (int k = f; k <= e; ++k) mean += pos[static_cast<size_t>(k) * 22 + joint];
+      mean /= (e - f + 1);
+      for (int k = std::max(0, f - p.blend_frames); k <= std::min(frames - 1, e + p.blend_frames); ++k) {
+        double w = 1.0;
+        if (k < f) w = smoothstep(static_cast<double>(k - (f - p.blend_frames - 1)) / (p.blend_frames + 1));
+        if (k > e) w = smoothstep(static_cast<double>((e + p.blend_frames + 1) - k) / (p.blend_frames + 1));
+        if (w > pins[k].weight) pins[k] = {w, mean};
+      }
+    }
+    f = e + 1;
+  }
+  return pins;
+}
+
+// Knee position for an ankle at `target` with the hip fixed: in the plane of hip, target and the
+// original knee (the pole), at the thigh's and shin's lengths (reach clamped).
+Vec3 solve_knee(const Vec3& hip, const Vec3& knee, const Vec3& ankle, Vec3& target) {
+  const double l1 = (knee - hip).norm(), l2 = (ankle - knee).norm();
+  Vec3 to = target - hip;
+  double d = to.norm();
+  const double lo = std::abs(l1 - l2) + 1e-4, hi = (l1 + l2) * 0.9999;
+  const Vec3 u = d > 1e-9 ? Vec3(to / d) : Vec3((ankle - hip).normalized());
+  d = std::clamp(d, lo, hi);
+  target = hip + u * d;
+  Vec3 pole = (knee - hip) - (knee - hip).dot(u) * u;
+  if (pole.norm() < 1e-9) pole = u.unitOrthogonal();
+  pole.normalize();
+  const double along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
+  const double radius = std::sqrt(std::max(0.0, l1 * l1 - along * along));
+  return hip + u * along + pole * radius;
+}
+}  // namespace
+
+Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const FootLockParams& p) {
+  m.validate("foot_lock");
+  check(m.num_joints >= 22, "foot_lock: motion needs 22 joints");
+  const int T = m.frames();
+  check(contacts.size() == static_cast<size_t>(T) * kNumContacts,
+        "foot_lock: contacts hold " + std::to_string(contacts.size()) + " values, expected frames * 4 = " +
+            std::to_string(static_cast<size_t>(T) * kNumContacts));
+  for (float c : contacts) check(std::isfinite(c), "foot_lock: contact value is not finite");
+  check(p.blend_frames >= 0 && p.min_frames >= 1, "foot_lock: blend_frames must be >= 0 and min_frames >= 1");
+  const std::vector<Vec3> pos = forward_kinematics(m, 22);
+  const std::vector<Mat3> rot = global_rotations(m, -1, 22);
+  Motion out = m;
+  const int hips[2] = {SMPL_LEFT_HIP, SMPL_RIGHT_HIP}, knees[2] = {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE};
+  const int ankles[2] = {SMPL_LEFT_ANKLE, SMPL_RIGHT_ANKLE};
+  for (int side = 0; side < 2; ++side) {
+    const auto pins = ankle_pins(pos, T, ankles[side], contacts, side, p);
+    for (int t = 0; t < T; ++t) {
+      if (pins[t].weight <= 0) continue;
+      auto P = [&](int j) { return pos[static_cast<size_t>(t) * 22 + j]; };
+      auto G = [&](int j) { return rot[static_cast<size_t>(t) * 22 + j]; };
+      const Vec3 hip = P(hips[side]), knee = P(knees[side]), ankle = P(ankles[side]);
+      Vec3 target = ankle + pins[t].weight * (pins[t].at - ankle);
+      const Vec3 new_knee = solve_knee(hip, knee, ankle, target);
+      const Mat3 turn_thigh = rotation_between(knee - hip, new_knee - hip);
+      const Mat3 turn_shin = rotation_between(turn_thigh * (ankle - knee), target - new_knee);
+      const Mat3 g_hip = turn_thigh * G(hips[side]);
+      const Mat3 g_knee = turn_shin * turn_thigh * G(knees[side]);
+      out.set_rotation(t, hips[side], G(SMPL_PELVIS).transpose() * g_hip);
+      out.set_rotation(t, knees[side], g_hip.transpose() * g_knee);
+      out.set_rotation(t, ankles[side], g_knee.transpose() * G(ankles[side]));  // foot keeps its world orientation
+    }
+  }
+  return out;
+}
+
+}  // namespace sinc

@@ -1,0 +1,114 @@
+// Training health (issue "Motion that steps"): figures that show at once whether the model is
+// learning gait, logged every N steps as one JSON line.
+#include "training_health.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sinc/gait.h"
+
+namespace sinc {
+namespace detail {
+
+namespace {
+constexpr double kProbeCropSeconds = 3.0;
+constexpr int kProbeOffsets = 6;
+constexpr double kTextSeconds = 5.0;
+
+void gait_json(std::ostringstream& s, const GaitFigures& g) {
+  s << "{\"thigh_swing_deg\":" << g.thigh_swing_deg << ",\"cadence\":" << g.cadence
+    << ",\"stance_slip\":" << (std::isfinite(g.stance_slip) ? g.stance_slip : -1.0)
+    << ",\"travel_along_facing_m\":" << g.travel_along_facing_m << ",\"turn_deg\":" << g.turn_deg << "}";
+}
+
+GaitFigures mean_figures(const std::vector<GaitFigures>& v) {
+  GaitFigures m;
+  int slip_n = 0;
+  for (const auto& g : v) {
+    m.thigh_swing_deg += g.thigh_swing_deg / v.size();
+    m.cadence += g.cadence / v.size();
+    m.travel_along_facing_m += g.travel_along_facing_m / v.size();
+    m.turn_deg += g.turn_deg / v.size();
+    if (std::isfinite(g.stance_slip)) { m.stance_slip += g.stance_slip; ++slip_n; }
+  }
+  m.stance_slip = slip_n ? m.stance_slip / slip_n : NAN;
+  return m;
+}
+}  // namespace
+
+HealthProbe health_probe_make(const std::vector<const Clip*>& clips, double fps) {
+  HealthProbe probe;
+  const int crop = static_cast<int>(std::lround(kProbeCropSeconds * fps));
+  for (const char* content : {"walk", "run"}) {
+    int taken = 0;
+    for (const Clip* c : clips) {
+      if (c->content != content || taken == 2) continue;
+      Motion m = std::abs(c->motion.fps - fps) < 1e-9 ? c->motion : resample(c->motion, fps);
+      if (m.frames() < crop + kProbeOffsets * 2) continue;
+      probe.clips.push_back(std::move(m));
+      ++taken;
+    }
+  }
+  probe.crop_frames = crop;
+  probe.prompts = {"walk forward", "run forward", "walk backwards", "walk in a circle"};
+  return probe;
+}
+
+std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
+  auto& impl = model.impl();
+  const double fps = model.config().fps;
+  std::ostringstream s;
+  s.precision(5);
+  s << "{\"type\":\"health\",\"step\":" << step;
+  if (!probe.clips.empty()) {
+    // Crops of each probe clip at several offsets: does mu follow the gait's phase (spread)
+    // or drown in the posterior noise (sigma)? And does the decoder step from mu?
+    double spread = 0, sigma = 0;
+    std::vector<GaitFigures> recon, real;
+    for (const Motion& clip : probe.clips) {
+      const int room = clip.frames() - probe.crop_frames;
+      std::vector<Sample> samples;
+      std::vector<Motion> crops;
+      for (int k = 0; k < kProbeOffsets; ++k) {
+        const int start = room * k / (kProbeOffsets - 1);
+        crops.push_back(clip.slice(start, start + probe.crop_frames));
+        Sample smp;
+        smp.features = motion_to_features(crops.back());
+        smp.frames = probe.crop_frames;
+        impl.normalizer.apply(smp.features.data(), smp.frames);
+        samples.push_back(std::move(smp));
+      }
+      torch::Tensor mu;
+      {
+        torch::NoGradGuard no_grad;
+        impl.vae->eval();
+        auto batch = collate(samples, *impl.vectors, impl.device);
+        auto d = impl.vae->motion_encoder->forward(batch.features, batch.valid);
+        mu = d.mu.to(torch::kCPU).contiguous();
+        spread += mu.std(0, /*unbiased=*/false).mean().item<double>() / probe.clips.size();
+        sigma += torch::exp(d.logvar * 0.5).mean().item<double>() / probe.clips.size();
+      }
+      std::vector<float> z(mu.data_ptr<float>(), mu.data_ptr<float>() + mu.numel());
+      for (const Motion& m : model.decode(z, probe.crop_frames, false))
+        recon.push_back(gait_figures(joint_track_from_motion(m)));
+      for (const Motion& m : crops) real.push_back(gait_figures(joint_track_from_motion(m)));
+    }
+    s << ",\"mu_spread\":" << spread << ",\"sigma\":" << sigma << ",\"real\":";
+    gait_json(s, mean_figures(real));
+    s << ",\"reconstructed\":";
+    gait_json(s, mean_figures(recon));
+  }
+  const int frames = std::min(model.config().max_frames, static_cast<int>(std::lround(kTextSeconds * fps)));
+  const auto motions = model.decode(model.encode_text_mean(probe.prompts), frames, false);
+  s << ",\"text\":{";
+  for (size_t i = 0; i < motions.size(); ++i) {
+    s << (i ? "," : "") << "\"" << probe.prompts[i] << "\":";
+    gait_json(s, gait_figures(joint_track_from_motion(motions[i])));
+  }
+  s << "}}";
+  impl.vae->train();
+  return s.str();
+}
+
+}  // namespace detail
+}  // namespace sinc

@@ -1,0 +1,45 @@
+// Gait figures, foot-contact labels and foot lock (sinc/gait.h, sinc/foot_contact.h).
+#include "common.h"
+#include "sinc/foot_contact.h"
+#include "sinc/gait.h"
+
+namespace sinc_py {
+
+void bind_gait(py::module_& mod) {
+  mod.def("gait_figures", [](const sinc::Motion& m) {
+    sinc::GaitFigures g;
+    {
+      py::gil_scoped_release release;
+      g = sinc::gait_figures(sinc::joint_track_from_motion(m));
+    }
+    py::dict d;
+    d["stance_slip"] = g.stance_slip;
+    d["cadence"] = g.cadence;
+    d["thigh_swing_deg"] = g.thigh_swing_deg;
+    d["travel_along_facing_m"] = g.travel_along_facing_m;
+    d["turn_deg"] = g.turn_deg;
+    d["pelvis_speed"] = g.pelvis_speed;
+    d["moving_frames"] = g.moving_frames;
+    d["seconds"] = g.seconds;
+    return d;
+  }, py::arg("motion"),
+     "Do the legs step? stance_slip (lower ankle speed / pelvis speed while moving, median; ~0 planted,\n"
+     "1 gliding, nan when never moving), cadence (steps/s), thigh_swing_deg, travel_along_facing_m, turn_deg.");
+  mod.def("foot_contact_labels", [](const sinc::Motion& m) {
+    std::vector<float> c;
+    {
+      py::gil_scoped_release release;
+      c = sinc::foot_contact_labels(sinc::joint_track_from_motion(m));
+    }
+    return to_numpy(std::move(c), {m.frames(), sinc::kNumContacts});
+  }, py::arg("motion"), "(T, 4) 0/1 contacts of left ankle, right ankle, left foot, right foot (height and speed).");
+  mod.def("foot_lock", [](const sinc::Motion& m, const py::object& contacts_in) {
+    CArray<float> c = require_array<float>(contacts_in, "contacts", {m.frames(), sinc::kNumContacts});
+    std::vector<float> flat(c.data(), c.data() + c.size());
+    py::gil_scoped_release release;
+    return sinc::foot_lock(m, flat);
+  }, py::arg("motion"), py::arg("contacts"),
+     "The motion with each ankle pinned while its contact (T, 4) exceeds 0.5 (two-bone leg IK, blended).");
+}
+
+}  // namespace sinc_py

@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Do generated legs step? The gait benchmark of issue "Motion that steps".
+
+Prints, for real test-split walks and runs and for generated prompts, the three gait figures
+(sinc.gait_figures, defined in native/include/sinc/gait.h):
+  stance slip   median (lower-ankle speed / pelvis speed) while the pelvis moves > 0.3 m/s:
+                ~0 planted feet, 1 a gliding body
+  cadence       switches of the lower ankle per second (2 cm hysteresis)
+  thigh swing   std of the thigh's sagittal angle in the body's facing frame, degrees
+plus travel along the frame-0 facing (negative = backwards) and the heading's turn.
+Generated rows are measured with foot lock OFF and ON (foot lock must not hide gliding legs).
+
+    PYTHONPATH=python /usr/bin/python3 scripts/gait.py [--model M.sinc] [--samples 3]
+        [--seconds 5] [--json out.json] [--data build/data-cache/dataset-20fps.bin]
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+import sinc
+
+PROMPTS = [
+    ["walk forward"],
+    ["walk in a circle"],
+    ["walk backwards"],
+    ["run forward"],
+    ["jog forward"],
+    ["stroll"],
+    ["walk forward", "wave with the right hand"],
+    ["walk forward", "raise both hands"],
+    ["walk forward", "drink from a bottle"],
+    ["run forward", "wave with the right hand"],
+]
+REAL_CONTENTS = {"walk": "walk (real, test split)", "run": "run (real, test split)",
+                 "walk-back": "walk backwards (real, test split)"}
+COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m", "turn_deg"]
+
+
+def mean_of(rows):
+    out = {}
+    for k in COLUMNS:
+        vals = [r[k] for r in rows if not (isinstance(r[k], float) and math.isnan(r[k]))]
+        out[k] = float(np.mean(vals)) if vals else float("nan")
+    out["n"] = len(rows)
+    return out
+
+
+def real_rows(data_path, fps, limit):
+    """Mean gait figures of real test-split clips per content (Bandai-Namco walks/runs)."""
+    if not os.path.exists(data_path):
+        print(f"gait: {data_path} not found (run `make data`): no real rows", file=sys.stderr)
+        return {}
+    rows = {}
+    for content, name in REAL_CONTENTS.items():
+        clips = sinc.dataset_clips(data_path, split="test", contents=[content])[:limit]
+        figures = [sinc.gait_figures(sinc.resample(c["motion"], fps)) for c in clips]
+        if figures:
+            rows[name] = mean_of(figures)
+    return rows
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", default=None, help="checkpoint (default: the shipped model)")
+    ap.add_argument("--samples", type=int, default=3)
+    ap.add_argument("--seconds", type=float, default=5.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--real-limit", type=int, default=14)
+    ap.add_argument("--data", default=os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"),
+                                                   "dataset-20fps.bin"))
+    ap.add_argument("--json", default=None)
+    args = ap.parse_args()
+    sinc._native.set_num_threads(1)
+    model = sinc.load_model(args.model)
+    results = real_rows(args.data, model.fps, args.real_limit)
+    for actions in PROMPTS:
+        for lock in (False, True):
+            motions = sinc.generate(actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
+                                    model=model, foot_lock=lock)
+            name = " + ".join(actions) + (" [foot lock]" if lock else "")
+            results[name] = mean_of([sinc.gait_figures(m) for m in motions])
+    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | turn ° |")
+    print("|---|---|---|---|---|---|")
+    for name, r in results.items():
+        print(f"| {name} | " + " | ".join(f"{r[c]:.2f}" for c in COLUMNS) + " |")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
+                       "seed": args.seed, "rows": results}, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

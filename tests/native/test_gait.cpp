@@ -1,0 +1,138 @@
+// Gait figures, foot-contact labels and foot lock on synthetic walks whose answers are known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sinc/error.h"
+#include "sinc/foot_contact.h"
+#include "sinc/gait.h"
+#include "sinc/kinematics.h"
+#include "sinc/rotations.h"
+#include "sinc/skeleton.h"
+
+namespace sinc {
+namespace {
+
+constexpr double kFps = 20.0;
+
+// A body facing world -Y whose pelvis travels along its facing at `speed`; each thigh swings
+// about the hip's X axis by `swing` radians at `hz` (the legs in anti-phase), knees straight.
+Motion stepping(int frames, double speed, double swing, double hz = 0.9) {
+  Motion m(frames, kFps);
+  for (int t = 0; t < frames; ++t) {
+    const double s = t / kFps, a = swing * std::sin(2 * M_PI * hz * s);
+    m.set_rotation(t, 0, y_up_to_z_up());
+    m.set_axis_angle(t, SMPL_LEFT_HIP, Vec3(a, 0, 0));
+    m.set_axis_angle(t, SMPL_RIGHT_HIP, Vec3(-a, 0, 0));
+    m.set_translation(t, Vec3(0, -speed * s, 0.92));
+  }
+  return m;
+}
+
+TEST(Gait, GlidingBodySlipsAtPelvisSpeedWithoutSteps) {
+  const GaitFigures g = gait_figures(joint_track_from_motion(stepping(100, 1.2, 0.0)));
+  EXPECT_NEAR(g.stance_slip, 1.0, 1e-6);
+  EXPECT_EQ(g.cadence, 0.0);
+  EXPECT_NEAR(g.thigh_swing_deg, 0.0, 1e-6);
+  // Along the facing: forwards (the rest pose faces -Y to within ~1 degree: hips and shoulders).
+  EXPECT_NEAR(g.travel_along_facing_m, 1.2 * 99 / kFps, 0.01);
+  EXPECT_NEAR(g.turn_deg, 0.0, 1e-9);
+  EXPECT_NEAR(g.pelvis_speed, 1.2, 1e-6);
+}
+
+TEST(Gait, SwingingLegsGiveSwingAndCadence) {
+  const double swing = 0.35;  // 20 degrees of amplitude: std = amplitude / sqrt(2)
+  const GaitFigures g = gait_figures(joint_track_from_motion(stepping(200, 1.2, swing)));
+  EXPECT_NEAR(g.thigh_swing_deg, swing / std::sqrt(2.0) * 180 / M_PI, 0.5);
+  // The lower ankle changes twice per cycle: 2 * 0.9 Hz.
+  EXPECT_NEAR(g.cadence, 1.8, 0.15);
+}
+
+TEST(Gait, BackwardsAndTurningAreSigned) {
+  Motion m = stepping(80, -1.0, 0.0);  // pelvis moves against its facing
+  EXPECT_LT(gait_figures(joint_track_from_motion(m)).travel_along_facing_m, -3.5);
+  for (int t = 0; t < m.frames(); ++t) m.set_rotation(t, 0, axis_rotation('Z', 0.02 * t) * y_up_to_z_up());
+  EXPECT_NEAR(gait_figures(joint_track_from_motion(m)).turn_deg, 0.02 * 79 * 180 / M_PI, 1e-6);
+}
+
+TEST(Gait, StandingStillHasNoSlip) {
+  const GaitFigures g = gait_figures(joint_track_from_motion(stepping(40, 0.0, 0.0)));
+  EXPECT_TRUE(std::isnan(g.stance_slip));
+  EXPECT_EQ(g.moving_frames, 0);
+  EXPECT_THROW(gait_figures(joint_track_from_motion(stepping(1, 0.0, 0.0))), Error);
+}
+
+TEST(FootContact, LabelsNeedLowAndSlowFeet) {
+  // Feet start at the floor: lower the body so the ankles are under the contact height.
+  Motion standing = stepping(30, 0.0, 0.0);
+  const auto pos = forward_kinematics(standing);
+  const double ankle_z = pos[SMPL_LEFT_ANKLE].z();
+  for (int t = 0; t < standing.frames(); ++t) standing.set_translation(t, standing.translation(t) - Vec3(0, 0, ankle_z - 0.08));
+  auto labels = foot_contact_labels(joint_track_from_motion(standing));
+  ASSERT_EQ(labels.size(), 30u * kNumContacts);
+  EXPECT_EQ(labels[0], 1.f);  // left ankle low and still
+  EXPECT_EQ(labels[1], 1.f);
+  Motion gliding = standing;
+  for (int t = 0; t < gliding.frames(); ++t) gliding.set_translation(t, gliding.translation(t) + Vec3(0, -0.05 * t, 0));
+  labels = foot_contact_labels(joint_track_from_motion(gliding));  // 1 m/s: too fast for contact
+  for (float v : labels) EXPECT_EQ(v, 0.f);
+}
+
+TEST(FootLock, PinsTheAnkleAndKeepsTheFootOrientation) {
+  const int T = 40;
+  Motion m = stepping(T, 0.6, 0.0);  // glides 1.2 m: the pinned ankle needs the knee to bend/stretch
+  for (int t = 0; t < T; ++t) m.set_axis_angle(t, SMPL_LEFT_KNEE, Vec3(0.3, 0, 0));  // reach to spare
+  std::vector<float> contacts(T * kNumContacts, 0.f);
+  for (int t = 10; t < 14; ++t) contacts[t * kNumContacts + 0] = 1.f;  // left ankle, 4 frames
+  FootLockParams p;
+  const Motion locked = foot_lock(m, contacts, p);
+  const auto before = forward_kinematics(m), after = forward_kinematics(locked);
+  const auto rot_before = global_rotations(m, -1), rot_after = global_rotations(locked, -1);
+  auto at = [](const std::vector<Vec3>& v, int t, int j) { return v[t * 22 + j]; };
+  // Inside the run the ankle stays at one place (the run's mean).
+  Vec3 mean = Vec3::Zero();
+  for (int t = 10; t < 14; ++t) mean += at(before, t, SMPL_LEFT_ANKLE) / 4.0;
+  for (int t = 10; t < 14; ++t) {
+    EXPECT_LT((at(after, t, SMPL_LEFT_ANKLE) - mean).norm(), 1e-6) << "frame " << t;
+    EXPECT_LT(rotation_angle_between(rot_after[t * 22 + SMPL_LEFT_ANKLE], rot_before[t * 22 + SMPL_LEFT_ANKLE]), 1e-9);
+    EXPECT_LT((at(after, t, SMPL_LEFT_HIP) - at(before, t, SMPL_LEFT_HIP)).norm(), 1e-12);  // pelvis untouched
+  }
+  // Far from the run (past the blend window) nothing changes; the right leg never does.
+  for (int t : {0, 5, 18, 39})
+    EXPECT_LT((at(after, t, SMPL_LEFT_ANKLE) - at(before, t, SMPL_LEFT_ANKLE)).norm(), 1e-12) << "frame " << t;
+  for (int t = 0; t < T; ++t)
+    EXPECT_LT((at(after, t, SMPL_RIGHT_ANKLE) - at(before, t, SMPL_RIGHT_ANKLE)).norm(), 1e-12);
+  // Blending: the frame just before the run moves part of the way, not all of it.
+  const double moved = (at(after, 9, SMPL_LEFT_ANKLE) - at(before, 9, SMPL_LEFT_ANKLE)).norm();
+  const double full = (mean - at(before, 9, SMPL_LEFT_ANKLE)).norm();
+  EXPECT_GT(moved, 0.2 * full);
+  EXPECT_LT(moved, 0.99 * full);
+  // Bone lengths are kept.
+  for (int t = 0; t < T; ++t)
+    EXPECT_NEAR((at(after, t, SMPL_LEFT_ANKLE) - at(after, t, SMPL_LEFT_KNEE)).norm(),
+                (at(before, t, SMPL_LEFT_ANKLE) - at(before, t, SMPL_LEFT_KNEE)).norm(), 1e-9);
+}
+
+TEST(FootLock, UnreachablePinStretchesToReachInsteadOfBreaking) {
+  const int T = 30;
+  Motion m = stepping(T, 3.0, 0.0);  // 3 m/s glide: a 20-frame pin is far out of reach
+  std::vector<float> contacts(T * kNumContacts, 0.f);
+  for (int t = 5; t < 25; ++t) contacts[t * kNumContacts + 1] = 1.f;
+  const Motion locked = foot_lock(m, contacts);
+  locked.validate("locked");
+  const auto after = forward_kinematics(locked);
+  for (int t = 0; t < T; ++t) EXPECT_TRUE(after[t * 22 + SMPL_RIGHT_ANKLE].allFinite());
+  // The stretched leg still glides: the slip is not hidden.
+  EXPECT_GT(gait_figures(joint_track_from_motion(locked)).stance_slip, 0.5);
+}
+
+TEST(FootLock, RejectsBadContacts) {
+  Motion m = stepping(10, 1.0, 0.0);
+  EXPECT_THROW(foot_lock(m, std::vector<float>(7, 0.f)), Error);
+  std::vector<float> c(10 * kNumContacts, 0.f);
+  c[3] = NAN;
+  EXPECT_THROW(foot_lock(m, c), Error);
+}
+
+}  // namespace
+}  // namespace sinc

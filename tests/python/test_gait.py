@@ -1,0 +1,67 @@
+"""Gait figures, foot-contact labels and foot lock through the package, on real walks and on
+the shipped model's output (issue "Motion that steps")."""
+import math
+
+import numpy as np
+import pytest
+
+import sinc
+
+
+def test_real_walk_steps(walk_bvh):
+    walk = sinc.load_bvh(walk_bvh).resample(20.0)
+    g = sinc.gait_figures(walk)
+    assert 1.2 < g["cadence"] < 2.6, g
+    assert g["thigh_swing_deg"] > 8.0, g
+    assert g["stance_slip"] < 0.35, g
+    assert g["travel_along_facing_m"] > 1.0, g  # a forward walk travels along its facing
+
+
+def test_real_wave_does_not_travel(wave_bvh):
+    g = sinc.gait_figures(sinc.load_bvh(wave_bvh).resample(20.0))
+    assert g["cadence"] < 0.5 and g["thigh_swing_deg"] < 5.0, g
+    assert g["moving_frames"] == 0 or g["stance_slip"] < 1.5
+
+
+def test_contact_labels_of_a_real_walk_alternate(walk_bvh):
+    walk = sinc.load_bvh(walk_bvh).resample(20.0)
+    c = sinc.foot_contact_labels(walk)
+    assert c.shape == (walk.frames, 4) and set(np.unique(c)) <= {0.0, 1.0}
+    left, right = c[:, 0], c[:, 1]
+    assert 0.2 < left.mean() < 0.9 and 0.2 < right.mean() < 0.9
+    assert np.count_nonzero(np.diff(left)) >= 4  # it lifts and plants again, repeatedly
+
+
+def test_foot_lock_pins_a_gliding_foot(walk_bvh):
+    walk = sinc.load_bvh(walk_bvh).resample(20.0).slice(0, 40)
+    contacts = np.zeros((walk.frames, 4), np.float32)
+    contacts[10:16, 0] = 1.0
+    locked = sinc.foot_lock(walk, contacts)
+    ankle = sinc.forward_kinematics(locked)[10:16, 7]
+    assert np.abs(ankle - ankle.mean(axis=0)).max() < 1e-3
+    with pytest.raises(sinc.SincError, match="contacts"):
+        sinc.foot_lock(walk, np.zeros((3, 4), np.float32))
+
+
+def test_gait_rejects_a_one_frame_motion():
+    with pytest.raises(sinc.SincError, match="frames"):
+        sinc.gait_figures(sinc.Motion(np.zeros((1, 22, 3)), np.zeros((1, 3)), 20.0))
+
+
+def test_generate_foot_lock_switch(model):
+    raw = sinc.generate("walk forward", seconds=3, seed=2, foot_lock=False)[0]
+    locked = sinc.generate("walk forward", seconds=3, seed=2)[0]  # on by default
+    again = sinc.generate("walk forward", seconds=3, seed=2)[0]
+    np.testing.assert_array_equal(locked.poses, again.poses)
+    # only the legs may change: pelvis path and upper body are the model's
+    np.testing.assert_array_equal(raw.trans, locked.trans)
+    legs = [1, 2, 4, 5, 7, 8]
+    others = [j for j in range(22) if j not in legs]
+    np.testing.assert_array_equal(raw.poses[:, others], locked.poses[:, others])
+    g = sinc.gait_figures(locked)
+    assert math.isnan(g["stance_slip"]) or g["stance_slip"] >= 0.0
+
+
+def test_dataset_clips_filters(tmp_path):
+    with pytest.raises(sinc.SincError):
+        sinc.dataset_clips(str(tmp_path / "missing.bin"))
