@@ -3,6 +3,7 @@
     blender -b --python addon/batch.py -- --action "walk in a circle" \
         --action "wave with the right hand" --seconds 5 --samples 3 --out out.blend \
         [--npz out.npz] [--bvh out.bvh] [--render preview.png] [--method sinc] [--seed 0]
+    blender -b --python addon/batch.py -- --timeline shot.json --out shot.blend
 
 ``--motion FILE`` (repeatable) puts existing .npz/.bvh/.amc motions on armatures instead of
 generating. With several samples, --npz/--bvh write one file per sample (name_1.npz, ...).
@@ -25,6 +26,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
                                 description="Generate SINC motions headless and save a .blend.")
     p.add_argument("--action", action="append", default=[], help="an action text (repeat for simultaneous actions)")
     p.add_argument("--motion", action="append", default=[], help="load this motion file instead of generating")
+    p.add_argument("--timeline", help="a JSON timeline file (entries with text, start, end, track, parts)")
     p.add_argument("--seconds", type=float, default=5.0)
     p.add_argument("--samples", type=int, default=1)
     p.add_argument("--seed", type=int, default=0)
@@ -39,10 +41,8 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--engine", default="auto", choices=("auto", "workbench", "cycles"))
     p.add_argument("--resolution", type=int, nargs=2, default=(960, 540), metavar=("W", "H"))
     args = p.parse_args(argv)
-    if not args.action and not args.motion:
-        p.error("give at least one --action (or --motion FILE)")
-    if args.action and args.motion:
-        p.error("--action and --motion do not mix")
+    if sum(bool(x) for x in (args.action, args.motion, args.timeline)) != 1:
+        p.error("give --action (repeatable), --motion FILE or --timeline FILE")
     return args
 
 
@@ -159,6 +159,14 @@ def run(args: argparse.Namespace) -> None:
     if args.motion:
         motions = [sinc.load(path) for path in args.motion]
         text = " + ".join(os.path.splitext(os.path.basename(p))[0] for p in args.motion)
+    elif args.timeline:
+        entries, options = sinc.load_timeline(args.timeline)
+        text, motions = generation.generate_timeline_motions(entries, samples=args.samples,
+                                                             seed=options.get("seed", args.seed),
+                                                             model_path=args.model,
+                                                             foot_lock=not args.no_foot_lock,
+                                                             seconds=options.get("seconds"),
+                                                             blend_seconds=options.get("blend_seconds"))
     else:
         text, motions = generation.generate_motions(args.action, seconds=args.seconds, samples=args.samples,
                                                     seed=args.seed, method=args.method, model_path=args.model,

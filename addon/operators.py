@@ -20,23 +20,39 @@ EXPORT_EXTENSIONS = {'NPZ': ".npz", 'BVH': ".bvh", 'FBX': ".fbx", 'GLTF': ".glb"
 # ---- plain functions ----------------------------------------------------------------------
 
 def generate_settings(context) -> dict:
-    """The panel's settings as keywords of generation.generate_motions."""
+    """The panel's settings as keywords of generation.generate_motions (or, with the timeline on,
+    of generation.generate_timeline_motions under the key "timeline")."""
     s = context.scene.sinc
     p = prefs.preferences(context)
     rows = [a for a in s.actions if a.text.strip()]
+    if s.use_timeline:
+        from . import generation
+        entries = generation.timeline_entries([a.text for a in rows], [tuple(a.parts) for a in rows],
+                                              [(a.start, a.end, a.track) for a in rows],
+                                              [a.use_auto_parts for a in rows])
+        return dict(timeline=entries, samples=s.samples, seed=s.seed, foot_lock=s.use_foot_lock,
+                    model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
+                    threads=(p.threads if p else None))
     return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
                 samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
                 model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
                 threads=(p.threads if p else None))
 
 
-def generate_to_scene(context, *, actions, parts=None, seconds=5.0, samples=1, seed=0, method="sinc",
-                      model_path=None, threads=None, spacing=1.5, with_mesh=True, foot_lock=True):
+def run_generation(settings: dict):
+    """(text, motions) for generate_settings()'s keywords: a timeline or simultaneous actions."""
+    from . import generation
+    settings = dict(settings)
+    entries = settings.pop("timeline", None)
+    if entries is not None:
+        return generation.generate_timeline_motions(entries, **settings)
+    return generation.generate_motions(**settings)
+
+
+def generate_to_scene(context, *, spacing=1.5, with_mesh=True, **settings):
     """Generates and adds one keyed SMPL armature per sample. Returns the armatures."""
-    from . import armature, generation
-    text, motions = generation.generate_motions(actions, parts, seconds=seconds, samples=samples, seed=seed,
-                                                method=method, model_path=model_path, threads=threads,
-                                                foot_lock=foot_lock)
+    from . import armature
+    text, motions = run_generation(settings)
     return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh)
 
 
@@ -190,7 +206,6 @@ class SINC_OT_generate(bpy.types.Operator):
         # changes happen here, on the main thread, once it is done.
         if bpy.app.background:
             return self.execute(context)
-        from . import generation
         try:
             self._settings = generate_settings(context)
         except Exception as exc:  # noqa: BLE001 - reported to the user
@@ -201,7 +216,7 @@ class SINC_OT_generate(bpy.types.Operator):
 
         def work(settings=self._settings, out=self._result):
             try:
-                out["value"] = generation.generate_motions(**settings)
+                out["value"] = run_generation(settings)
             except Exception as exc:  # noqa: BLE001 - handed to the main thread
                 out["error"] = exc
 
@@ -225,7 +240,8 @@ class SINC_OT_generate(bpy.types.Operator):
             return {'PASS_THROUGH'}
         if self._thread.is_alive():
             context.workspace.status_text_set(
-                f"SINC: generating {self._settings['samples']} x {self._settings['seconds']:.1f} s ... "
+                f"SINC: generating {self._settings['samples']} x "
+                f"{'timeline' if 'timeline' in self._settings else format(self._settings['seconds'], '.1f') + ' s'} ... "
                 f"{time.monotonic() - self._started:.1f} s (Esc to cancel)")
             return {'RUNNING_MODAL'}
         self._finish(context)

@@ -13,6 +13,49 @@ def _draw_parts(layout, owner, prop: str, enabled: bool = True) -> None:
         grid.prop(owner, prop, index=i, text=label, toggle=True)
 
 
+def _draw_pieces(layout, pieces) -> None:
+    """Lays (fraction, text-or-None) pieces out left to right in proportion: text pieces as boxed
+    bars, None as gaps (nested splits, the only proportional layout the UI API has)."""
+    if not pieces:
+        return
+    total = sum(f for f, _ in pieces)
+    fraction, text = pieces[0]
+    if len(pieces) == 1 or total <= 0:
+        target = layout
+    else:
+        split = layout.split(factor=max(0.01, min(0.99, fraction / total)), align=True)
+        target = split.column(align=True)
+        rest = split.column(align=True)
+    if text is None:
+        target.label(text="")
+    else:
+        target.box().label(text=text)
+    if len(pieces) > 1 and total > 0:
+        _draw_pieces(rest, pieces[1:])
+
+
+def draw_timeline(layout, actions) -> None:
+    """The timeline's tracks as bars on a time axis (one row per track)."""
+    rows = [a for a in actions if a.text.strip()]
+    if not rows:
+        return
+    total = max(a.end for a in rows)
+    box = layout.box()
+    box.label(text=f"Timeline: 0 - {total:.1f} s, {len({a.track for a in rows})} track(s)", icon='SEQ_STRIP_DUPLICATE')
+    for track in sorted({a.track for a in rows}):
+        pieces, cursor = [], 0.0
+        for a in sorted((a for a in rows if a.track == track), key=lambda a: a.start):
+            if a.start > cursor:
+                pieces.append(((a.start - cursor) / total, None))
+            pieces.append((max(0.0, min(a.end, total) - max(a.start, cursor)) / total, a.text))
+            cursor = max(cursor, a.end)
+        if cursor < total:
+            pieces.append(((total - cursor) / total, None))
+        row = box.row(align=True)
+        row.label(text=f"{track}")
+        _draw_pieces(row, pieces)
+
+
 class SINC_UL_actions(bpy.types.UIList):
     """One row per action: its text, and a pin that is open while the labeler picks its parts."""
 
@@ -48,8 +91,18 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
             box = layout.box()
             box.label(text="Body parts (auto)" if item.use_auto_parts else "Body parts (yours)")
             _draw_parts(box, item, "parts", enabled=not item.use_auto_parts)
+            if s.use_timeline:
+                row = box.row(align=True)
+                row.prop(item, "start")
+                row.prop(item, "end")
+                row.prop(item, "track")
+        layout.prop(s, "use_timeline")
+        if s.use_timeline:
+            draw_timeline(layout, s.actions)
         col = layout.column(align=True)
+        col.enabled = not s.use_timeline  # a timeline's length is its latest end
         col.prop(s, "seconds")
+        col = layout.column(align=True)
         col.prop(s, "samples")
         col.prop(s, "seed")
         layout.prop(s, "method")

@@ -43,6 +43,13 @@ class SINC_PG_action(bpy.types.PropertyGroup):
                               size=6, default=(False,) * 6)
     use_auto_parts: BoolProperty(name="Auto parts", description="Let the labeler pick the body parts from the text",
                                  default=True, update=_on_auto_changed)
+    # Timeline (used when the settings' use_timeline is on)
+    start: FloatProperty(name="Start", description="When the action starts on the timeline", default=0.0,
+                         min=0.0, max=120.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+    end: FloatProperty(name="End", description="When the action ends on the timeline", default=5.0,
+                       min=0.05, max=120.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+    track: IntProperty(name="Track", description="Timeline track (actions on one track must not overlap)",
+                       default=0, min=0, max=15)
 
 
 def _parts_from_armature_text(obj):
@@ -84,6 +91,10 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                          default=1, min=1, max=16, soft_max=8)
     seed: IntProperty(name="Seed", description="Sampling seed (same seed, same motions)", default=0, min=0)
     method: EnumProperty(name="Method", items=METHOD_ITEMS, default='SINC')
+    use_timeline: BoolProperty(name="Timeline",
+                               description="Place each action in time (Start/End, track) and generate one "
+                                           "continuous motion spanning them all",
+                               default=False)
     spacing: FloatProperty(name="Spacing", description="Distance between samples along X", default=1.5,
                            min=0.0, max=20.0, unit='LENGTH')
     use_foot_lock: BoolProperty(name="Foot lock",

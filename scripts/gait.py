@@ -69,6 +69,9 @@ def main() -> int:
     ap.add_argument("--samples", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--temperature", type=float, default=None,
+                    help="sampling noise scale (default: the model's sample_temperature; 0 = latent mean)")
+    ap.add_argument("--prompts", default=None, help="only these prompts (';'-separated, '+' joins simultaneous actions)")
     ap.add_argument("--real-limit", type=int, default=14)
     ap.add_argument("--data", default=os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"),
                                                    "dataset-20fps.bin"))
@@ -77,10 +80,11 @@ def main() -> int:
     sinc._native.set_num_threads(1)
     model = sinc.load_model(args.model)
     results = real_rows(args.data, model.fps, args.real_limit)
-    for actions in PROMPTS:
+    prompts = PROMPTS if not args.prompts else [[a.strip() for a in p.split("+")] for p in args.prompts.split(";")]
+    for actions in prompts:
         for lock in (False, True):
             motions = sinc.generate(actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
-                                    model=model, foot_lock=lock)
+                                    model=model, foot_lock=lock, temperature=args.temperature)
             name = " + ".join(actions) + (" [foot lock]" if lock else "")
             results[name] = mean_of([sinc.gait_figures(m) for m in motions])
     print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | turn ° |")
@@ -90,7 +94,7 @@ def main() -> int:
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
-                       "seed": args.seed, "rows": results}, f, indent=2)
+                       "seed": args.seed, "temperature": args.temperature, "rows": results}, f, indent=2)
     return 0
 
 

@@ -126,10 +126,25 @@ void draw_strip(const Figure& fig, const std::string& path, const StripParams& p
   std::vector<View> views;
   if (p.front) views.push_back({"FRONT X>", 0, 1});  // looking along +Y: x right, z up
   if (p.side) views.push_back({"SIDE Y>", 1, 0});    // looking along -X: y right, z up (depth = -x)
-  const int n = std::min(p.frames, fig.frames);
-  std::vector<int> picked(n);
-  for (int i = 0; i < n; ++i)
-    picked[i] = n == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (fig.frames - 1) / (n - 1)));
+  std::vector<int> picked = p.frame_indices;
+  if (picked.empty()) {
+    const int count = std::min(p.frames, fig.frames);
+    for (int i = 0; i < count; ++i)
+      picked.push_back(count == 1 ? 0 : static_cast<int>(std::lround(static_cast<double>(i) * (fig.frames - 1) / (count - 1))));
+  }
+  check(picked.size() <= 200, "write_png_strip: at most 200 frames");
+  for (int t : picked)
+    check(t >= 0 && t < fig.frames, "write_png_strip: frame index " + std::to_string(t) + " out of range");
+  check(p.cell_labels.empty() || p.cell_labels.size() == picked.size(),
+        "write_png_strip: cell_labels needs one label per cell");
+  const int n = static_cast<int>(picked.size());
+  int tracks = 0;
+  for (const auto& b : p.bars) {
+    check(b.track >= 0 && b.track < 32 && std::isfinite(b.start) && std::isfinite(b.end) && b.end > b.start,
+          "write_png_strip: bad timeline bar '" + b.label + "'");
+    tracks = std::max(tracks, b.track + 1);
+  }
+  const int bar_h = 18, timeline_h = tracks ? 20 + tracks * bar_h : 0;
 
   // One scale for every cell: body extent around the root (horizontal) and floor..top (vertical).
   double top = 0.0, bottom = 0.0, half_width = 0.3;
@@ -151,7 +166,7 @@ void draw_strip(const Figure& fig, const std::string& path, const StripParams& p
   check(std::isfinite(scale) && scale > 1e-3,
         "write_png_strip: motion too large to draw (joints over a kilometre from the root) ('" + path + "')");
   const int width = n * p.cell;
-  const int height = band + static_cast<int>(views.size()) * p.cell;
+  const int height = band + static_cast<int>(views.size()) * p.cell + timeline_h;
   check(static_cast<long long>(width) * height <= 64LL * 1024 * 1024, "write_png_strip: image too large");
   RgbImage cv(width, height);
 
@@ -212,9 +227,37 @@ void draw_strip(const Figure& fig, const std::string& path, const StripParams& p
         cv.ring(px(h), py(h), fig.head_radius * scale, thickness, part_colour(PART_TORSO));
       }
       // Labels last so the figure never hides them.
-      const std::string number = std::to_string(t);
+      const std::string number = p.cell_labels.empty() ? std::to_string(t) : p.cell_labels[c];
       cv.text(x0 + p.cell - RgbImage::text_width(number) - 3, y0 + 3, number, ink);
       if (c == 0) cv.text(x0 + 4, y0 + 3, view.label, grey);
+    }
+  }
+  if (tracks) {  // time axis over the strip's width: bars per track, a tick per cell's frame
+    const int y0 = band + static_cast<int>(views.size()) * p.cell;
+    const double seconds = fig.frames / fig.fps;
+    auto tx = [&](double s) { return 2 + (width - 4) * s / seconds; };
+    cv.rect(0, y0, width, y0 + timeline_h, 0xf7f7f7);
+    const unsigned colours[] = {0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xb07aa1};
+    for (size_t i = 0; i < p.bars.size(); ++i) {
+      const auto& b = p.bars[i];
+      const int by = y0 + 4 + b.track * bar_h;
+      const int x0 = static_cast<int>(tx(std::max(0.0, b.start))), x1 = static_cast<int>(tx(std::min(seconds, b.end)));
+      cv.rect(x0, by, std::max(x0 + 1, x1), by + bar_h - 4, colours[i % 6]);
+      std::string label = b.label;  // the raster font has capitals only
+      for (char& ch : label) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      if (RgbImage::text_width(label) > x1 - x0 - 4) label.resize(std::max(0, (x1 - x0 - 4) / 8));
+      cv.text(x0 + 3, by + 2, label, 0xffffff);
+    }
+    const int axis = y0 + timeline_h - 12;
+    cv.rect(0, axis, width, axis + 1, grey);
+    for (int s = 0; s <= static_cast<int>(seconds); ++s) {
+      cv.rect(static_cast<int>(tx(s)), axis, static_cast<int>(tx(s)) + 1, axis + 4, ink);
+      const std::string label = std::to_string(s);
+      if (s < seconds) cv.text(static_cast<int>(tx(s)) + 2, axis + 2, label, grey, 1);
+    }
+    for (int c = 0; c < n; ++c) {  // where each cell's frame lies
+      const int x = static_cast<int>(tx(picked[c] / fig.fps));
+      cv.rect(x, y0, x + 1, axis, 0x202020);
     }
   }
   cv.write_png(path);

@@ -23,6 +23,7 @@ py::dict config_to_dict(const sinc::ModelConfig& c) {
   d["fps"] = c.fps;
   d["max_frames"] = c.max_frames;
   d["contact_outputs"] = c.contact_outputs;
+  d["sample_temperature"] = c.sample_temperature;
   return d;
 }
 
@@ -37,6 +38,8 @@ py::dict loss_to_dict(const sinc::LossTerms& l) {
   d["kl_motion_text"] = l.kl_motion_text;
   d["latent"] = l.latent;
   d["contacts"] = l.contacts;
+  d["geometric"] = l.geometric;
+  d["text_latent"] = l.text_latent;
   return d;
 }
 
@@ -57,7 +60,7 @@ void bind_model(py::module_& mod) {
         return std::make_shared<sinc::Model>(sinc::Model::load(p));
       }, py::arg("path"), "Loads a checkpoint (model.sinc); the word-vector store is found beside it or in the models dir.")
       .def("generate", [](const sinc::Model& model, const std::vector<std::string>& actions, double seconds, int samples,
-                          uint64_t seed, const std::string& method, bool mean, bool foot_lock) {
+                          uint64_t seed, const std::string& method, bool mean, bool foot_lock, double temperature) {
         sinc::GenerateParams p = sinc::generate_params_default();
         p.actions = actions;
         p.seconds = seconds;
@@ -65,6 +68,7 @@ void bind_model(py::module_& mod) {
         p.seed = seed;
         p.mean = mean;
         p.foot_lock = foot_lock;
+        p.temperature = temperature;
         p.method = sinc::generate_method_from_name(method);
         if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
         if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
@@ -74,7 +78,7 @@ void bind_model(py::module_& mod) {
         py::gil_scoped_release release;
         return model.generate(p);
       }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
-         py::arg("method") = "sinc", py::arg("mean") = false, py::arg("foot_lock") = true,
+         py::arg("method") = "sinc", py::arg("mean") = false, py::arg("foot_lock") = true, py::arg("temperature") = -1.0,
          "Motions for simultaneous actions: method 'sinc' (one joint text), 'compose' (each action alone, then\n"
          "composited by the labeler's parts) or 'single' (actions joined with 'while'). foot_lock pins the\n"
          "feet where the model predicts contact (two-bone leg IK).")
@@ -105,6 +109,8 @@ void bind_model(py::module_& mod) {
       }, py::arg("z"), py::arg("frames"), "Motions decoded from latents z of shape (N, latent_dim), frames long.")
       .def_property_readonly("config", [](const sinc::Model& m) { return config_to_dict(m.config()); })
       .def_property_readonly("fps", [](const sinc::Model& m) { return m.config().fps; })
+      .def("set_sample_temperature", &sinc::Model::set_sample_temperature, py::arg("temperature"),
+           "Stores the default sampling noise scale with the model (saved by save()).")
       .def_property_readonly("parameter_count", &sinc::Model::parameter_count)
       .def("save", [](const sinc::Model& m, const std::string& path) {
         py::gil_scoped_release release;
@@ -120,7 +126,8 @@ void bind_model(py::module_& mod) {
                       bool random_compose, uint64_t seed, bool resume, const py::object& progress,
                       bool crop_from_start, const std::string& init_from, const std::string& text_recon,
                       const std::string& motion_latent, const std::vector<std::string>& contents,
-                      const std::vector<std::string>& focus, int focus_repeat, int health_every) {
+                      const std::vector<std::string>& focus, int focus_repeat, int health_every,
+                      double geometric_weight) {
     if (out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::TrainParams p = sinc::train_params_default();
     p.out_dir = out_dir;
@@ -138,6 +145,7 @@ void bind_model(py::module_& mod) {
     p.focus_contents = focus;
     p.focus_repeat = focus_repeat;
     if (health_every >= 0) p.health_every_steps = health_every;
+    p.geometric_weight = geometric_weight;
     sinc::train_params_validate(p);
     p.seed = seed;
     p.resume = resume;
@@ -181,6 +189,7 @@ void bind_model(py::module_& mod) {
      py::arg("crop_from_start") = false, py::arg("init_from") = "", py::arg("text_recon") = "full",
      py::arg("motion_latent") = "sample", py::arg("contents") = std::vector<std::string>(),
      py::arg("focus") = std::vector<std::string>(), py::arg("focus_repeat") = 1, py::arg("health_every") = -1,
+     py::arg("geometric_weight") = 0.0,
      "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
      "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
 }

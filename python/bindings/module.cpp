@@ -29,6 +29,7 @@ SINC_BIND(bind_compose);
 SINC_BIND(bind_render);
 SINC_BIND(bind_dataset);
 SINC_BIND(bind_model);
+SINC_BIND(bind_timeline);
 }  // namespace sinc_py
 
 PYBIND11_MODULE(_native, m) {
@@ -55,4 +56,5 @@ PYBIND11_MODULE(_native, m) {
   bind_render(m);
   bind_dataset(m);
   bind_model(m);
+  bind_timeline(m);
 }

@@ -26,4 +26,6 @@ from .api import (  # noqa: E402,F401
     compose, load_model, default_model_path, generate, reconstruct, write_png_strip,
 )
 
+from .timeline import generate_timeline, load_timeline, write_timeline_strip  # noqa: E402,F401
+
 __version__ = "0.1.0"

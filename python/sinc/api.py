@@ -142,7 +142,8 @@ def load_model(path: PathLike | None = None):
 
 
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
-             method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True) -> list[Motion]:
+             method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
+             temperature: float | None = None) -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -150,6 +151,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              composited by the labeler's body parts) or "single" (actions joined with "while").
     foot_lock: pin each foot where the model predicts ground contact (two-bone leg IK, blended
              in and out); False gives the model's raw output.
+    temperature: scale of the sampling noise (None: the model's measured default,
+             ``model.config["sample_temperature"]``; 0 = the latent mean).
     Returns ``samples`` motions at the model's frame rate; each has a ``text`` attribute."""
     if isinstance(actions, str):
         actions = [actions]
@@ -160,7 +163,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         raise SincError(f"method: must be one of {', '.join(METHODS)}, got {method!r}")
     if model is None:
         model = load_model()
-    motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean), bool(foot_lock))
+    motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean), bool(foot_lock),
+                             -1.0 if temperature is None else float(temperature))
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
     for i, m in enumerate(motions):
         m.text = text

@@ -89,8 +89,16 @@ def cmd_generate(args) -> int:
         sinc._native.set_num_threads(args.threads)
     t0 = time.perf_counter()
     motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
-                            method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock)
+                            method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock,
+                            temperature=args.temperature)
     elapsed = time.perf_counter() - t0
+    _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
+    print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
+          f"{motions[0].text}", file=sys.stderr)
+    return EXIT_OK
+
+
+def _write_outputs(args, motions, write_strip) -> None:
     for i, m in enumerate(motions):
         for kind, path in _generate_outputs(args, len(motions), i):
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -99,10 +107,24 @@ def cmd_generate(args) -> int:
             elif kind == "bvh":
                 m.save_bvh(path)
             else:
-                sinc.write_png_strip(m, path, title=m.text)
+                write_strip(m, path)
             print(path)
-    print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
-          f"{motions[0].text}", file=sys.stderr)
+
+
+def cmd_timeline(args) -> int:
+    import sinc
+    entries, options = sinc.load_timeline(args.file)
+    model = sinc.load_model(args.model) if args.model else sinc.load_model()
+    sinc._native.set_num_threads(args.threads)
+    t0 = time.perf_counter()
+    motions = sinc.generate_timeline(entries, seconds=args.seconds or options.get("seconds"),
+                                     samples=args.samples or options.get("samples", 1),
+                                     seed=options.get("seed", 0) if args.seed is None else args.seed, model=model,
+                                     foot_lock=not args.no_foot_lock, blend_seconds=options.get("blend_seconds"))
+    elapsed = time.perf_counter() - t0
+    _write_outputs(args, motions, lambda m, path: sinc.write_timeline_strip(m, path, title=os.path.basename(args.file)))
+    print(f"timeline: {len(entries)} entries, {len(motions[0].intervals)} intervals, {motions[0].frames} frames at "
+          f"{motions[0].fps:g} fps in {elapsed:.2f} s", file=sys.stderr)
     return EXIT_OK
 
 
@@ -204,7 +226,8 @@ def cmd_train(args) -> int:
                        crop_from_start=args.crop_from_start, init_from=args.init_from or "",
                        text_recon=args.text_recon, motion_latent=args.motion_latent,
                        contents=_split_commas(args.contents), focus=_split_commas(args.focus),
-                       focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every)
+                       focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every,
+                       geometric_weight=args.geometric_weight)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -238,6 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--method", choices=("sinc", "compose", "single"), default="sinc")
     g.add_argument("--mean", action="store_true", help="use the latent mean (deterministic)")
+    g.add_argument("--temperature", type=float, help="sampling noise scale (default: the model's)")
     g.add_argument("--no-foot-lock", action="store_true",
                    help="the model's raw legs (default: feet pinned where the model predicts contact)")
     g.add_argument("--model", help="model checkpoint (default: the shipped model)")
@@ -248,6 +272,22 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--bvh", help="write the motion as BVH here")
     g.add_argument("--png", help="write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
+
+    tl = sub.add_parser("timeline", help="generate one motion from a timeline file (actions in space and time)")
+    tl.add_argument("file", help='JSON: {"entries": [{"text": ..., "start": s, "end": s, "track": n, "parts": [...]}], '
+                                 '"seconds": total}')
+    tl.add_argument("--seconds", type=float, help="total length (default: the file's, else the latest end)")
+    tl.add_argument("--samples", type=int)
+    tl.add_argument("--seed", type=int)
+    tl.add_argument("--no-foot-lock", action="store_true")
+    tl.add_argument("--model", help="model checkpoint (default: the shipped model)")
+    tl.add_argument("--threads", type=int, default=1)
+    tl.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
+    tl.add_argument("--format", default="npz,bvh", help="formats written with a prefix --out (default npz,bvh)")
+    tl.add_argument("--npz", help="write the motion as AMASS .npz here")
+    tl.add_argument("--bvh", help="write the motion as BVH here")
+    tl.add_argument("--png", help="write a PNG strip with the intervals and tracks here")
+    tl.set_defaults(run=cmd_timeline)
 
     lab = sub.add_parser("label", help="which body parts actions involve")
     lab.add_argument("texts", nargs="+", metavar="TEXT")
@@ -295,13 +335,16 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--crop-from-start", action="store_true",
                    help="crops begin at each clip's first frame (anchors the gait phase)")
     t.add_argument("--init-from", help="start from this checkpoint's weights (fresh optimiser)")
-    t.add_argument("--text-recon", choices=("full", "encoder", "off"), default="full",
-                   help="text-branch reconstruction trains encoder+decoder (full), the text encoder only, or is off")
+    t.add_argument("--text-recon", choices=("full", "encoder", "off", "latent"), default="full",
+                   help="text-branch reconstruction trains encoder+decoder (full), the text encoder only, is off, "
+                        "or the text fits the motion latents' distribution (latent)")
     t.add_argument("--motion-latent", choices=("sample", "mean"), default="sample",
                    help="the motion branch decodes a posterior sample or its mean")
     t.add_argument("--contents", help="train only on these content labels (comma-separated)")
     t.add_argument("--focus", help="oversample these content labels (comma-separated) ...")
     t.add_argument("--focus-repeat", type=int, default=1, help="... this many times per epoch")
+    t.add_argument("--geometric-weight", type=float, default=0.0,
+                   help="weight of joint position/velocity/planted-foot losses through forward kinematics")
     t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")

@@ -244,3 +244,31 @@ def test_compose_panel_takes_parts_from_the_armature_text(addon, bandai_wave_bvh
     s = bpy.context.scene.sinc
     s.armature_b = obj
     assert list(s.parts_b) == [False, False, False, True, False, False]
+
+
+def test_timeline_generates_one_armature_spanning_the_tracks(addon, model_path):
+    s = bpy.context.scene.sinc
+    bpy.ops.sinc.action_add(text="walk forward")
+    bpy.ops.sinc.action_add(text="wave with the right hand")
+    walk, wave = s.actions[0], s.actions[1]
+    walk.start, walk.end, walk.track = 0.0, 4.0, 0
+    wave.start, wave.end, wave.track = 1.0, 3.0, 1
+    s.use_timeline, s.samples, s.seed = True, 1, 2
+    bpy.ops.ed.undo_push(message="before timeline")
+    before = scene_snapshot()
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    (obj,) = _armatures()
+    scene = bpy.context.scene
+    assert scene.frame_end - scene.frame_start + 1 == 80  # 4 s at the model's 20 fps
+    expected = sinc.generate_timeline([{"text": "walk forward", "start": 0, "end": 4, "track": 0},
+                                       {"text": "wave with the right hand", "start": 1, "end": 3, "track": 1}],
+                                      seed=2)[0]
+    scene.frame_set(scene.frame_start + 40)
+    np.testing.assert_allclose(_bone_heads(obj)[:22], expected.joints(22)[40], atol=1e-4)
+    # overlapping rows on one track are refused with the entries named, the scene untouched
+    wave.track = 0
+    with pytest.raises(RuntimeError, match="overlaps"):
+        bpy.ops.sinc.generate()
+    bpy.ops.ed.undo()
+    assert _armatures() == []
+    assert scene_snapshot() == before

@@ -18,6 +18,7 @@
 #include "sinc/error.h"
 #include "sinc/features.h"
 #include "sinc/foot_contact.h"
+#include "sinc/kinematics.h"
 #include "sinc/model.h"
 #include "sinc/skeleton.h"
 
@@ -481,7 +482,7 @@ std::map<std::string, torch::Tensor> decoder_gradients(sinc::Model& model, const
 
 // text_recon "encoder": the text branch's reconstruction reaches the text encoder, never the
 // decoder, so the decoder's gradient is exactly the motion branch's ("off").
-TEST_F(ModelTest, EncoderOnlyTextReconstructionLeavesTheDecoderToTheMotionBranch) {
+TEST_F(ModelTest, TextObjectivesReachOnlyTheModulesTheyName) {
   sinc::ModelConfig c = tiny_config();
   c.dropout = 0.0;  // deterministic forward passes
   sinc::Model model(c, tiny_vectors(), 2);
@@ -513,6 +514,22 @@ TEST_F(ModelTest, EncoderOnlyTextReconstructionLeavesTheDecoderToTheMotionBranch
   EXPECT_TRUE(!g.defined() || g.abs().sum().item<float>() == 0.f);
   // The decoder's parameters are trainable again afterwards.
   for (auto& p : vae.decoder->parameters()) EXPECT_TRUE(p.requires_grad());
+  // "latent": the text fits the motion means; neither the decoder nor the motion encoder hears it.
+  sinc::detail::LossSettings latent{sinc::detail::TextRecon::Latent, true};
+  auto g_latent = decoder_gradients(model, batch, latent);
+  for (auto& [name, g] : g_off) EXPECT_LT((g_latent[name] - g).abs().max().item<float>(), 1e-6) << name;
+  vae.zero_grad();
+  auto out = sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), latent);
+  EXPECT_GT(out.terms.text_latent, 0.0);
+  EXPECT_EQ(out.terms.recons_text, 0.0);
+  out.total.backward();
+  EXPECT_GT(vae.text_encoder->projection->weight.grad().abs().sum().item<float>(), 0.f);
+  vae.zero_grad();
+  sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), off).total.backward();
+  auto motion_off = vae.motion_encoder->embedding->weight.grad().clone();
+  vae.zero_grad();
+  sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), latent).total.backward();
+  EXPECT_LT((vae.motion_encoder->embedding->weight.grad() - motion_off).abs().max().item<float>(), 1e-6);
 }
 
 TEST_F(ModelTest, ContactOutputsAreTrainedAndDecoded) {
@@ -584,4 +601,30 @@ TEST_F(ModelTest, HealthLinesGoToTheTrainingLog) {
   }
   EXPECT_TRUE(config_names_options);
   EXPECT_EQ(health, 2);  // 4 train clips at batch 2: two steps
+}
+
+// The geometric loss's forward kinematics agrees with the core's (sinc/kinematics.h), and the
+// loss is zero for a perfect reconstruction and positive otherwise.
+TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
+  sinc::Dataset data = tiny_dataset();
+  const sinc::Motion& m = data.clips[0].motion;
+  auto f = sinc::motion_to_features(m);
+  auto features = torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+  sinc::Normalizer identity;
+  identity.mean.assign(sinc::kFeatureDim, 0.f);
+  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);  // scale exactly 1
+  const auto g = sinc::detail::geometry_make(identity, 20.0, torch::kCPU);
+  auto p = sinc::detail::local_joints(features, g);
+  const auto fk = sinc::forward_kinematics(sinc::canonicalize(m));
+  for (int t = 0; t < m.frames(); t += 7)
+    for (int j = 0; j < 22; ++j) {
+      const sinc::Vec3 want = fk[t * 22 + j] - fk[t * 22 + 0];
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(p[0][t][j][k].item<float>(), want[k], 1e-4) << "t " << t << " j " << j;
+    }
+  auto valid = torch::ones({1, m.frames()}, torch::kBool);
+  auto contacts = torch::zeros({1, m.frames(), sinc::kNumContacts});
+  EXPECT_NEAR(sinc::detail::geometric_loss(features, features, contacts, valid, g).item<float>(), 0.f, 1e-6);
+  auto off = features.clone();
+  off.narrow(-1, 3 + 6 * 4, 6).add_(0.3);  // the left knee's rotation
+  EXPECT_GT(sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>(), 1e-3);
 }

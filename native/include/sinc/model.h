@@ -45,6 +45,10 @@ struct ModelConfig {
   // labels from the real data and used by foot lock; 0 for models trained before they existed
   // (a config text without the key means 0).
   int contact_outputs = 0;
+  // Scale of the text latent's noise when sampling (1 = the text's own sigma). A model whose
+  // decoder was trained on latent means alone decodes samples far from them poorly; its
+  // measured best scale is stored here (generate's `temperature` overrides it).
+  double sample_temperature = 1.0;
 };
 // CPU default (chosen by measured throughput, see models/default/README.md).
 ModelConfig model_config_default();
@@ -91,7 +95,11 @@ struct TrainParams {
   // decoder teaches the decoder to output the phase average (straight legs):
   //   "full"    text-branch reconstruction trains text encoder and decoder (the reference);
   //   "encoder" it trains the text encoder only (the decoder is shaped by the motion branch);
-  //   "off"     no text-branch terms at all (a motion autoencoder, e.g. a first stage).
+  //   "off"     no text-branch terms at all (a motion autoencoder, e.g. a first stage);
+  //   "latent"  no reconstruction through the decoder: the text's Gaussian is fitted to the
+  //             motion encoder's (detached) means of its clips, KL(N(mu_motion, 0.1^2) || text),
+  //             so a text's samples spread like the latents of real clips of that text (walks in
+  //             every gait phase) instead of sitting at their centre (the phase average).
   std::string text_recon = "full";
   // What the motion branch decodes: "sample" z ~ N(mu, sigma) (the reference) or "mean" z = mu
   // (posterior noise measured to swamp the gait's phase).
@@ -107,6 +115,9 @@ struct TrainParams {
   // sigma, and the gait figures (sinc/gait.h) of reconstructed walks/runs and of text prompts
   // decoded from their mean. 0 = never.
   int health_every_steps = 250;
+  // Weight of the geometric losses (joint positions and velocities through forward kinematics,
+  // planted feet; see model/geometric_loss.cpp). 0 = off (the reference objective).
+  double geometric_weight = 0.0;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
 void train_params_validate(const TrainParams& p);
@@ -117,6 +128,8 @@ struct LossTerms {
   double total = 0, recons_text = 0, recons_motion = 0;
   double kl_text = 0, kl_motion = 0, kl_text_motion = 0, kl_motion_text = 0, latent = 0;
   double contacts = 0;  // foot-contact BCE of both branches (0 for models without contact outputs)
+  double geometric = 0; // joint position/velocity/foot-contact losses of both branches (unweighted)
+  double text_latent = 0;  // text_recon "latent": KL of the motion means under the text's Gaussian
 };
 
 struct TrainProgress {
@@ -152,6 +165,7 @@ struct GenerateParams {
   // Foot lock (sinc/foot_contact.h) with the model's contact outputs; models without them use
   // contacts estimated from the motion's own feet (height and speed).
   bool foot_lock = true;
+  double temperature = -1;             // noise scale of samples; < 0: the model's sample_temperature
 };
 GenerateParams generate_params_default();
 
@@ -171,6 +185,12 @@ class Model {
   void save(const std::string& path) const;
 
   std::vector<Motion> generate(const GenerateParams& params) const;
+  // One text at an exact length (frames at the model's fps), no foot lock: `samples` motions
+  // from the seeded latent noise (or the mean); contacts as decode(). For tools like timelines.
+  // temperature < 0: the model's sample_temperature.
+  std::vector<Motion> generate_frames(const std::string& text, int frames, int samples, uint64_t seed, bool mean,
+                                      bool fast = true, std::vector<std::vector<float>>* contacts = nullptr,
+                                      double temperature = -1) const;
   // Text -> latent mean (samples x latent_dim floats) and decoding a latent; for tests/eval.
   std::vector<float> encode_text_mean(const std::vector<std::string>& texts) const;
   std::vector<float> encode_motion_mean(const std::vector<Motion>& motions) const;
@@ -182,6 +202,8 @@ class Model {
   const ModelConfig& config() const;
   const Normalizer& normalizer() const;
   void set_normalizer(const Normalizer& n);
+  // The noise scale stored with the model (ModelConfig::sample_temperature), e.g. after measuring it.
+  void set_sample_temperature(double t);
   int64_t parameter_count() const;
   std::string word_vectors_name() const;
 

@@ -16,6 +16,17 @@ struct StripParams {
   std::string title;       // drawn top-left when non-empty
   // Optional per-joint colour override (22 entries of 0xRRGGBB); empty = colour by part.
   std::vector<unsigned> joint_colours;
+  // Explicit frame indices (overrides `frames`) and a label per cell (default: the frame number).
+  std::vector<int> frame_indices;
+  std::vector<std::string> cell_labels;
+  // A timeline band under the views: bars [start, end) seconds per track, labelled, on a time
+  // axis spanning the strip, with a tick where each cell's frame lies (timelines).
+  struct Bar {
+    int track = 0;
+    double start = 0, end = 0;
+    std::string label;
+  };
+  std::vector<Bar> bars;
 };
 
 void write_png_strip(const Motion& m, const std::string& path, const StripParams& params = {});

@@ -48,7 +48,8 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "text_positional_encoding " << (c.text_positional_encoding ? 1 : 0) << "\n"
     << "fps " << c.fps << "\n"
     << "max_frames " << c.max_frames << "\n"
-    << "contact_outputs " << c.contact_outputs << "\n";
+    << "contact_outputs " << c.contact_outputs << "\n"
+    << "sample_temperature " << c.sample_temperature << "\n";
   return s.str();
 }
 
@@ -67,6 +68,7 @@ void config_validate(const ModelConfig& c, const std::string& where) {
   if (!(c.fps > 0 && c.fps <= 240)) bad("fps", "must be in (0, 240]");
   if (c.max_frames < 2 || c.max_frames > 100000) bad("max_frames", "must be in [2, 100000]");
   if (c.contact_outputs != 0 && c.contact_outputs != 4) bad("contact_outputs", "must be 0 or 4");
+  if (!(c.sample_temperature >= 0 && c.sample_temperature <= 10)) bad("sample_temperature", "must be in [0, 10]");
 }
 }  // namespace
 
@@ -103,6 +105,7 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
       else if (key == "fps") c.fps = std::stod(value);
       else if (key == "max_frames") c.max_frames = std::stoi(value);
       else if (key == "contact_outputs") c.contact_outputs = std::stoi(value);
+      else if (key == "sample_temperature") c.sample_temperature = std::stod(value);
       else throw Error(where + ":" + std::to_string(line_no) + ": unknown key '" + key + "'");
     } catch (const std::logic_error&) {
       throw Error(where + ":" + std::to_string(line_no) + ": bad value '" + value + "' for '" + key + "'");
@@ -127,13 +130,15 @@ void train_params_validate(const TrainParams& p) {
     for (const char* o : ok) if (v == o) return true;
     return false;
   };
-  if (!one_of(p.text_recon, {"full", "encoder", "off"}))
-    throw Error("train: text_recon must be full, encoder or off, got '" + p.text_recon + "'");
+  if (!one_of(p.text_recon, {"full", "encoder", "off", "latent"}))
+    throw Error("train: text_recon must be full, encoder, off or latent, got '" + p.text_recon + "'");
   if (!one_of(p.motion_latent, {"sample", "mean"}))
     throw Error("train: motion_latent must be sample or mean, got '" + p.motion_latent + "'");
   if (p.focus_repeat < 1 || p.focus_repeat > 100)
     throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
+  if (!(p.geometric_weight >= 0 && p.geometric_weight <= 100))
+    throw Error("train: geometric_weight must be in [0, 100], got " + std::to_string(p.geometric_weight));
 }
 GenerateParams generate_params_default() { return GenerateParams(); }
 

@@ -36,6 +36,12 @@ std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normaliz
 }
 
 bool blank(const std::string& s) { return s.find_first_not_of(" \t\r\n") == std::string::npos; }
+
+// The model's contact probabilities of motion i, or (a model without contact outputs) the
+// motion's own feet, labelled by height and speed.
+std::vector<float> contacts_or_estimate(const Motion& m, const std::vector<std::vector<float>>& contacts, size_t i) {
+  return contacts.empty() ? foot_contact_labels(joint_track_from_motion(m)) : contacts[i];
+}
 }  // namespace
 
 std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool fast,
@@ -102,6 +108,19 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
   if (p.actions.size() == 1) text = p.actions[0];
   else text = join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE : TEXT_AT_THE_SAME_TIME);
 
+  std::vector<std::vector<float>> contacts;
+  std::vector<Motion> motions = generate_frames(text, frames, p.samples, p.seed, p.mean, p.fast, &contacts, p.temperature);
+  if (p.foot_lock)
+    for (size_t i = 0; i < motions.size(); ++i) motions[i] = foot_lock(motions[i], contacts_or_estimate(motions[i], contacts, i));
+  return motions;
+}
+
+std::vector<Motion> Model::generate_frames(const std::string& text, int frames, int samples, uint64_t seed,
+                                           bool mean, bool fast, std::vector<std::vector<float>>* contacts,
+                                           double temperature) const {
+  check(samples >= 1 && samples <= kMaxGenerateSamples, "generate: samples out of range");
+  if (temperature < 0) temperature = impl_->config.sample_temperature;
+  check(std::isfinite(temperature) && temperature <= 10, "generate: temperature must be in [0, 10]");
   const int64_t d = impl_->config.latent_dim;
   std::vector<float> mu, logvar;
   {
@@ -115,22 +134,20 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
     logvar.assign(l.data_ptr<float>(), l.data_ptr<float>() + d);
   }
   // Noise from our own seeded generator: identical across runs, processes and devices.
-  std::mt19937_64 rng(p.seed);
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  std::vector<float> z(static_cast<size_t>(p.samples) * d);
-  for (int s = 0; s < p.samples; ++s)
+  std::vector<float> z(static_cast<size_t>(samples) * d);
+  for (int s = 0; s < samples; ++s)
     for (int64_t k = 0; k < d; ++k) {
-      double eps = p.mean ? 0.0 : normal(rng);
+      double eps = mean ? 0.0 : temperature * normal(rng);
       z[s * d + k] = static_cast<float>(mu[k] + std::exp(0.5 * logvar[k]) * eps);
     }
-  if (p.mean) z.resize(d);  // one decode, copied: identical samples (batched rows can differ in the last bit)
-  std::vector<std::vector<float>> contacts;
-  std::vector<Motion> motions = decode(z, frames, p.fast, &contacts);
-  if (p.foot_lock)
-    for (size_t i = 0; i < motions.size(); ++i)
-      motions[i] = foot_lock(motions[i], contacts.empty() ? foot_contact_labels(joint_track_from_motion(motions[i]))
-                                                          : contacts[i]);
-  if (p.mean) return std::vector<Motion>(p.samples, motions[0]);
+  if (mean) z.resize(d);  // one decode, copied: identical samples (batched rows can differ in the last bit)
+  std::vector<Motion> motions = decode(z, frames, fast, contacts);
+  if (mean && samples > 1) {
+    motions.assign(samples, motions[0]);
+    if (contacts && !contacts->empty()) contacts->assign(samples, (*contacts)[0]);
+  }
   return motions;
 }
 

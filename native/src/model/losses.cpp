@@ -10,6 +10,8 @@ constexpr double kWeightRecons = 1.0;
 constexpr double kWeightKl = 3.2e-4;
 constexpr double kWeightLatent = 1e-5;
 constexpr double kWeightContacts = 1.0;  // not in the reference: foot-contact outputs (ours)
+constexpr double kWeightTextLatent = 1.0;
+constexpr double kMotionLatentSpread = 0.1;  // the fixed width given to a motion mean in "latent" mode
 
 torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid) {  // per [B,T,F]
   auto w = valid.unsqueeze(-1).to(per.dtype());
@@ -50,9 +52,11 @@ torch::Tensor kl_standard(const Distribution& q) {
 LossSettings loss_settings_from(const TrainParams& p) {
   LossSettings s;
   s.text_recon = p.text_recon == "encoder" ? TextRecon::EncoderOnly
-                 : p.text_recon == "off"   ? TextRecon::Off
-                                           : TextRecon::Full;
+                 : p.text_recon == "off"     ? TextRecon::Off
+                 : p.text_recon == "latent"  ? TextRecon::Latent
+                                             : TextRecon::Full;
   s.motion_mean = p.motion_latent == "mean";
+  s.geometric_weight = p.geometric_weight;
   return s;
 }
 
@@ -70,7 +74,7 @@ torch::Tensor decode_frozen(MotionDecoderImpl& decoder, const torch::Tensor& z, 
 
 LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> gen,
                         const LossSettings& settings) {
-  const bool with_text = settings.text_recon != TextRecon::Off;
+  const bool with_text = settings.text_recon != TextRecon::Off && settings.text_recon != TextRecon::Latent;
   Distribution text;
   torch::Tensor z_text;
   if (with_text) {  // drawn before the motion's noise, as the reference orders them
@@ -80,25 +84,38 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   auto motion = vae.motion_encoder->forward(batch.features, batch.valid);
   auto z_motion = settings.motion_mean ? motion.mu : reparameterise(motion, gen);
   auto zero = torch::zeros({}, motion.mu.options());
-  torch::Tensor rec_t = zero, kl_t = zero, kl_tm = zero, kl_mt = zero, lat = zero, contacts = zero;
+  torch::Tensor rec_t = zero, kl_t = zero, kl_tm = zero, kl_mt = zero, lat = zero, contacts = zero, geometric = zero;
+  const bool with_geometry = settings.geometric_weight > 0;
+  TORCH_CHECK(!with_geometry || settings.geometry, "geometric loss without geometry");
   if (with_text) {
     auto out_text = settings.text_recon == TextRecon::Full ? vae.decoder->forward(z_text, batch.valid, true)
                                                            : decode_frozen(*vae.decoder, z_text, batch.valid);
     rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
     contacts = masked_contact_bce(out_text, batch.contacts, batch.valid);
+    if (with_geometry) geometric = geometric_loss(out_text, batch.features, batch.contacts, batch.valid, *settings.geometry);
     kl_t = kl_standard(text).mean();
     kl_tm = kl_normal(text, motion).mean();
     kl_mt = kl_normal(motion, text).mean();
     lat = torch::smooth_l1_loss(z_text, z_motion, at::Reduction::Mean, 1.0);
   }
+  torch::Tensor text_latent = zero;
+  if (settings.text_recon == TextRecon::Latent) {
+    auto fitted = vae.text_encoder->forward(batch.words, batch.word_valid);
+    Distribution target{motion.mu.detach(),
+                        torch::full_like(motion.mu, 2.0 * std::log(kMotionLatentSpread))};
+    text_latent = kl_normal(target, fitted).mean();
+  }
   auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
   auto rec_m = masked_smooth_l1(out_motion, batch.features, batch.valid);
   auto kl_m = kl_standard(motion).mean();
   contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
+  if (with_geometry)
+    geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +
-              kWeightLatent * lat + kWeightContacts * contacts;
+              kWeightLatent * lat + kWeightContacts * contacts + settings.geometric_weight * geometric +
+              kWeightTextLatent * text_latent;
   auto v = [](const torch::Tensor& t) { return t.detach().item<double>(); };
   out.terms.total = v(out.total);
   out.terms.recons_text = v(rec_t);
@@ -109,6 +126,8 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   out.terms.kl_motion_text = v(kl_mt);
   out.terms.latent = v(lat);
   out.terms.contacts = v(contacts);
+  out.terms.geometric = v(geometric);
+  out.terms.text_latent = v(text_latent);
   return out;
 }
 

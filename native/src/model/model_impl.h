@@ -135,11 +135,29 @@ struct LossOutput {
   LossTerms terms;
 };
 struct VaeImpl;
-// Which terms reach which module (TrainParams::text_recon / motion_latent).
-enum class TextRecon { Full, EncoderOnly, Off };
+// --- geometric_loss.cpp ---
+// What differentiable forward kinematics needs: the normaliser (features are normalised) and
+// the SMPL rest offsets, as tensors on the training device.
+struct Geometry {
+  torch::Tensor mean, scale;  // [135]: features = normalised * scale + mean
+  torch::Tensor offsets;      // [22,3] rest offsets (Y up)
+  double fps = 20.0;
+};
+Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device);
+// Root-relative joint positions [B,T,22,3] of un-normalised features [B,T,>=135].
+torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g);
+// L1 of root-relative joint positions (m) + 0.1 x (L1 of world joint velocities (m/s) + speed of
+// the foot joints where the real motion is in contact), masked means over valid frames.
+torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
+                             const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g);
+
+// Which terms reach which module (TrainParams::text_recon / motion_latent / geometric_weight).
+enum class TextRecon { Full, EncoderOnly, Off, Latent };
 struct LossSettings {
   TextRecon text_recon = TextRecon::Full;
-  bool motion_mean = false;  // the motion branch decodes mu instead of a sample
+  bool motion_mean = false;        // the motion branch decodes mu instead of a sample
+  double geometric_weight = 0.0;   // > 0 needs `geometry`
+  const Geometry* geometry = nullptr;
 };
 LossSettings loss_settings_from(const TrainParams& p);
 // SPEC §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,

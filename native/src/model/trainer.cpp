@@ -31,7 +31,8 @@ std::string terms_json(const LossTerms& t) {
     << ",\"recons_motion\":" << t.recons_motion << ",\"kl_text\":" << t.kl_text
     << ",\"kl_motion\":" << t.kl_motion << ",\"kl_text_motion\":" << t.kl_text_motion
     << ",\"kl_motion_text\":" << t.kl_motion_text << ",\"latent\":" << t.latent
-    << ",\"contacts\":" << t.contacts << "}";
+    << ",\"contacts\":" << t.contacts << ",\"geometric\":" << t.geometric << ",\"text_latent\":" << t.text_latent
+    << "}";
   return s.str();
 }
 
@@ -39,6 +40,8 @@ void accumulate(LossTerms& sum, const LossTerms& t, double w) {
   sum.total += w * t.total; sum.recons_text += w * t.recons_text; sum.recons_motion += w * t.recons_motion;
   sum.kl_text += w * t.kl_text; sum.kl_motion += w * t.kl_motion; sum.kl_text_motion += w * t.kl_text_motion;
   sum.kl_motion_text += w * t.kl_motion_text; sum.latent += w * t.latent; sum.contacts += w * t.contacts;
+  sum.geometric += w * t.geometric;
+  sum.text_latent += w * t.text_latent;
 }
 
 LossTerms scaled(LossTerms t, double f) {
@@ -129,7 +132,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   check(params.min_crop_seconds > 0 && params.max_crop_seconds >= params.min_crop_seconds,
         "train: need 0 < min_crop_seconds <= max_crop_seconds");
   train_params_validate(params);
-  const detail::LossSettings loss_settings = detail::loss_settings_from(params);
+  const detail::LossSettings base_loss_settings = detail::loss_settings_from(params);
   torch::Device device(torch::kCPU);
   if (params.device == "cuda") {
     check(torch::cuda::is_available(), "train: --device cuda requested but this LibTorch has no usable CUDA");
@@ -214,6 +217,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                                    std::to_string(params.learning_rate));
   }
   const Normalizer& norm = impl.normalizer;
+  const detail::Geometry geometry = detail::geometry_make(norm, config.fps, device);
+  detail::LossSettings loss_settings = base_loss_settings;
+  loss_settings.geometry = &geometry;
 
   std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
   if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
@@ -229,6 +235,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << params.motion_latent << "\",\"contents\":" << json_list(params.train_contents)
                      << ",\"focus_contents\":" << json_list(params.focus_contents)
                      << ",\"focus_repeat\":" << params.focus_repeat
+                     << ",\"geometric_weight\":" << params.geometric_weight
                      << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 

@@ -98,14 +98,18 @@ std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
     s << ",\"reconstructed\":";
     gait_json(s, mean_figures(recon));
   }
+  // Prompts as users get them (a seeded sample of the text's latent), and from the latent mean.
   const int frames = std::min(model.config().max_frames, static_cast<int>(std::lround(kTextSeconds * fps)));
-  const auto motions = model.decode(model.encode_text_mean(probe.prompts), frames, false);
-  s << ",\"text\":{";
-  for (size_t i = 0; i < motions.size(); ++i) {
-    s << (i ? "," : "") << "\"" << probe.prompts[i] << "\":";
-    gait_json(s, gait_figures(joint_track_from_motion(motions[i])));
+  for (bool mean : {false, true}) {
+    s << (mean ? ",\"text_mean\":{" : ",\"text\":{");
+    for (size_t i = 0; i < probe.prompts.size(); ++i) {
+      const Motion m = model.generate_frames(probe.prompts[i], frames, 1, 0, mean, false)[0];
+      s << (i ? "," : "") << "\"" << probe.prompts[i] << "\":";
+      gait_json(s, gait_figures(joint_track_from_motion(m)));
+    }
+    s << "}";
   }
-  s << "}}";
+  s << "}";
   impl.vae->train();
   return s.str();
 }

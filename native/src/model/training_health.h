@@ -14,7 +14,7 @@ namespace detail {
 struct HealthProbe {
   std::vector<Motion> clips;         // at the model's fps, long enough for several crop offsets
   int crop_frames = 60;
-  std::vector<std::string> prompts;  // decoded from the text mean
+  std::vector<std::string> prompts;  // decoded from a seeded text sample and from the text mean
 };
 // Up to two "walk" and two "run" clips of `clips` (the training split) and four prompts.
 HealthProbe health_probe_make(const std::vector<const Clip*>& clips, double fps);

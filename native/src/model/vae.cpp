@@ -102,6 +102,10 @@ void Model::set_normalizer(const Normalizer& n) {
   impl_->normalizer = n;
 }
 std::string Model::word_vectors_name() const { return impl_->vectors_name; }
+void Model::set_sample_temperature(double t) {
+  check(std::isfinite(t) && t >= 0 && t <= 10, "sample_temperature must be in [0, 10]");
+  impl_->config.sample_temperature = t;
+}
 
 int64_t Model::parameter_count() const {
   int64_t n = 0;

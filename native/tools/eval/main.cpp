@@ -37,7 +37,8 @@ void usage() {
                "         [--unseen-pairs FILE] [--sample] [--max-seconds S] [--json out.json] [--strips DIR]\n"
                "       sinc-eval --real [--data DATASET] [--set ...] [--limit N] [--json out.json]\n"
                "       sinc-eval --baseline reference|first-action --evaluator E [--set ...] [--limit N]\n"
-               "  --evaluator may be repeated (generate once, score with each); without one, TEMOS score\n"
+               "  --evaluator may be repeated (generate once, score with each); default: <models dir>/evaluator/model.sinc;\n"
+               "  --no-evaluator: without one, TEMOS score\n"
                "  and retrieval are not computed.\n"
                "  DATASET default: $SINC_DATA_CACHE/dataset-20fps.bin; unseen pairs default:\n"
                "  <models dir>/unseen-pairs.txt (the file given to sinc-train --exclude-pairs)\n");
@@ -158,7 +159,7 @@ int main(int argc, char** argv) {
   try {
     std::string model_path, data_path, set_name = "all", json_path, strips_dir;
     std::string unseen_path = sinc::models_dir() + "/unseen-pairs.txt";
-    bool real = false, unseen_path_given = false;
+    bool real = false, unseen_path_given = false, no_evaluator = false;
     std::vector<std::string> evaluator_paths;  // several: motions generated once, scored by each
     std::string baseline;
     int strips_count = 3;
@@ -168,6 +169,7 @@ int main(int argc, char** argv) {
       const std::string a = args.flag();
       if (a == "--model") model_path = args.value();
       else if (a == "--evaluator") evaluator_paths.push_back(args.value());
+      else if (a == "--no-evaluator") no_evaluator = true;
       else if (a == "--data") data_path = args.value();
       else if (a == "--set") set_name = args.value();
       else if (a == "--method") ep.method = sinc::generate_method_from_name(args.value());
@@ -194,6 +196,9 @@ int main(int argc, char** argv) {
       else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
     }
     if (sp.limit < 0) throw sinc::Error("--limit must be >= 0");
+    // The committed evaluator (models/evaluator) scores by default, so TEMOS and R@k re-run anywhere.
+    const std::string committed = sinc::models_dir() + "/evaluator/model.sinc";
+    if (evaluator_paths.empty() && !no_evaluator && std::filesystem::exists(committed)) evaluator_paths.push_back(committed);
     if (data_path.empty()) {
       const char* cache = std::getenv("SINC_DATA_CACHE");
       data_path = std::string(cache && *cache ? cache : "build/data-cache") + "/dataset-20fps.bin";

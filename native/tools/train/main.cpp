@@ -3,7 +3,7 @@
 //              [--random-compose] [--single-only] [--exclude-pairs FILE] [--epochs N]
 //              [--max-minutes M] [--batch-size B] [--crop-from-start] [--init-from M.sinc] [--resume]
 //              [--seed S] [--device cpu|cuda]
-//              [--text-recon full|encoder|off] [--motion-latent sample|mean]   (what reaches the decoder)
+//              [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]   (what reaches the decoder)
 //              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
 //              [--focus LABEL,... --focus-repeat K]   (oversample these labels K times per epoch)
 //              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
@@ -35,8 +35,8 @@ void usage() {
                "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
-               "         [--init-from MODEL.sinc] [--text-recon full|encoder|off] [--motion-latent sample|mean]\n"
-               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL,... --focus-repeat K] [--health-every N]\n"
+               "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
+               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL,... --focus-repeat K] [--health-every N] [--geometric-weight W]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
       else if (a == "--normaliser-on-contents") params.normalizer_on_contents = true;
       else if (a == "--focus") params.focus_contents = sinc_tools::split_commas(args.value());
       else if (a == "--focus-repeat") params.focus_repeat = static_cast<int>(args.number());
+      else if (a == "--geometric-weight") params.geometric_weight = args.number();
       else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
       else if (a == "--init-from") params.init_from = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();

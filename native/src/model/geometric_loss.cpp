@@ -1,0 +1,87 @@
+// Geometric losses on joint positions (after MDM, Tevet et al. 2023): the decoder's features
+// go through differentiable forward kinematics, so a leg that does not swing is penalised in
+// metres, not only as a small residual of normalised 6D rotation channels.
+#include "model_impl.h"
+#include "sinc/foot_contact.h"
+#include "sinc/skeleton.h"
+
+namespace sinc {
+namespace detail {
+
+namespace {
+constexpr double kVelocityScale = 0.1;  // m/s errors weighted against metre errors
+
+// Rotation matrices [.., 3, 3] from 6D (first two rows), Gram-Schmidt as rotation_6d_to_matrix.
+torch::Tensor rotations_from_6d(const torch::Tensor& d6) {
+  auto a1 = d6.narrow(-1, 0, 3), a2 = d6.narrow(-1, 3, 3);
+  auto b1 = torch::nn::functional::normalize(a1, torch::nn::functional::NormalizeFuncOptions().dim(-1).eps(1e-8));
+  auto b2 = a2 - (b1 * a2).sum(-1, true) * b1;
+  b2 = torch::nn::functional::normalize(b2, torch::nn::functional::NormalizeFuncOptions().dim(-1).eps(1e-8));
+  auto b3 = torch::cross(b1, b2, -1);
+  return torch::stack({b1, b2, b3}, -2);
+}
+}  // namespace
+
+Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device) {
+  Geometry g;
+  g.mean = torch::from_blob(const_cast<float*>(norm.mean.data()), {kFeatureDim}, torch::kFloat32).clone().to(device);
+  g.scale = (torch::from_blob(const_cast<float*>(norm.std.data()), {kFeatureDim}, torch::kFloat32).clone() +
+             Normalizer::kEps).to(device);
+  const auto& offsets = smpl_rest_offsets();
+  auto off = torch::zeros({kNumBodyJoints, 3});
+  for (int j = 0; j < kNumBodyJoints; ++j)
+    for (int k = 0; k < 3; ++k) off[j][k] = offsets[j][k];
+  g.offsets = off.to(device);
+  g.fps = fps;
+  return g;
+}
+
+// Root-relative joint positions [B,T,22,3] (global orientation applied, root at the origin).
+torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g) {
+  const auto& parents = smpl_parents();
+  auto R = rotations_from_6d(
+      features.narrow(-1, 3, kNumBodyJoints * 6).reshape({features.size(0), features.size(1), kNumBodyJoints, 6}));
+  std::vector<torch::Tensor> global(kNumBodyJoints), pos(kNumBodyJoints);
+  global[0] = R.select(-3, 0);
+  pos[0] = torch::zeros_like(features.narrow(-1, 0, 3));
+  for (int j = 1; j < kNumBodyJoints; ++j) {
+    const int p = parents[j];
+    global[j] = torch::matmul(global[p], R.select(-3, j));
+    pos[j] = pos[p] + torch::matmul(global[p], g.offsets[j]);
+  }
+  return torch::stack(pos, -2);
+}
+
+torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
+                             const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g) {
+  auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
+  const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
+  const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
+  auto w = valid.to(pred.dtype());                                             // [B,T]
+  const auto frames = w.sum().clamp_min(1.0);
+  auto position = ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
+  // World velocities: joints relative to the root, plus the root's own ground velocity and height change.
+  auto world_velocity = [&](const torch::Tensor& f, const torch::Tensor& p) {
+    const int64_t T = p.size(1);
+    auto local = p.narrow(1, 1, T - 1) - p.narrow(1, 0, T - 1);
+    auto root = torch::cat({f.narrow(1, 1, T - 1).narrow(-1, 1, 2),
+                            f.narrow(1, 1, T - 1).narrow(-1, 0, 1) - f.narrow(1, 0, T - 1).narrow(-1, 0, 1)}, -1);
+    return (local + root.unsqueeze(-2)) * g.fps;  // [B,T-1,22,3] m/s
+  };
+  if (pred.size(1) < 2) return position;
+  const int64_t T = pred.size(1);
+  auto w_pairs = w.narrow(1, 1, T - 1) * w.narrow(1, 0, T - 1);
+  const auto pairs = w_pairs.sum().clamp_min(1.0);
+  const auto v_pred = world_velocity(pred, p_pred), v_true = world_velocity(target, p_true);
+  auto velocity = ((v_pred - v_true).abs().mean({-1, -2}) * w_pairs).sum() / pairs;
+  // A foot in contact in the real motion does not move (MDM's foot-contact loss).
+  std::vector<torch::Tensor> feet;
+  for (int c = 0; c < kNumContacts; ++c) feet.push_back(v_pred.select(-2, kContactJoints[c]).norm(2, -1));
+  auto foot_speed = torch::stack(feet, -1);                                   // [B,T-1,4]
+  auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
+  auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
+  return position + kVelocityScale * (velocity + foot);
+}
+
+}  // namespace detail
+}  // namespace sinc

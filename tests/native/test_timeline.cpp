@@ -1,0 +1,150 @@
+// Timelines with a scripted generator whose motions are known: which entry drives which part
+// when, continuity at every boundary, windows, and errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sinc/error.h"
+#include "sinc/gait.h"
+#include "sinc/kinematics.h"
+#include "sinc/metrics.h"
+#include "sinc/rotations.h"
+#include "sinc/skeleton.h"
+#include "sinc/timeline.h"
+
+namespace sinc {
+namespace {
+
+constexpr double kFps = 20.0;
+
+// Each window starts at the origin facing the same way, as the model's canonical outputs do.
+GeneratedMotion scripted(const std::string& text, int frames, uint64_t seed) {
+  Motion m(frames, kFps);
+  const double phase = 0.37 * static_cast<double>(seed % 7);
+  for (int t = 0; t < frames; ++t) {
+    const double s = t / kFps;
+    m.set_rotation(t, 0, y_up_to_z_up());
+    double height = 0.92;
+    if (text == "walk forward") {
+      const double a = 0.35 * std::sin(2 * M_PI * 0.9 * s + phase);
+      m.set_axis_angle(t, SMPL_LEFT_HIP, Vec3(a, 0, 0));
+      m.set_axis_angle(t, SMPL_RIGHT_HIP, Vec3(-a, 0, 0));
+      m.set_translation(t, Vec3(0, -1.2 * s, height));  // along its facing (-Y)
+      continue;
+    }
+    if (text == "wave with the right hand") m.set_axis_angle(t, SMPL_RIGHT_SHOULDER, Vec3(0, 0, -1.3 - 0.3 * std::sin(6 * s)));
+    if (text == "squat") {
+      const double d = 0.5 * (1 - std::cos(std::min(1.0, s) * M_PI));  // down within a second, stays down
+      height -= 0.35 * d;
+      for (int j : {SMPL_LEFT_HIP, SMPL_RIGHT_HIP}) m.set_axis_angle(t, j, Vec3(-1.4 * d, 0, 0));
+      for (int j : {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE}) m.set_axis_angle(t, j, Vec3(2.0 * d, 0, 0));
+    }
+    m.set_translation(t, Vec3(0, 0, height));
+  }
+  return {m, {}};
+}
+
+PartSet parts_of(const std::string& text) {
+  if (text == "walk forward" || text == "squat")
+    return part_set_from_names({"global", "left_leg", "right_leg"});
+  if (text == "wave with the right hand") return part_set_from_names({"right_arm"});
+  return PartSet();
+}
+
+TimelineParams params() {
+  TimelineParams p;
+  p.fps = kFps;
+  return p;
+}
+
+// Height of the right wrist above the right shoulder per frame.
+std::vector<double> right_hand_raise(const Motion& m) {
+  const auto pos = forward_kinematics(m);
+  std::vector<double> out;
+  for (int t = 0; t < m.frames(); ++t)
+    out.push_back(pos[t * 22 + SMPL_RIGHT_WRIST].z() - pos[t * 22 + SMPL_RIGHT_SHOULDER].z());
+  return out;
+}
+
+TEST(Timeline, IntervalsSplitWhereTheActiveSetChanges) {
+  std::vector<TimelineEntry> shot = {{"walk forward", 0, 6, 0}, {"wave with the right hand", 2, 4, 1}};
+  const auto iv = timeline_intervals(shot, 8);
+  ASSERT_EQ(iv.size(), 4u);
+  EXPECT_EQ(iv[0].active, std::vector<int>({0}));
+  EXPECT_EQ(iv[1].active, std::vector<int>({0, 1}));
+  EXPECT_EQ(iv[2].active, std::vector<int>({0}));
+  EXPECT_TRUE(iv[3].active.empty());
+  EXPECT_DOUBLE_EQ(iv[3].start, 6);
+  EXPECT_DOUBLE_EQ(iv[3].end, 8);
+}
+
+TEST(Timeline, WalkWaveSquatDoEachThingInItsTime) {
+  // The example: walk 0-6 s + wave the right hand 2-4 s, a squat 6-8 s after the walk.
+  std::vector<TimelineEntry> shot = {{"walk forward", 0, 6, 0}, {"wave with the right hand", 2, 4, 1}, {"squat", 6, 8, 0}};
+  const TimelineResult r = compose_timeline(shot, params(), scripted, parts_of);
+  const Motion& m = r.motion;
+  ASSERT_EQ(m.frames(), 160);
+  m.validate("timeline");
+  // The right hand is up inside 2-4 s (away from the blends) and not outside (the scripted rest
+  // arm is level with the shoulder).
+  const auto raise = right_hand_raise(m);
+  const auto alone = right_hand_raise(scripted("wave with the right hand", 10, 0).motion);
+  ASSERT_GT(alone[0], 0.3) << "the scripted wave must raise the hand";
+  for (int t = 0; t < m.frames(); ++t) {
+    const double s = t / kFps;
+    if (s > 2.3 && s < 3.7) EXPECT_GT(raise[t], 0.3) << "t = " << s;
+    if (s < 1.7 || s > 4.3) EXPECT_LT(raise[t], 0.05) << "t = " << s;
+  }
+  // The legs step through the walk (each second of 0-6 s) and the pelvis travels forwards.
+  const JointTrack track = joint_track_from_motion(m);
+  for (int sec = 0; sec < 6; ++sec) {
+    JointTrack part = track;
+    part.frames = 20;
+    part.xyz.assign(track.xyz.begin() + sec * 20 * 22, track.xyz.begin() + (sec + 1) * 20 * 22);
+    EXPECT_GT(gait_figures(part).thigh_swing_deg, 8.0) << "second " << sec;
+  }
+  const GaitFigures walk = gait_figures(joint_track_head(track, 118));
+  EXPECT_GT(walk.travel_along_facing_m, 6.5);  // 1.2 m/s for ~5.9 s, no restart at the window seam
+  // The squat drops the pelvis only after the walk.
+  for (int t = 0; t < m.frames(); ++t) {
+    const double s = t / kFps;
+    if (s < 5.7) EXPECT_GT(m.translation(t).z(), 0.9) << "t = " << s;
+    if (s > 7.2) EXPECT_LT(m.translation(t).z(), 0.65) << "t = " << s;
+  }
+  EXPECT_GE(r.generated_windows, 5);  // walk in 2 windows, wave, squat, background in 2
+}
+
+TEST(Timeline, NoJumpsAtBoundariesOrWindowSeams) {
+  std::vector<TimelineEntry> shot = {{"walk forward", 0, 12, 0}, {"wave with the right hand", 3, 5, 1}};
+  const Motion m = compose_timeline(shot, params(), scripted, parts_of).motion;
+  const auto pos = forward_kinematics(m);
+  double worst_step = 0, worst_joint_speed = 0;
+  for (int t = 1; t < m.frames(); ++t) {
+    const Vec3 d = m.translation(t) - m.translation(t - 1);
+    worst_step = std::max(worst_step, std::hypot(d.x(), d.y()));
+    for (int j = 0; j < 22; ++j)
+      worst_joint_speed = std::max(worst_joint_speed, (pos[t * 22 + j] - pos[(t - 1) * 22 + j]).norm() * kFps);
+  }
+  EXPECT_LT(worst_step, 1.2 / kFps * 1.05);  // never faster than the walk itself: the root never jumps
+  EXPECT_LT(worst_joint_speed, 6.0);         // m/s; a pop to a new window would be tens of m/s
+}
+
+TEST(Timeline, ErrorsNameTheEntry) {
+  auto fails_with = [](std::vector<TimelineEntry> shot, const std::string& what) {
+    try {
+      compose_timeline(shot, params(), scripted, parts_of);
+      ADD_FAILURE() << "expected an error about " << what;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  fails_with({}, "no entries");
+  fails_with({{"walk forward", 2, 1}}, "end must be after start");
+  fails_with({{"walk forward", -1, 1}}, "before 0");
+  fails_with({{"  ", 0, 1}}, "empty text");
+  fails_with({{"walk forward", 0, 4, 0}, {"squat", 3, 5, 0}}, "overlaps entry 0");
+  fails_with({{"walk forward", 0, 1000}}, "ends after");
+}
+
+}  // namespace
+}  // namespace sinc
