@@ -105,7 +105,10 @@ Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const Foot
       auto P = [&](int j) { return pos[static_cast<size_t>(t) * 22 + j]; };
       auto G = [&](int j) { return rot[static_cast<size_t>(t) * 22 + j]; };
       const Vec3 hip = P(hips[side]), knee = P(knees[side]), ankle = P(ankles[side]);
-      Vec3 target = ankle + pins[t].weight * (pins[t].at - ankle);
+      const double offset = (pins[t].at - ankle).norm();
+      const double reach = std::clamp(2.0 - offset / p.max_offset, 0.0, 1.0);  // 1 up to max_offset, 0 at 2x
+      if (reach <= 0) continue;
+      Vec3 target = ankle + pins[t].weight * reach * (pins[t].at - ankle);
       const Vec3 new_knee = solve_knee(hip, knee, ankle, target);
       const Mat3 turn_thigh = rotation_between(knee - hip, new_knee - hip);
       const Mat3 turn_shin = rotation_between(turn_thigh * (ankle - knee), target - new_knee);

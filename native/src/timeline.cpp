@@ -259,7 +259,16 @@ TimelineResult compose_timeline(const std::vector<TimelineEntry>& entries, const
       else it->second += 1.0;
     }
     if (count == 0) w = {{owner[slot][t], 1.0}}, count = 1;
-    for (auto& x : w) x.second /= count;
+    // Box-averaged ownership is a linear ramp, whose ends are velocity kinks (acceleration spikes
+    // of ~30 m/s^2 at the wrists, measured); smoothstep makes the cross-fade C1. For two sources
+    // the eased weights still sum to 1; more are renormalised.
+    double total = 0;
+    for (auto& x : w) {
+      const double v = x.second / count;
+      x.second = v * v * (3 - 2 * v);
+      total += x.second;
+    }
+    for (auto& x : w) x.second /= total;
     std::sort(w.begin(), w.end(), [](auto& a, auto& b) { return a.second > b.second; });
     return w;
   };

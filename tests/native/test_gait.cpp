@@ -113,7 +113,7 @@ TEST(FootLock, PinsTheAnkleAndKeepsTheFootOrientation) {
                 (at(before, t, SMPL_LEFT_ANKLE) - at(before, t, SMPL_LEFT_KNEE)).norm(), 1e-9);
 }
 
-TEST(FootLock, UnreachablePinStretchesToReachInsteadOfBreaking) {
+TEST(FootLock, AFarPinFadesOutInsteadOfStretchingTheLeg) {
   const int T = 30;
   Motion m = stepping(T, 3.0, 0.0);  // 3 m/s glide: a 20-frame pin is far out of reach
   std::vector<float> contacts(T * kNumContacts, 0.f);

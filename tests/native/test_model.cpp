@@ -125,6 +125,7 @@ TEST_F(ModelTest, OverfitsAHandfulOfClips) {
   sinc::Dataset data = tiny_dataset();
   sinc::ModelConfig config = tiny_config();
   config.dropout = 0.0;
+  config.contact_outputs = 0;  // the reference objective alone (contacts share the tiny decoder)
   sinc::TrainParams tp = sinc::train_params_default();
   tp.out_dir = temp_dir("overfit");
   tp.single_only = true;

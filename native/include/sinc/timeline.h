@@ -13,8 +13,8 @@
 //    arm each come from the most recently started active entry involving them, else from the
 //    unit's entry. The background fills what no active entry covers.
 //  - Sources change smoothly: per part, each source's weight is its 0/1 ownership averaged over
-//    a `blend_seconds` box around the frame (a linear cross-fade of that length); rotations are
-//    blended as normalised weighted quaternion sums.
+//    a `blend_seconds` box around the frame, eased by smoothstep (a C1 cross-fade of that
+//    length); rotations are blended as normalised weighted quaternion sums.
 //  - The root is integrated, not copied: per frame the weighted ground velocity (in the source's
 //    own heading frame), turn rate, height and heading-free orientation of the sources, summed
 //    from the first frame on. Trajectory and heading thus carry across every boundary: no jump.
