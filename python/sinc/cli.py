@@ -201,6 +201,17 @@ def cmd_data(args) -> int:
     return EXIT_OK
 
 
+def _add_model_and_outputs(p, png_help: str) -> None:
+    """--model, --threads and the output flags that _generate_outputs reads."""
+    p.add_argument("--model", help="model checkpoint (default: the shipped model)")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
+    p.add_argument("--format", default="npz,bvh", help="formats written with a prefix --out (default npz,bvh)")
+    p.add_argument("--npz", help="write the motion as AMASS .npz here")
+    p.add_argument("--bvh", help="write the motion as BVH here")
+    p.add_argument("--png", help=png_help)
+
+
 def _split_commas(text: str | None) -> list[str]:
     return [t.strip() for t in (text or "").split(",") if t.strip()]
 
@@ -264,13 +275,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--temperature", type=float, help="sampling noise scale (default: the model's)")
     g.add_argument("--no-foot-lock", action="store_true",
                    help="the model's raw legs (default: feet pinned where the model predicts contact)")
-    g.add_argument("--model", help="model checkpoint (default: the shipped model)")
-    g.add_argument("--threads", type=int, default=1)
-    g.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
-    g.add_argument("--format", default="npz,bvh", help="formats written with a prefix --out (default npz,bvh)")
-    g.add_argument("--npz", help="write the motion as AMASS .npz here")
-    g.add_argument("--bvh", help="write the motion as BVH here")
-    g.add_argument("--png", help="write a PNG strip (stick figure, front and side views) here")
+    _add_model_and_outputs(g, "write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
 
     tl = sub.add_parser("timeline", help="generate one motion from a timeline file (actions in space and time)")
@@ -280,13 +285,7 @@ def build_parser() -> argparse.ArgumentParser:
     tl.add_argument("--samples", type=int)
     tl.add_argument("--seed", type=int)
     tl.add_argument("--no-foot-lock", action="store_true")
-    tl.add_argument("--model", help="model checkpoint (default: the shipped model)")
-    tl.add_argument("--threads", type=int, default=1)
-    tl.add_argument("--out", help="a .npz/.bvh/.png file, or a prefix for --format (default sinc-motion)")
-    tl.add_argument("--format", default="npz,bvh", help="formats written with a prefix --out (default npz,bvh)")
-    tl.add_argument("--npz", help="write the motion as AMASS .npz here")
-    tl.add_argument("--bvh", help="write the motion as BVH here")
-    tl.add_argument("--png", help="write a PNG strip with the intervals and tracks here")
+    _add_model_and_outputs(tl, "write a PNG strip with the intervals and tracks here")
     tl.set_defaults(run=cmd_timeline)
 
     lab = sub.add_parser("label", help="which body parts actions involve")
