@@ -53,10 +53,16 @@ std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, int joint,
       Vec3 mean = Vec3::Zero();
       for (int k = f; k <= e; ++k) mean += pos[static_cast<size_t>(k) * 22 + joint];
       mean /= (e - f + 1);
+      // One strength per run (a per-frame fade would itself pop): runs whose ankle strays far
+      // from the pin, i.e. a gliding body, are pinned less or not at all.
+      double stray = 0;
+      for (int k = f; k <= e; ++k) stray = std::max(stray, (pos[static_cast<size_t>(k) * 22 + joint] - mean).norm());
+      const double reach = std::clamp(2.0 - stray / p.max_offset, 0.0, 1.0);
       for (int k = std::max(0, f - p.blend_frames); k <= std::min(frames - 1, e + p.blend_frames); ++k) {
         double w = 1.0;
         if (k < f) w = smoothstep(static_cast<double>(k - (f - p.blend_frames - 1)) / (p.blend_frames + 1));
         if (k > e) w = smoothstep(static_cast<double>((e + p.blend_frames + 1) - k) / (p.blend_frames + 1));
+        w *= reach;
         if (w > pins[k].weight) pins[k] = {w, mean};
       }
     }
@@ -105,10 +111,7 @@ Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const Foot
       auto P = [&](int j) { return pos[static_cast<size_t>(t) * 22 + j]; };
       auto G = [&](int j) { return rot[static_cast<size_t>(t) * 22 + j]; };
       const Vec3 hip = P(hips[side]), knee = P(knees[side]), ankle = P(ankles[side]);
-      const double offset = (pins[t].at - ankle).norm();
-      const double reach = std::clamp(2.0 - offset / p.max_offset, 0.0, 1.0);  // 1 up to max_offset, 0 at 2x
-      if (reach <= 0) continue;
-      Vec3 target = ankle + pins[t].weight * reach * (pins[t].at - ankle);
+      Vec3 target = ankle + pins[t].weight * (pins[t].at - ankle);
       const Vec3 new_knee = solve_knee(hip, knee, ankle, target);
       const Mat3 turn_thigh = rotation_between(knee - hip, new_knee - hip);
       const Mat3 turn_shin = rotation_between(turn_thigh * (ankle - knee), target - new_knee);

@@ -38,9 +38,10 @@ struct FootLockParams {
   double threshold = 0.5;  // contact probability above which an ankle is pinned
   int min_frames = 2;      // shorter contact runs are left alone
   int blend_frames = 4;    // frames of blending in and out around each run
-  // A pin farther than this from where the model put the ankle fades out (fully at 2x): a
-  // body that glides away from its planted foot lets the foot slide instead of stretching the
-  // leg and snapping it back at release (measured: 7.8 m/s foot pops at 0.15 s releases).
+  // A contact run whose ankle strays farther than this from the pin is pinned less (not at all
+  // at 2x), one strength per run: a body that glides away from its planted foot lets the foot
+  // slide instead of stretching the leg and snapping it back at release (measured: 7.8 m/s
+  // foot pops at 0.15 s releases).
   double max_offset = 0.15;  // m
 };
 
