@@ -29,6 +29,10 @@ std::vector<float> foot_contact_labels(const JointTrack& t, const ContactParams&
   return out;
 }
 
+std::vector<float> contacts_or_labels(const Motion& m, const std::vector<float>& predicted) {
+  return predicted.empty() ? foot_contact_labels(joint_track_from_motion(m)) : predicted;
+}
+
 namespace {
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);

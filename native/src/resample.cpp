@@ -33,4 +33,6 @@ Motion resample(const Motion& m, double fps) {
   return out;
 }
 
+Motion at_fps(const Motion& m, double fps) { return std::abs(m.fps - fps) < 1e-9 ? m : resample(m, fps); }
+
 }  // namespace sinc

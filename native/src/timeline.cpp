@@ -61,7 +61,7 @@ struct Source {
   bool covers(int t) const { return t >= first && t < first + frames; }
 };
 
-void prepare(Source& s, double fps) {
+void prepare(Source& s) {
   const Motion& m = s.motion;
   const int n = m.frames();
   s.yaw.resize(n);
@@ -82,7 +82,6 @@ void prepare(Source& s, double fps) {
     s.ground_velocity[t] = axis_rotation('Z', -s.yaw[b]) * d;
     s.turn[t] = wrap(s.yaw[b] - s.yaw[a]);
   }
-  (void)fps;
 }
 
 // Window starts for a generated range [g0, g1): windows of at most W frames overlapping by O.
@@ -212,7 +211,7 @@ TimelineResult compose_timeline(const std::vector<TimelineEntry>& entries, const
       g.motion.validate("timeline: generated '" + text + "'");
       s.motion = std::move(g.motion);
       s.contacts = std::move(g.contacts);
-      prepare(s, p.fps);
+      prepare(s);
       windows_of_entry[entry < 0 ? n : entry].push_back(static_cast<int>(sources.size()));
       sources.push_back(std::move(s));
     }

@@ -12,8 +12,9 @@
 // height); the hip and knee are re-solved by two-bone IK in the plane of the original knee, the
 // ankle keeps its world orientation, and the pin is blended in and out over `blend_frames`
 // frames each side (smoothstep) so there is no pop. The pelvis and upper body are untouched:
-// a model that glides keeps gliding in the pelvis and the leg stretches to its reach (clamped),
-// so foot lock cannot hide legs that do not step.
+// a model that glides keeps gliding in the pelvis, and a run whose ankle strays far from its
+// pin is pinned less or not at all (FootLockParams::max_offset), so foot lock cannot hide legs
+// that do not step.
 #pragma once
 #include <vector>
 
@@ -33,6 +34,10 @@ struct ContactParams {
 
 // 0/1 labels, frames * 4 (speed by central differences; the ends use one-sided ones).
 std::vector<float> foot_contact_labels(const JointTrack& t, const ContactParams& p = ContactParams());
+
+// `predicted` (a model's contact probabilities, frames * 4) when given, else the motion's own
+// labels (foot_contact_labels): what foot lock runs on for models with and without contact outputs.
+std::vector<float> contacts_or_labels(const Motion& m, const std::vector<float>& predicted);
 
 struct FootLockParams {
   double threshold = 0.5;  // contact probability above which an ankle is pinned

@@ -89,8 +89,7 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
   }
   for (const Clip* c : clips_) {
     check(!c->texts.empty(), "training: clip " + c->id + " has no text");
-    Motion m = std::abs(c->motion.fps - settings.fps) < 1e-9 ? c->motion : resample(c->motion, settings.fps);
-    motions_.push_back(std::move(m));
+    motions_.push_back(at_fps(c->motion, settings.fps));
     parts_.push_back(labeler.parts(c->texts[0]));
   }
   const int n = size();
@@ -136,12 +135,6 @@ Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames
   }
   const int start = settings_.crop_from_start ? 0 : std::uniform_int_distribution<int>(0, frames - len)(rng);
   return m.slice(start, start + len);
-}
-
-std::vector<std::vector<float>> SampleMaker::all_features() const {
-  std::vector<std::vector<float>> out;
-  for (const auto& m : motions_) out.push_back(motion_to_features(m));
-  return out;
 }
 
 namespace {

@@ -166,8 +166,6 @@ std::vector<EvalItem> build_unseen(const std::vector<const Clip*>& clips, const 
   });
 }
 
-Motion at_fps(const Motion& m, double fps) { return std::abs(m.fps - fps) < 1e-9 ? m : resample(m, fps); }
-
 }  // namespace
 
 EvalSet eval_set_from_name(const std::string& name) {

@@ -36,12 +36,6 @@ std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normaliz
 }
 
 bool blank(const std::string& s) { return s.find_first_not_of(" \t\r\n") == std::string::npos; }
-
-// The model's contact probabilities of motion i, or (a model without contact outputs) the
-// motion's own feet, labelled by height and speed.
-std::vector<float> contacts_or_estimate(const Motion& m, const std::vector<std::vector<float>>& contacts, size_t i) {
-  return contacts.empty() ? foot_contact_labels(joint_track_from_motion(m)) : contacts[i];
-}
 }  // namespace
 
 std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool fast,
@@ -111,7 +105,8 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
   std::vector<std::vector<float>> contacts;
   std::vector<Motion> motions = generate_frames(text, frames, p.samples, p.seed, p.mean, p.fast, &contacts, p.temperature);
   if (p.foot_lock)
-    for (size_t i = 0; i < motions.size(); ++i) motions[i] = foot_lock(motions[i], contacts_or_estimate(motions[i], contacts, i));
+    for (size_t i = 0; i < motions.size(); ++i)
+      motions[i] = foot_lock(motions[i], contacts_or_labels(motions[i], contacts.empty() ? std::vector<float>() : contacts[i]));
   return motions;
 }
 

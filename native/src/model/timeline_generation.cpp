@@ -3,7 +3,6 @@
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
 #include "sinc/labeler.h"
-#include "sinc/metrics.h"
 #include "sinc/model_timeline.h"
 
 namespace sinc {
@@ -29,9 +28,7 @@ std::vector<TimelineResult> generate_timeline(const Model& model, const std::vec
       return g;
     };
     TimelineResult r = compose_timeline(entries, tp, generate, parts_of);
-    if (params.foot_lock)
-      r.motion = foot_lock(r.motion, r.contacts.empty() ? foot_contact_labels(joint_track_from_motion(r.motion))
-                                                        : r.contacts);
+    if (params.foot_lock) r.motion = foot_lock(r.motion, contacts_or_labels(r.motion, r.contacts));
     out.push_back(std::move(r));
   }
   return out;

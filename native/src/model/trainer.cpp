@@ -9,6 +9,7 @@
 
 #include "sinc/error.h"
 #include "sinc/log.h"
+#include "sinc/resample.h"
 #include "training_data.h"
 #include "training_health.h"
 
@@ -119,7 +120,7 @@ std::string json_list(const std::vector<std::string>& v) {
 Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps) {
   std::vector<std::vector<float>> features;
   for (const Clip* c : clips)
-    features.push_back(motion_to_features(std::abs(c->motion.fps - fps) < 1e-9 ? c->motion : resample(c->motion, fps)));
+    features.push_back(motion_to_features(at_fps(c->motion, fps)));
   return Normalizer::fit(features);
 }
 }  // namespace
@@ -162,11 +163,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   auto val_clips = data.split("val");
   check(!train_clips.empty(), "train: dataset has no 'train' clips");
   if (!params.train_contents.empty()) {
-    auto keep = [&](const Clip* c) { return contains(params.train_contents, c->content); };
-    train_clips.erase(std::remove_if(train_clips.begin(), train_clips.end(), [&](const Clip* c) { return !keep(c); }),
-                      train_clips.end());
-    val_clips.erase(std::remove_if(val_clips.begin(), val_clips.end(), [&](const Clip* c) { return !keep(c); }),
-                    val_clips.end());
+    auto other = [&](const Clip* c) { return !contains(params.train_contents, c->content); };
+    train_clips.erase(std::remove_if(train_clips.begin(), train_clips.end(), other), train_clips.end());
+    val_clips.erase(std::remove_if(val_clips.begin(), val_clips.end(), other), val_clips.end());
     check(!train_clips.empty(), "train: no 'train' clip has one of the --contents labels " +
                                     json_list(params.train_contents));
   }

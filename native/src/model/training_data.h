@@ -34,8 +34,6 @@ class SampleMaker {
   Sample make(int index, std::mt19937_64& rng, const Normalizer& norm, int crop_frames = 0) const;
   // A batch's shared crop length, uniform in [min_crop_frames, max_crop_frames].
   int draw_crop_frames(std::mt19937_64& rng) const;
-  // Unnormalised features of whole real clips (for fitting the normaliser).
-  std::vector<std::vector<float>> all_features() const;
   const std::vector<PartSet>& parts() const { return parts_; }
   int clips_with_partners() const;
 

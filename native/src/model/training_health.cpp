@@ -43,7 +43,7 @@ HealthProbe health_probe_make(const std::vector<const Clip*>& clips, double fps)
     int taken = 0;
     for (const Clip* c : clips) {
       if (c->content != content || taken == 2) continue;
-      Motion m = std::abs(c->motion.fps - fps) < 1e-9 ? c->motion : resample(c->motion, fps);
+      Motion m = at_fps(c->motion, fps);
       if (m.frames() < crop + kProbeOffsets * 2) continue;
       probe.clips.push_back(std::move(m));
       ++taken;
