@@ -99,6 +99,30 @@ if(SINC_BUILD_TESTS)
   endforeach()
 endif()
 
+# --- fuzz targets: native/fuzz/fuzz_<name>.cpp (issue "Free wording and hostile input") ---
+# Always built: replay-<name>, the target over files without libFuzzer; tests/fuzz/<name>/ (the
+# regression corpus: every finding, fixed) runs through it in `make test`. With SINC_FUZZ=ON
+# (clang, the whole tree compiled with -fsanitize=address,undefined,fuzzer-no-link; see
+# scripts/fuzz.sh): fuzz-<name>, the libFuzzer program.
+option(SINC_FUZZ "build the libFuzzer targets (clang)" OFF)
+file(GLOB SINC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/fuzz/fuzz_*.cpp)
+foreach(src ${SINC_FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "fuzz_" "" target ${name})
+  if(SINC_FUZZ)
+    add_executable(fuzz-${target} ${src})
+    target_link_options(fuzz-${target} PRIVATE -fsanitize=fuzzer)
+    sinc_link_for_sources(fuzz-${target} ${src})
+  else()
+    add_executable(replay-${target} ${src} ${CMAKE_SOURCE_DIR}/native/fuzz/replay_main.cpp)
+    sinc_link_for_sources(replay-${target} ${src})
+    if(SINC_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/fuzz/${target})
+      add_test(NAME fuzz_replay_${target} COMMAND replay-${target} ${CMAKE_SOURCE_DIR}/tests/fuzz/${target})
+      set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS native)
+    endif()
+  endif()
+endforeach()
+
 # --- python extension sinc._native, placed in python/sinc for in-tree use ---
 if(SINC_BUILD_PYTHON)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)

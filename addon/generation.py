@@ -70,5 +70,6 @@ def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | N
             result = sinc.compose(result, singles[k][s], result_parts, named[k])
             result_parts = {n: result_parts[n] or named[k][n] for n in sinc.PART_NAMES}
         result.text = text
+        result.unknown_words = [w for m in singles for w in getattr(m[s], "unknown_words", [])]
         motions.append(result)
     return text, motions

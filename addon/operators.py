@@ -49,10 +49,20 @@ def run_generation(settings: dict):
     return generation.generate_motions(**settings)
 
 
-def generate_to_scene(context, *, spacing=1.5, with_mesh=True, **settings):
-    """Generates and adds one keyed SMPL armature per sample. Returns the armatures."""
+def unknown_words_warning(motions):
+    """The warning for words the model skipped (sinc.generate's ``unknown_words``), or None."""
+    words = getattr(motions[0], "unknown_words", None) if motions else None
+    return f"SINC: unknown words skipped: {', '.join(words)}" if words else None
+
+
+def generate_to_scene(context, *, spacing=1.5, with_mesh=True, report=None, **settings):
+    """Generates and adds one keyed SMPL armature per sample. Returns the armatures.
+    report(levels, message), e.g. an operator's, gets the unknown-words warning."""
     from . import armature
     text, motions = run_generation(settings)
+    warning = unknown_words_warning(motions)
+    if warning and report:
+        report({'WARNING'}, warning)
     return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh)
 
 
@@ -194,7 +204,8 @@ class SINC_OT_generate(bpy.types.Operator):
         try:
             settings = generate_settings(context)
             s = context.scene.sinc
-            armatures = generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin, **settings)
+            armatures = generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin, report=self.report,
+                                          **settings)
         except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
             self.report({'ERROR'}, _error_text(exc))
             return {'CANCELLED'}
@@ -250,6 +261,9 @@ class SINC_OT_generate(bpy.types.Operator):
             return {'CANCELLED'}
         from . import armature
         text, motions = self._result["value"]
+        warning = unknown_words_warning(motions)
+        if warning:
+            self.report({'WARNING'}, warning)
         s = context.scene.sinc
         try:
             armature.add_motions(context, motions, text, spacing=s.spacing, with_mesh=s.use_mannequin)

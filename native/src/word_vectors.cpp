@@ -244,4 +244,14 @@ std::shared_ptr<const WordVectors> WordVectors::load(const std::string& path) {
   }
 }
 
+std::vector<std::string> WordVectors::unknown_words(const std::string& text) const {
+  std::vector<std::string> out;
+  for (const auto& w : tokenize(text)) {
+    // Single letters ("a", "i") are not in the store and carry no action: not worth a warning.
+    if (w.size() == 1 && std::isalpha(static_cast<unsigned char>(w[0]))) continue;
+    if (index(w) < 0 && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  }
+  return out;
+}
+
 }  // namespace sinc

@@ -4,6 +4,7 @@
 #include "common.h"
 #include "sinc/dataset.h"
 #include "sinc/model.h"
+#include "sinc/threads.h"
 
 namespace sinc_py {
 
@@ -24,6 +25,10 @@ py::dict config_to_dict(const sinc::ModelConfig& c) {
   d["max_frames"] = c.max_frames;
   d["contact_outputs"] = c.contact_outputs;
   d["sample_temperature"] = c.sample_temperature;
+  d["prior_hidden"] = c.prior_hidden;
+  d["prior_blocks"] = c.prior_blocks;
+  d["prior_sample_steps"] = c.prior_sample_steps;
+  d["prior_guidance"] = c.prior_guidance;
   return d;
 }
 
@@ -48,10 +53,8 @@ py::dict loss_to_dict(const sinc::LossTerms& l) {
 void bind_model(py::module_& mod) {
   mod.attr("MAX_GENERATE_SECONDS") = sinc::kMaxGenerateSeconds;
   mod.attr("MAX_GENERATE_SAMPLES") = sinc::kMaxGenerateSamples;
-  mod.def("set_num_threads", [](int n) {
-    if (n < 1 || n > 256) throw sinc::Error("threads: must be in [1, 256]");
-    at::set_num_threads(n);
-  }, py::arg("threads"), "LibTorch intra-op threads (1 is fastest on small CPUs).");
+  mod.def("set_num_threads", &sinc::set_compute_threads, py::arg("threads"),
+          "LibTorch intra-op threads and OpenBLAS's own pool (1 is fastest on small CPUs).");
 
   py::class_<sinc::Model, std::shared_ptr<sinc::Model>>(mod, "Model", "A trained SINC text-to-motion model.")
       .def_static("load", [](const py::object& path) {
@@ -60,7 +63,8 @@ void bind_model(py::module_& mod) {
         return std::make_shared<sinc::Model>(sinc::Model::load(p));
       }, py::arg("path"), "Loads a checkpoint (model.sinc); the word-vector store is found beside it or in the models dir.")
       .def("generate", [](const sinc::Model& model, const std::vector<std::string>& actions, double seconds, int samples,
-                          uint64_t seed, const std::string& method, bool mean, bool foot_lock, double temperature) {
+                          uint64_t seed, const std::string& method, bool mean, bool foot_lock, double temperature,
+                          bool allow_unknown) {
         sinc::GenerateParams p = sinc::generate_params_default();
         p.actions = actions;
         p.seconds = seconds;
@@ -69,6 +73,7 @@ void bind_model(py::module_& mod) {
         p.mean = mean;
         p.foot_lock = foot_lock;
         p.temperature = temperature;
+        p.allow_unknown = allow_unknown;
         p.method = sinc::generate_method_from_name(method);
         if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
         if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
@@ -79,6 +84,7 @@ void bind_model(py::module_& mod) {
         return model.generate(p);
       }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
          py::arg("method") = "sinc", py::arg("mean") = false, py::arg("foot_lock") = true, py::arg("temperature") = -1.0,
+         py::arg("allow_unknown") = false,
          "Motions for simultaneous actions: method 'sinc' (one joint text), 'compose' (each action alone, then\n"
          "composited by the labeler's parts) or 'single' (actions joined with 'while'). foot_lock pins the\n"
          "feet where the model predicts contact (two-bone leg IK).")
@@ -111,6 +117,22 @@ void bind_model(py::module_& mod) {
       .def_property_readonly("fps", [](const sinc::Model& m) { return m.config().fps; })
       .def("set_sample_temperature", &sinc::Model::set_sample_temperature, py::arg("temperature"),
            "Stores the default sampling noise scale with the model (saved by save()).")
+      .def("set_prior_sampling", &sinc::Model::set_prior_sampling, py::arg("steps"), py::arg("guidance"),
+           "Stores the latent prior's DDIM steps and guidance scale with the model (saved by save()).")
+      .def_property_readonly("has_latent_prior", &sinc::Model::has_latent_prior)
+      .def("unknown_words", &sinc::Model::unknown_words, py::arg("text"),
+           "Words of text that the model's word vectors do not know (skipped when encoding).")
+      .def("sample_latents", [](const sinc::Model& model, const std::string& text, int frames, int samples,
+                                uint64_t seed, bool mean, double temperature) {
+        std::vector<float> z;
+        {
+          py::gil_scoped_release release;
+          z = model.sample_latents(text, frames, samples, seed, mean, temperature);
+        }
+        return to_numpy(std::move(z), {samples, static_cast<py::ssize_t>(model.config().latent_dim)});
+      }, py::arg("text"), py::arg("frames"), py::arg("samples") = 1, py::arg("seed") = 0, py::arg("mean") = false,
+         py::arg("temperature") = -1.0,
+         "(samples, latent_dim) latents that generation decodes: from the latent prior when the model has one.")
       .def_property_readonly("parameter_count", &sinc::Model::parameter_count)
       .def("save", [](const sinc::Model& m, const std::string& path) {
         py::gil_scoped_release release;

@@ -48,7 +48,7 @@ void bind_timeline(py::module_& mod) {
   }, py::arg("entries"), py::arg("seconds"),
      "(start, end, [active entry indices]) where the set of active entries is constant.");
   mod.def("generate_timeline", [](const sinc::Model& model, const py::list& entries_in, double seconds, int samples,
-                                  uint64_t seed, bool mean, bool foot_lock, double blend_seconds) {
+                                  uint64_t seed, bool mean, bool foot_lock, double blend_seconds, bool allow_unknown) {
     const auto entries = entries_from(entries_in);
     sinc::TimelineGenerateParams p;
     p.timeline.seconds = seconds;
@@ -57,6 +57,7 @@ void bind_timeline(py::module_& mod) {
     p.samples = samples;
     p.mean = mean;
     p.foot_lock = foot_lock;
+    p.allow_unknown = allow_unknown;
     std::vector<sinc::TimelineResult> results;
     {
       py::gil_scoped_release release;
@@ -76,6 +77,7 @@ void bind_timeline(py::module_& mod) {
     return out;
   }, py::arg("model"), py::arg("entries"), py::arg("seconds") = 0.0, py::arg("samples") = 1, py::arg("seed") = 0,
      py::arg("mean") = false, py::arg("foot_lock") = true, py::arg("blend_seconds") = -1.0,
+     py::arg("allow_unknown") = false,
      "One continuous motion per sample for a timeline of entries (dicts: text, start, end, track, parts).");
 }
 

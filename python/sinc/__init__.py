@@ -21,7 +21,7 @@ from ._native import (  # noqa: E402,F401
     quat_to_axis_angle, gait_figures, foot_contact_labels, foot_lock, dataset_clips,
 )
 from .api import (  # noqa: E402,F401
-    PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, involved_parts,
+    SincWarning, PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, involved_parts,
     PART_THRESHOLD,
     compose, load_model, default_model_path, generate, reconstruct, write_png_strip,
 )

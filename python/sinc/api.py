@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import threading
+import warnings
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence, Union
 
@@ -18,6 +19,10 @@ from . import _native, _paths
 from ._native import Motion, SincError
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+
+class SincWarning(UserWarning):
+    """The input was used, but not all of it was understood (e.g. words the model does not know)."""
 # A part selection: {"left_arm": True, ...}, a list of part names, or an action text to label.
 Parts = Union[Mapping[str, Union[bool, float]], Sequence[str], str]  # bools, label_parts scores, names or a text
 
@@ -141,9 +146,20 @@ def load_model(path: PathLike | None = None):
         return model
 
 
+def warn_unknown_words(texts: Iterable[str], model) -> list[str]:
+    """Warns (SincWarning) about words of the texts that the model does not know; returns them."""
+    unknown: list[str] = []
+    for text in texts:
+        words = model.unknown_words(text)
+        if words:
+            warnings.warn(SincWarning(f"text {text!r}: unknown words skipped: {', '.join(words)}"), stacklevel=3)
+            unknown += [w for w in words if w not in unknown]
+    return unknown
+
+
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
-             temperature: float | None = None) -> list[Motion]:
+             temperature: float | None = None, allow_unknown: bool = False) -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -153,7 +169,10 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              in and out); False gives the model's raw output.
     temperature: scale of the sampling noise (None: the model's measured default,
              ``model.config["sample_temperature"]``; 0 = the latent mean).
-    Returns ``samples`` motions at the model's frame rate; each has a ``text`` attribute."""
+    allow_unknown: an action with no word the model knows raises SincError unless this is True
+             (then it gives a generic motion). Partly unknown text gives a SincWarning.
+    Returns ``samples`` motions at the model's frame rate; each has ``text`` and
+    ``unknown_words`` (words that were skipped) attributes."""
     if isinstance(actions, str):
         actions = [actions]
     actions = [a for a in actions]
@@ -164,11 +183,13 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
     if model is None:
         model = load_model()
     motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean), bool(foot_lock),
-                             -1.0 if temperature is None else float(temperature))
+                             -1.0 if temperature is None else float(temperature), bool(allow_unknown))
+    unknown = warn_unknown_words(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
     for i, m in enumerate(motions):
         m.text = text
         m.sample = i
+        m.unknown_words = unknown
     return motions
 
 
@@ -191,7 +212,7 @@ def write_png_strip(motion: Motion, path: PathLike, frames: int = 8, cell: int =
 
 
 __all__ = [
-    "Motion", "SincError", "PART_NAMES", "JOINT_NAMES", "METHODS",
+    "Motion", "SincError", "SincWarning", "PART_NAMES", "JOINT_NAMES", "METHODS",
     "load", "load_npz", "load_bvh", "load_amc", "label_parts", "involved_parts", "PART_THRESHOLD", "compose",
     "load_model", "default_model_path", "generate", "reconstruct", "write_png_strip",
 ]

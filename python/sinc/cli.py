@@ -90,7 +90,7 @@ def cmd_generate(args) -> int:
     t0 = time.perf_counter()
     motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
                             method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock,
-                            temperature=args.temperature)
+                            temperature=args.temperature, allow_unknown=args.allow_unknown)
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -120,7 +120,8 @@ def cmd_timeline(args) -> int:
     motions = sinc.generate_timeline(entries, seconds=args.seconds or options.get("seconds"),
                                      samples=args.samples or options.get("samples", 1),
                                      seed=options.get("seed", 0) if args.seed is None else args.seed, model=model,
-                                     foot_lock=not args.no_foot_lock, blend_seconds=options.get("blend_seconds"))
+                                     foot_lock=not args.no_foot_lock, blend_seconds=options.get("blend_seconds"),
+                                     allow_unknown=args.allow_unknown)
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_timeline_strip(m, path, title=os.path.basename(args.file)))
     print(f"timeline: {len(entries)} entries, {len(motions[0].intervals)} intervals, {motions[0].frames} frames at "
@@ -210,6 +211,8 @@ def _add_model_and_outputs(p, png_help: str) -> None:
     p.add_argument("--npz", help="write the motion as AMASS .npz here")
     p.add_argument("--bvh", help="write the motion as BVH here")
     p.add_argument("--png", help=png_help)
+    p.add_argument("--allow-unknown", action="store_true",
+                   help="accept an action with no known word (a generic motion) instead of failing")
 
 
 def _split_commas(text: str | None) -> list[str]:
@@ -368,7 +371,13 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as exc:
         return int(exc.code) if exc.code is not None else EXIT_OK
     try:
+        import warnings
         import sinc
+
+        def show_warning(message, category, filename, lineno, file=None, line=None):
+            prefix = "warning" if issubclass(category, sinc.SincWarning) else category.__name__
+            print(f"sinc {args.command}: {prefix}: {message}", file=sys.stderr)
+        warnings.showwarning = show_warning
         try:
             return args.run(args)
         except sinc.SincError as exc:

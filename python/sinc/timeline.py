@@ -52,11 +52,13 @@ def load_timeline(path: str) -> tuple[list[dict], dict]:
     """A JSON timeline file: {"entries": [...], "seconds": 10, "seed": 0, "blend_seconds": 0.5}
     or a plain list of entries. Returns (entries, options)."""
     try:
-        with open(path) as f:
+        with open(path, encoding="utf-8") as f:
             data = json.load(f)
     except OSError as exc:
         raise SincError(f"{path}: cannot read timeline ({exc.strerror})") from None
-    except json.JSONDecodeError as exc:
+    except UnicodeDecodeError as exc:
+        raise SincError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason})") from None
+    except (json.JSONDecodeError, RecursionError) as exc:
         raise SincError(f"{path}: not valid JSON: {exc}") from None
     if isinstance(data, list):
         data = {"entries": data}
@@ -71,16 +73,19 @@ def load_timeline(path: str) -> tuple[list[dict], dict]:
 
 def generate_timeline(entries: Iterable, seconds: float | None = None, samples: int = 1, seed: int = 0,
                       model=None, foot_lock: bool = True, mean: bool = False,
-                      blend_seconds: float | None = None) -> list:
+                      blend_seconds: float | None = None, allow_unknown: bool = False) -> list:
     """One continuous Motion per sample for the timeline. seconds: total length (None = the latest
     end). Each motion carries ``timeline`` (the entries), ``intervals`` ((start, end, [active
-    entries])), ``entry_parts`` (the parts each entry was given) and ``text``."""
-    from .api import load_model
+    entries])), ``entry_parts`` (the parts each entry was given), ``text`` and ``unknown_words``.
+    allow_unknown: as in sinc.generate, per entry text (SincWarning for partly unknown text)."""
+    from .api import load_model, warn_unknown_words
     entries = normalize_entries(entries)
     if model is None:
         model = load_model()
     results = _native.generate_timeline(model, entries, float(seconds or 0.0), int(samples), int(seed), bool(mean),
-                                        bool(foot_lock), -1.0 if blend_seconds is None else float(blend_seconds))
+                                        bool(foot_lock), -1.0 if blend_seconds is None else float(blend_seconds),
+                                        bool(allow_unknown))
+    unknown = warn_unknown_words([e["text"] for e in entries], model)
     motions = []
     for i, r in enumerate(results):
         m = r["motion"]
@@ -89,6 +94,7 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         m.entry_parts = r["parts"]
         m.text = " | ".join(f"{e['text']} ({e['start']:g}-{e['end']:g} s)" for e in entries)
         m.sample = i
+        m.unknown_words = unknown
         motions.append(m)
     return motions
 

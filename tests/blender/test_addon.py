@@ -272,3 +272,18 @@ def test_timeline_generates_one_armature_spanning_the_tracks(addon, model_path):
     bpy.ops.ed.undo()
     assert _armatures() == []
     assert scene_snapshot() == before
+
+
+def test_unknown_words_are_a_warning_and_no_known_word_an_error(addon, model_path):
+    import importlib
+    operators = importlib.import_module(addon.__name__ + ".operators")
+    reports = []
+    operators.generate_to_scene(bpy.context, report=lambda level, msg: reports.append((level, msg)),
+                                actions=["walk blorfly"], seconds=1.0, samples=1)
+    assert reports == [({'WARNING'}, "SINC: unknown words skipped: blorfly")]
+    bpy.context.scene.sinc.actions.clear()
+    bpy.ops.sinc.action_add(text="xqzv blorf")
+    before = scene_snapshot()
+    with pytest.raises(RuntimeError, match="no word is known"):
+        bpy.ops.sinc.generate()
+    assert scene_snapshot() == before

@@ -292,7 +292,9 @@ TEST_F(ModelTest, BadCheckpointsFailClearly) {
 
 TEST_F(ModelTest, OutOfVocabularyAndBadArguments) {
   sinc::Model model = fresh_model();
-  auto oov = model.generate(params_for("xyzzy qwertyuiop"));  // no known word: <unk>
+  auto all_unknown = params_for("xyzzy qwertyuiop");  // no known word: <unk> when allowed
+  all_unknown.allow_unknown = true;
+  auto oov = model.generate(all_unknown);
   ASSERT_EQ(oov.size(), 2u);
   EXPECT_EQ(oov[0].frames(), 40);
   auto mixed = model.generate(params_for("walk zorbly forward"));  // unknown word skipped
@@ -628,4 +630,101 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   auto off = features.clone();
   off.narrow(-1, 3 + 6 * 4, 6).add_(0.3);  // the left knee's rotation
   EXPECT_GT(sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>(), 1e-3);
+}
+
+// --- latent diffusion prior ---
+
+sinc::PriorTrainParams tiny_prior_params() {
+  sinc::PriorTrainParams p;
+  p.hidden = 64;
+  p.blocks = 2;
+  p.passes = 16;
+  p.steps = 600;
+  p.batch_size = 64;
+  p.learning_rate = 3e-3;
+  p.p_synthetic = 0.0;                          // each train clip is one latent
+  p.min_crop_seconds = p.max_crop_seconds = 2.0;  // whole clips
+  p.sample_steps = 16;
+  return p;
+}
+
+TEST_F(ModelTest, PriorSamplesLandOnTheLatentsOfTheirText) {
+  // Four clips, four texts: the pool holds four latents. A sample for a text must lie nearer
+  // to that text's clip latent than to any other clip's (the Gaussian of an untrained text
+  // encoder says nothing of the sort: only the prior's training can).
+  sinc::Dataset data = tiny_dataset();
+  sinc::Model model = fresh_model(4);
+  sinc::train_latent_prior(model, data, tiny_prior_params());
+  ASSERT_TRUE(model.has_latent_prior());
+  EXPECT_EQ(model.config().sample_temperature, 1.0);
+  const int64_t d = model.config().latent_dim;
+  std::vector<sinc::Motion> clips;
+  for (int i = 0; i < 4; ++i) clips.push_back(data.clips[i].motion);
+  const std::vector<float> targets = model.encode_motion_mean(clips);
+  int right = 0, total = 0;
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<float> z = model.sample_latents(data.clips[i].texts[0], 40, 8, 11, false);
+    for (int s = 0; s < 8; ++s) {
+      int best = -1;
+      double best_d = 1e30;
+      for (int j = 0; j < 4; ++j) {
+        double dist = 0;
+        for (int64_t k = 0; k < d; ++k) dist += std::pow(z[s * d + k] - targets[j * d + k], 2);
+        if (dist < best_d) { best_d = dist; best = j; }
+      }
+      right += best == i;
+      ++total;
+    }
+  }
+  EXPECT_GE(right, total * 7 / 8) << right << " of " << total;
+}
+
+TEST_F(ModelTest, PriorIsSavedSeededAndDroppedForVaeTraining) {
+  sinc::Dataset data = tiny_dataset();
+  sinc::Model model = fresh_model(5);
+  const std::string vae_only = sinc::model_config_to_text(model.config());
+  const int64_t vae_parameters = model.parameter_count();
+  sinc::PriorTrainParams pp = tiny_prior_params();
+  pp.steps = 20;
+  sinc::train_latent_prior(model, data, pp);
+  EXPECT_GT(model.parameter_count(), vae_parameters);
+  EXPECT_NE(sinc::model_config_to_text(model.config()).find("prior_hidden 64"), std::string::npos);
+  const std::string dir = temp_dir("prior");
+  model.save(dir + "/m.sinc");
+  sinc::Model loaded = sinc::Model::load(dir + "/m.sinc", tiny_vectors());
+  ASSERT_TRUE(loaded.has_latent_prior());
+  auto p = params_for("wave with the right hand", 2.0, 3);
+  EXPECT_EQ(flatten(model.generate(p)), flatten(loaded.generate(p)));  // same file, same seed, same motion
+  auto q = p;
+  q.seed = 1;
+  EXPECT_NE(flatten(model.generate(p)), flatten(model.generate(q)));
+  auto m = p;
+  m.mean = true;
+  auto means = model.generate(m);
+  EXPECT_EQ(flatten({means[0]}), flatten({means[2]}));
+  // Training the VAE again starts from its weights without the prior (it fits the old VAE).
+  sinc::TrainParams tp = quick_train_params(temp_dir("prior-init"), 1);
+  tp.init_from = dir + "/m.sinc";
+  sinc::Model retrained = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  EXPECT_FALSE(retrained.has_latent_prior());
+  EXPECT_EQ(sinc::model_config_to_text(retrained.config()), vae_only);
+  loaded.drop_latent_prior();
+  EXPECT_EQ(loaded.parameter_count(), vae_parameters);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(tp.out_dir);
+}
+
+TEST_F(ModelTest, UnknownTextIsAnErrorUnlessAllowed) {
+  sinc::Model model = fresh_model();
+  EXPECT_EQ(model.unknown_words("walk qqq forward qqq"), std::vector<std::string>({"qqq"}));
+  auto p = params_for("qqq zzz", 1.0, 1);
+  try {
+    model.generate(p);
+    FAIL() << "no known word must be an error";
+  } catch (const sinc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no word is known to the model (qqq, zzz)"), std::string::npos) << e.what();
+  }
+  p.allow_unknown = true;
+  EXPECT_EQ(model.generate(p).size(), 1u);
+  EXPECT_EQ(model.generate(params_for("walk qqq", 1.0, 1)).size(), 1u);  // partly known: fine
 }

@@ -49,6 +49,13 @@ struct ModelConfig {
   // decoder was trained on latent means alone decodes samples far from them poorly; its
   // measured best scale is stored here (generate's `temperature` overrides it).
   double sample_temperature = 1.0;
+  // Latent diffusion prior (model/latent_prior.cpp): z is sampled by a denoiser conditioned on
+  // the text's Gaussian instead of from the Gaussian itself. 0 = none (the TEMOS/SINC sampling;
+  // also what a config text without the key means). Trained after the VAE by train_latent_prior.
+  int prior_hidden = 0;                // denoiser width
+  int prior_blocks = 3;                // residual blocks
+  int prior_sample_steps = 16;         // DDIM steps per sample
+  double prior_guidance = 2.0;         // classifier-free guidance scale (1 = none)
 };
 // CPU default (chosen by measured throughput, see models/default/README.md).
 ModelConfig model_config_default();
@@ -144,6 +151,36 @@ struct TrainProgress {
 // Return false to stop training (a checkpoint is still written).
 using TrainCallback = std::function<bool(const TrainProgress&)>;
 
+// Training of the latent diffusion prior (ModelConfig::prior_*) over a trained, frozen VAE.
+// The pool: `passes` samples per train clip, made as the VAE's training makes them (crops,
+// synthetic pairs with their joint texts), each as (motion encoder mean, text encoder
+// Gaussian, length); val clips give the validation pool.
+struct PriorTrainParams {
+  std::string log_path;                // JSONL log (empty: none)
+  int hidden = 512, blocks = 3;        // denoiser width and depth
+  int sample_steps = 16;               // DDIM steps stored for generation
+  double guidance = 2.0;               // classifier-free guidance scale stored for generation
+  int passes = 8;                      // pool samples per train clip
+  int steps = 20000;                   // optimiser steps
+  int batch_size = 256;
+  double learning_rate = 1e-3;         // AdamW, cosine decay to 0 over `steps`
+  double p_unconditional = 0.1;        // text dropped (classifier-free guidance)
+  double max_minutes = 0.0;            // wall-clock budget (0 = none)
+  // Crops and pairs, as the VAE was trained (TrainParams fields of the same names).
+  double min_crop_seconds = 1.5, max_crop_seconds = 5.0;
+  bool crop_from_start = true;
+  double p_synthetic = 0.5;
+  std::vector<std::pair<std::string, std::string>> exclude_pairs;
+  std::vector<std::string> focus_contents;
+  int focus_repeat = 1;
+  uint64_t seed = 0;
+};
+// Trains a new prior into `model` (replacing any) and sets its sample_temperature to 1.
+// progress(step, loss) may return false to stop early. Throws sinc::Error on bad params.
+class Model;
+void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParams& params,
+                        const std::function<bool(int64_t, double)>& progress = nullptr);
+
 enum GenerateMethod {
   GENERATE_SINC = 0,     // all actions in one text ("A and B at the same time") -> model
   GENERATE_COMPOSE = 1,  // each action alone, then compose_motions with the labeler's parts
@@ -166,6 +203,10 @@ struct GenerateParams {
   // contacts estimated from the motion's own feet (height and speed).
   bool foot_lock = true;
   double temperature = -1;             // noise scale of samples; < 0: the model's sample_temperature
+  // An action with no word the model knows is an error ("xqzv blorf" would silently give a
+  // generic motion); true accepts it and gives the generic motion. Partly unknown text is
+  // never an error: Model::unknown_words lets callers warn about it.
+  bool allow_unknown = false;
 };
 GenerateParams generate_params_default();
 
@@ -191,6 +232,10 @@ class Model {
   std::vector<Motion> generate_frames(const std::string& text, int frames, int samples, uint64_t seed, bool mean,
                                       bool fast = true, std::vector<std::vector<float>>* contacts = nullptr,
                                       double temperature = -1) const;
+  // The latents generate_frames decodes (samples x latent_dim floats): from the latent prior when
+  // the model has one, else from the text's Gaussian; mean = zero noise.
+  std::vector<float> sample_latents(const std::string& text, int frames, int samples, uint64_t seed, bool mean,
+                                    double temperature = -1) const;
   // Text -> latent mean (samples x latent_dim floats) and decoding a latent; for tests/eval.
   std::vector<float> encode_text_mean(const std::vector<std::string>& texts) const;
   std::vector<float> encode_motion_mean(const std::vector<Motion>& motions) const;
@@ -204,8 +249,18 @@ class Model {
   void set_normalizer(const Normalizer& n);
   // The noise scale stored with the model (ModelConfig::sample_temperature), e.g. after measuring it.
   void set_sample_temperature(double t);
+  // The latent prior's DDIM steps and guidance scale stored with the model (e.g. after a sweep).
+  void set_prior_sampling(int steps, double guidance);
   int64_t parameter_count() const;
   std::string word_vectors_name() const;
+  // Words of a text the model's word vectors do not know (they are skipped when encoding).
+  std::vector<std::string> unknown_words(const std::string& text) const;
+  // Throws sinc::Error when no word of text is known (see GenerateParams::allow_unknown).
+  void check_text_known(const std::string& text) const;
+  // Whether z is sampled by a latent diffusion prior (ModelConfig::prior_hidden > 0).
+  bool has_latent_prior() const;
+  // Back to Gaussian text sampling (e.g. before the VAE changes: a prior fits one VAE only).
+  void drop_latent_prior();
 
   struct Impl;
   Impl& impl() { return *impl_; }

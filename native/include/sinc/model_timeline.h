@@ -14,6 +14,7 @@ struct TimelineGenerateParams {
   int samples = 1;          // sample s uses timeline.seed + s
   bool mean = false;        // latent means instead of seeded samples
   bool foot_lock = true;
+  bool allow_unknown = false;  // as GenerateParams::allow_unknown, per entry text
 };
 
 // Parts of entries without an explicit set come from the default labeler.

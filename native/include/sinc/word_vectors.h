@@ -28,6 +28,9 @@ class WordVectors {
 
   // Lower-cases and splits text into word tokens (letters, digits, apostrophes; hyphens split).
   static std::vector<std::string> tokenize(const std::string& text);
+  // The tokens of text missing from the store, in order, each once; single letters ("a", "i"),
+  // which the store does not keep and which name no action, are left out.
+  std::vector<std::string> unknown_words(const std::string& text) const;
 
   // Building a store from raw data (the builder tool and tests use this).
   WordVectors(std::vector<std::string> words, std::vector<float> vectors);

@@ -50,6 +50,11 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "max_frames " << c.max_frames << "\n"
     << "contact_outputs " << c.contact_outputs << "\n"
     << "sample_temperature " << c.sample_temperature << "\n";
+  if (c.prior_hidden > 0)  // absent = no prior: files without one stay byte-identical
+    s << "prior_hidden " << c.prior_hidden << "\n"
+      << "prior_blocks " << c.prior_blocks << "\n"
+      << "prior_sample_steps " << c.prior_sample_steps << "\n"
+      << "prior_guidance " << c.prior_guidance << "\n";
   return s.str();
 }
 
@@ -69,6 +74,10 @@ void config_validate(const ModelConfig& c, const std::string& where) {
   if (c.max_frames < 2 || c.max_frames > 100000) bad("max_frames", "must be in [2, 100000]");
   if (c.contact_outputs != 0 && c.contact_outputs != 4) bad("contact_outputs", "must be 0 or 4");
   if (!(c.sample_temperature >= 0 && c.sample_temperature <= 10)) bad("sample_temperature", "must be in [0, 10]");
+  if (c.prior_hidden < 0 || c.prior_hidden > 8192) bad("prior_hidden", "must be in [0, 8192]");
+  if (c.prior_blocks < 1 || c.prior_blocks > 32) bad("prior_blocks", "must be in [1, 32]");
+  if (c.prior_sample_steps < 1 || c.prior_sample_steps > 1000) bad("prior_sample_steps", "must be in [1, 1000]");
+  if (!(c.prior_guidance >= 0 && c.prior_guidance <= 20)) bad("prior_guidance", "must be in [0, 20]");
 }
 }  // namespace
 
@@ -106,6 +115,10 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
       else if (key == "max_frames") c.max_frames = std::stoi(value);
       else if (key == "contact_outputs") c.contact_outputs = std::stoi(value);
       else if (key == "sample_temperature") c.sample_temperature = std::stod(value);
+      else if (key == "prior_hidden") c.prior_hidden = std::stoi(value);
+      else if (key == "prior_blocks") c.prior_blocks = std::stoi(value);
+      else if (key == "prior_sample_steps") c.prior_sample_steps = std::stoi(value);
+      else if (key == "prior_guidance") c.prior_guidance = std::stod(value);
       else throw Error(where + ":" + std::to_string(line_no) + ": unknown key '" + key + "'");
     } catch (const std::logic_error&) {
       throw Error(where + ":" + std::to_string(line_no) + ": bad value '" + value + "' for '" + key + "'");

@@ -1,6 +1,7 @@
 // Text -> motion: encode the text, take z (the mean, or a seeded sample), decode at the
 // requested length, un-normalise, rebuild rotations. Methods: sinc, compose, single.
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "model_impl.h"
@@ -63,6 +64,8 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
 std::vector<Motion> Model::generate(const GenerateParams& p) const {
   check(!p.actions.empty(), "generate: no action text given");
   for (const auto& a : p.actions) check(!blank(a), "generate: empty action text");
+  if (!p.allow_unknown)
+    for (const auto& a : p.actions) check_text_known(a);
   check(std::isfinite(p.seconds) && p.seconds > 0 && p.seconds <= kMaxGenerateSeconds,
         "generate: seconds must be in (0, " + std::to_string(static_cast<int>(kMaxGenerateSeconds)) +
             "], got " + std::to_string(p.seconds));
@@ -113,37 +116,50 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
 std::vector<Motion> Model::generate_frames(const std::string& text, int frames, int samples, uint64_t seed,
                                            bool mean, bool fast, std::vector<std::vector<float>>* contacts,
                                            double temperature) const {
+  const std::vector<float> z = sample_latents(text, frames, mean ? 1 : samples, seed, mean, temperature);
+  std::vector<Motion> motions = decode(z, frames, fast, contacts);
+  if (mean && samples > 1) {  // one decode, copied (batched rows can differ in the last bit)
+    motions.assign(samples, motions[0]);
+    if (contacts && !contacts->empty()) contacts->assign(samples, (*contacts)[0]);
+  }
+  return motions;
+}
+
+std::vector<float> Model::sample_latents(const std::string& text, int frames, int samples, uint64_t seed, bool mean,
+                                         double temperature) const {
   check(samples >= 1 && samples <= kMaxGenerateSamples, "generate: samples out of range");
+  check(frames >= 1 && frames <= impl_->config.max_frames, "generate: frames out of range");
   if (temperature < 0) temperature = impl_->config.sample_temperature;
   check(std::isfinite(temperature) && temperature <= 10, "generate: temperature must be in [0, 10]");
   const int64_t d = impl_->config.latent_dim;
-  std::vector<float> mu, logvar;
+  // Noise from our own seeded generator: identical across runs, processes and devices.
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int rows = samples;
+  std::vector<float> noise(static_cast<size_t>(rows) * d);
+  for (auto& e : noise) e = mean ? 0.0f : static_cast<float>(temperature * normal(rng));
+  std::vector<float> z(noise.size());
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
     torch::NoGradGuard no_grad;
     impl_->vae->eval();
     auto batch = detail::collate_texts({text}, *impl_->vectors, impl_->device);
     auto dist = impl_->vae->text_encoder->forward(batch.words, batch.word_valid);
-    auto m = dist.mu.to(torch::kCPU).contiguous(), l = dist.logvar.to(torch::kCPU).contiguous();
-    mu.assign(m.data_ptr<float>(), m.data_ptr<float>() + d);
-    logvar.assign(l.data_ptr<float>(), l.data_ptr<float>() + d);
-  }
-  // Noise from our own seeded generator: identical across runs, processes and devices.
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::vector<float> z(static_cast<size_t>(samples) * d);
-  for (int s = 0; s < samples; ++s)
-    for (int64_t k = 0; k < d; ++k) {
-      double eps = mean ? 0.0 : temperature * normal(rng);
-      z[s * d + k] = static_cast<float>(mu[k] + std::exp(0.5 * logvar[k]) * eps);
+    auto eps = torch::from_blob(noise.data(), {rows, d}, torch::kFloat32).to(impl_->device);
+    torch::Tensor zt;
+    if (impl_->prior) {
+      // Latent diffusion prior: the noise is its starting point; mean = from zero noise.
+      impl_->prior->eval();
+      auto cond = torch::cat({dist.mu, dist.logvar}, 1).expand({rows, 2 * d});
+      zt = impl_->prior->sample(eps, cond, detail::prior_length_feature(frames, impl_->config.fps, rows),
+                                impl_->config.prior_sample_steps, impl_->config.prior_guidance);
+    } else {
+      zt = dist.mu + (0.5 * dist.logvar).exp() * eps;
     }
-  if (mean) z.resize(d);  // one decode, copied: identical samples (batched rows can differ in the last bit)
-  std::vector<Motion> motions = decode(z, frames, fast, contacts);
-  if (mean && samples > 1) {
-    motions.assign(samples, motions[0]);
-    if (contacts && !contacts->empty()) contacts->assign(samples, (*contacts)[0]);
+    zt = zt.to(torch::kCPU).contiguous();
+    std::memcpy(z.data(), zt.data_ptr<float>(), z.size() * sizeof(float));
   }
-  return motions;
+  return z;
 }
 
 }  // namespace sinc

@@ -121,6 +121,45 @@ struct MotionDecoderImpl : torch::nn::Module {
 };
 TORCH_MODULE(MotionDecoder);
 
+// --- latent_prior.cpp ---
+constexpr int kPriorDiffusionSteps = 1000;
+constexpr double kPriorLengthSeconds = 10.0;  // length condition = seconds / 10
+// Cumulative signal fraction alpha_bar[k] of the cosine schedule, k = 0..kPriorDiffusionSteps-1.
+std::vector<double> prior_alpha_bar();
+// [rows,1] length condition of a motion `frames` long.
+torch::Tensor prior_length_feature(int frames, double fps, int64_t rows);
+
+// Residual MLP block with adaptive layer norm (scale/shift from the condition embedding).
+struct PriorBlockImpl : torch::nn::Module {
+  explicit PriorBlockImpl(int64_t hidden);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& condition_activation);
+  torch::nn::LayerNorm norm{nullptr};
+  torch::nn::Linear modulation{nullptr}, fc1{nullptr}, fc2{nullptr};
+};
+TORCH_MODULE(PriorBlock);
+
+// Denoiser of standardised latents: v(x_t, t | text mu & logvar, length), v-prediction.
+struct LatentPriorImpl : torch::nn::Module {
+  explicit LatentPriorImpl(const ModelConfig& c);
+  // x [B,d] noisy standardised latents, t [B] long steps, text [B,2d] (mu, logvar), length
+  // [B,1], keep_text [B] bool (false: the learned unconditional embedding) -> predicted v = sqrt(ab) eps - sqrt(1-ab) x0.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
+                        const torch::Tensor& length, const torch::Tensor& keep_text);
+  // Denoising loss of latents z [B,d] (unstandardised) with the text dropped w.p. p_unconditional.
+  torch::Tensor loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
+                     double p_unconditional, at::Generator& gen);
+  // DDIM from standard-normal noise [B,d] in `steps` steps with guidance scale w -> latents z.
+  torch::Tensor sample(const torch::Tensor& noise, const torch::Tensor& text, const torch::Tensor& length,
+                       int steps, double guidance);
+  int64_t dim;
+  torch::Tensor time_table;  // [steps, 128] sinusoidal encoding of the diffusion step
+  torch::nn::Linear input{nullptr}, time1{nullptr}, time2{nullptr}, condition{nullptr}, output{nullptr};
+  torch::nn::ModuleList blocks{nullptr};
+  torch::nn::LayerNorm out_norm{nullptr};
+  torch::Tensor null_text, z_mean, z_std;
+};
+TORCH_MODULE(LatentPrior);
+
 // --- losses.cpp ---
 // A training batch after collation.
 struct Batch {
@@ -213,6 +252,7 @@ struct Model::Impl {
   uint64_t vectors_checksum = 0;
   std::string vectors_name;
   detail::Vae vae{nullptr};
+  detail::LatentPrior prior{nullptr};  // present when config.prior_hidden > 0
   torch::Device device{torch::kCPU};
   mutable std::mutex mutex;  // generation is serialised (the decoder cache, eval mode)
 };

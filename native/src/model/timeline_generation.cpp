@@ -11,6 +11,8 @@ std::vector<TimelineResult> generate_timeline(const Model& model, const std::vec
                                               const TimelineGenerateParams& params) {
   check(params.samples >= 1 && params.samples <= kMaxGenerateSamples,
         "timeline: samples must be in [1, " + std::to_string(kMaxGenerateSamples) + "]");
+  if (!params.allow_unknown)
+    for (const auto& e : entries) model.check_text_known(e.text);
   TimelineParams tp = params.timeline;
   tp.fps = model.config().fps;
   // A window never exceeds what the model can decode.

@@ -183,6 +183,10 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   Model model = resuming       ? Model::load(model_path, vectors)
                 : initialising ? Model::load(params.init_from, vectors)
                                : Model(config, vectors, params.seed);
+  if (model.has_latent_prior()) {  // a prior fits the VAE it was trained on, not the one trained now
+    log_message(SINC_LOG_INFO, "train: the latent prior of the starting model is dropped (retrain it with sinc-train-prior)");
+    model.drop_latent_prior();
+  }
   if (initialising && model_config_to_text(model.config()) != model_config_to_text(config))
     throw Error("train: --init-from " + params.init_from + " has config '" + model.config().name +
                 "', which differs from the config asked for ('" + config.name + "')");

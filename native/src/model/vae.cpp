@@ -26,6 +26,14 @@ std::string dir_name(const std::string& path) {
   auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash);
 }
+// Every stored tensor of a model: the VAE's, then the latent prior's under "prior.".
+std::vector<std::pair<std::string, torch::Tensor>> stored_parameters(const Model::Impl& impl) {
+  std::vector<std::pair<std::string, torch::Tensor>> out;
+  for (auto& p : impl.vae->named_parameters()) out.emplace_back(p.key(), p.value());
+  if (impl.prior)
+    for (auto& p : impl.prior->named_parameters()) out.emplace_back("prior." + p.key(), p.value());
+  return out;
+}
 }  // namespace
 
 Model::Model(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -44,6 +52,10 @@ Model::Model(const ModelConfig& config, std::shared_ptr<const WordVectors> vecto
   torch::manual_seed(seed);
   impl_->vae = detail::Vae(config);
   impl_->vae->eval();
+  if (config.prior_hidden > 0) {
+    impl_->prior = detail::LatentPrior(config);
+    impl_->prior->eval();
+  }
 }
 
 Model Model::load(const std::string& path, std::shared_ptr<const WordVectors> vectors) {
@@ -64,23 +76,24 @@ Model Model::load(const std::string& path, std::shared_ptr<const WordVectors> ve
   impl->vectors_checksum = sum;
   impl->vectors_name = data.word_vectors_name;
   impl->vae = detail::Vae(data.config);
+  if (data.config.prior_hidden > 0) impl->prior = detail::LatentPrior(data.config);
   std::unordered_map<std::string, torch::Tensor> stored(data.tensors.begin(), data.tensors.end());
   torch::NoGradGuard no_grad;
   size_t used = 0;
-  for (auto& p : impl->vae->named_parameters()) {
-    auto it = stored.find(p.key());
-    if (it == stored.end()) throw Error(path + ": model file lacks tensor '" + p.key() + "'");
-    if (it->second.sizes() != p.value().sizes()) {
+  for (auto& [name, value] : stored_parameters(*impl)) {
+    auto it = stored.find(name);
+    if (it == stored.end()) throw Error(path + ": model file lacks tensor '" + name + "'");
+    if (it->second.sizes() != value.sizes()) {
       std::ostringstream s;
-      s << path << ": tensor '" << p.key() << "' has shape " << it->second.sizes() << ", expected "
-        << p.value().sizes();
+      s << path << ": tensor '" << name << "' has shape " << it->second.sizes() << ", expected " << value.sizes();
       throw Error(s.str());
     }
-    p.value().copy_(it->second);
+    value.copy_(it->second);
     ++used;
   }
   if (used != stored.size()) throw Error(path + ": model file has tensors this model does not know");
   impl->vae->eval();
+  if (impl->prior) impl->prior->eval();
   return Model(std::move(impl));
 }
 
@@ -91,7 +104,7 @@ void Model::save(const std::string& path) const {
   data.normalizer = impl_->normalizer;
   data.word_vectors_name = impl_->vectors_name;
   data.word_vectors_checksum = impl_->vectors_checksum;
-  for (auto& p : impl_->vae->named_parameters()) data.tensors.emplace_back(p.key(), p.value());
+  data.tensors = stored_parameters(*impl_);
   detail::checkpoint_write(path, data);
 }
 
@@ -109,8 +122,38 @@ void Model::set_sample_temperature(double t) {
 
 int64_t Model::parameter_count() const {
   int64_t n = 0;
-  for (auto& p : impl_->vae->parameters()) n += p.numel();
+  for (auto& [name, value] : stored_parameters(*impl_)) n += value.numel();
   return n;
+}
+
+void Model::set_prior_sampling(int steps, double guidance) {
+  check(steps >= 1 && steps <= detail::kPriorDiffusionSteps, "prior sample steps must be in [1, 1000]");
+  check(std::isfinite(guidance) && guidance >= 0 && guidance <= 20, "prior guidance must be in [0, 20]");
+  impl_->config.prior_sample_steps = steps;
+  impl_->config.prior_guidance = guidance;
+}
+
+std::vector<std::string> Model::unknown_words(const std::string& text) const {
+  return impl_->vectors->unknown_words(text);
+}
+
+void Model::check_text_known(const std::string& text) const {
+  const auto words = WordVectors::tokenize(text);
+  for (const auto& w : words)
+    if (impl_->vectors->index(w) >= 0) return;
+  const auto unknown = impl_->vectors->unknown_words(text);
+  std::string list;
+  for (const auto& w : unknown) list += (list.empty() ? "" : ", ") + w;
+  throw Error("text '" + text + "': " + (words.empty() ? std::string("has no words") : "no word is known to the model (" + list + ")") +
+              "; rephrase it with everyday words (e.g. 'walk forward'), or allow unknown text to get a generic motion");
+}
+
+bool Model::has_latent_prior() const { return static_cast<bool>(impl_->prior); }
+
+void Model::drop_latent_prior() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->prior = nullptr;
+  impl_->config.prior_hidden = 0;
 }
 
 std::vector<float> Model::encode_text_mean(const std::vector<std::string>& texts) const {

@@ -16,10 +16,11 @@
 
 #include "sinc/error.h"
 #include "sinc/model.h"
+#include "sinc/threads.h"
 #include "sinc/paths.h"
 
 int main(int argc, char** argv) {
-  at::set_num_threads(1);
+  sinc::set_compute_threads(1);
   try {
     std::string model_path = sinc::models_dir() + "/default/model.sinc", config_name;
     int repeats = 20;

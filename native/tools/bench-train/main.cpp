@@ -13,9 +13,10 @@
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
 #include "sinc/model.h"
+#include "sinc/threads.h"
 
 int main(int argc, char** argv) {
-  at::set_num_threads(1);
+  sinc::set_compute_threads(1);
   try {
     std::string config_name = "default";
     int frames = 100, batch = 32, steps = 5, words = 8;

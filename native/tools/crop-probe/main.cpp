@@ -15,10 +15,11 @@
 #include "sinc/dataset.h"
 #include "sinc/error.h"
 #include "sinc/model.h"
+#include "sinc/threads.h"
 #include "../tool_args.h"
 
 int main(int argc, char** argv) {
-  at::set_num_threads(1);
+  sinc::set_compute_threads(1);
   try {
     std::string data_path, out, crop, dataset = "bandai1", style = "normal";
     std::string contents = "walk,run,walk-back,wave-right-hand,raise-up-both-hands";

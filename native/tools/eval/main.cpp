@@ -26,6 +26,7 @@
 #include "sinc/log.h"
 #include "sinc/paths.h"
 #include "sinc/render.h"
+#include "sinc/threads.h"
 #include "../tool_args.h"
 
 namespace {
@@ -152,7 +153,7 @@ void write_strips(const std::string& dir, const sinc::EvalResult& r, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  at::set_num_threads(1);  // SPEC §7
+  sinc::set_compute_threads(1);  // SPEC §7
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_WARN) std::fprintf(stderr, "%s\n", msg.c_str());
   });

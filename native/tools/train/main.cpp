@@ -26,6 +26,7 @@
 #include "sinc/eval.h"
 #include "sinc/log.h"
 #include "sinc/model.h"
+#include "sinc/threads.h"
 #include "../tool_args.h"
 
 namespace {
@@ -53,7 +54,7 @@ std::string format_duration(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  at::set_num_threads(1);  // SPEC §7: one intra-op thread is fastest on this machine
+  sinc::set_compute_threads(1);  // SPEC §7: one intra-op thread is fastest on this machine
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
   });

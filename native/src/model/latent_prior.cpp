@@ -1,0 +1,127 @@
+// Latent diffusion prior (issue "Motion that steps"; the idea of MLD, Chen et al. CVPR 2023):
+// a small denoiser over the VAE's latent z, conditioned on the text encoder's Gaussian and the
+// motion's length. The text's single Gaussian spans every gait phase and style of its clips,
+// and its centre decodes to the phase average (straight legs); samples of this prior land on
+// the latents of real motions instead. Cosine noise schedule, v-prediction (Salimans & Ho
+// 2022: x0 stays well defined at the noisiest step, where epsilon-prediction divides by
+// sqrt(alpha_bar) ~ 5e-5), DDIM sampling (deterministic given the initial noise) with
+// classifier-free guidance.
+#include <cmath>
+
+#include "model_impl.h"
+#include "sinc/error.h"
+
+namespace sinc {
+namespace detail {
+
+namespace {
+constexpr int64_t kTimeEncodingDim = 128;
+constexpr double kCosineOffset = 0.008;   // Nichol & Dhariwal 2021
+constexpr double kMaxBeta = 0.999;
+constexpr double kX0Clamp = 8.0;          // standardised latents: |x0| beyond this is divergence
+}  // namespace
+
+std::vector<double> prior_alpha_bar() {
+  auto f = [](double t) {
+    const double a = std::cos((t / kPriorDiffusionSteps + kCosineOffset) / (1 + kCosineOffset) * M_PI / 2);
+    return a * a;
+  };
+  std::vector<double> out(kPriorDiffusionSteps);
+  double prod = 1.0;
+  for (int k = 0; k < kPriorDiffusionSteps; ++k) {
+    const double beta = std::min(kMaxBeta, 1.0 - f(k + 1) / f(k));
+    prod *= 1.0 - beta;
+    out[k] = prod;
+  }
+  return out;
+}
+
+PriorBlockImpl::PriorBlockImpl(int64_t h) {
+  norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({h}).elementwise_affine(false)));
+  modulation = register_module("modulation", torch::nn::Linear(h, 2 * h));
+  fc1 = register_module("fc1", torch::nn::Linear(h, 2 * h));
+  fc2 = register_module("fc2", torch::nn::Linear(2 * h, h));
+}
+
+torch::Tensor PriorBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& act) {
+  auto ss = modulation(act).chunk(2, 1);  // adaptive layer norm: scale and shift from the condition
+  return x + fc2(torch::silu(fc1(norm(x) * (1 + ss[0]) + ss[1])));
+}
+
+LatentPriorImpl::LatentPriorImpl(const ModelConfig& c) : dim(c.latent_dim) {
+  const int64_t h = c.prior_hidden, d = c.latent_dim;
+  check(h > 0, "latent prior: prior_hidden must be > 0");
+  time_table = sinusoidal_encoding(kPriorDiffusionSteps, kTimeEncodingDim);
+  input = register_module("input", torch::nn::Linear(d, h));
+  time1 = register_module("time1", torch::nn::Linear(kTimeEncodingDim, h));
+  time2 = register_module("time2", torch::nn::Linear(h, h));
+  condition = register_module("condition", torch::nn::Linear(2 * d + 1, h));
+  blocks = register_module("blocks", torch::nn::ModuleList());
+  for (int i = 0; i < c.prior_blocks; ++i) blocks->push_back(PriorBlock(h));
+  out_norm = register_module("out_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({h})));
+  output = register_module("output", torch::nn::Linear(h, d));
+  null_text = register_parameter("null_text", torch::zeros({2 * d}));
+  // Statistics of the training latents (set by the prior's training, never by the optimiser).
+  z_mean = register_parameter("z_mean", torch::zeros({d}), false);
+  z_std = register_parameter("z_std", torch::ones({d}), false);
+}
+
+torch::Tensor LatentPriorImpl::forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
+                                       const torch::Tensor& length, const torch::Tensor& keep_text) {
+  auto text_used = torch::where(keep_text.unsqueeze(1), text, null_text.unsqueeze(0).expand_as(text));
+  auto emb = time2(torch::silu(time1(time_table.index_select(0, t)))) +
+             condition(torch::cat({text_used, length}, 1));
+  auto act = torch::silu(emb);
+  auto hid = input(x);
+  for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act);
+  return output(out_norm(hid));
+}
+
+torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
+                                    double p_unconditional, at::Generator& gen) {
+  const int64_t B = z.size(0);
+  auto x0 = (z - z_mean) / z_std;
+  auto t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
+  auto ab = torch::tensor(prior_alpha_bar(), torch::kFloat64).to(torch::kFloat32).index_select(0, t).unsqueeze(1);
+  auto eps = torch::randn({B, dim}, gen);
+  auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
+  auto v = ab.sqrt() * eps - (1 - ab).sqrt() * x0;
+  auto keep = torch::rand({B}, gen) >= p_unconditional;
+  return torch::mse_loss(forward(xt, t, text, length, keep), v);
+}
+
+torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::Tensor& text,
+                                      const torch::Tensor& length, int steps, double guidance) {
+  check(steps >= 1 && steps <= kPriorDiffusionSteps, "latent prior: sample steps out of range");
+  torch::NoGradGuard no_grad;
+  const std::vector<double> ab = prior_alpha_bar();
+  const int64_t B = noise.size(0);
+  // Conditional and unconditional rows in one batch (classifier-free guidance).
+  auto text2 = torch::cat({text, text}, 0);
+  auto length2 = torch::cat({length, length}, 0);
+  auto keep2 = torch::cat({torch::ones({B}, torch::kBool), torch::zeros({B}, torch::kBool)}, 0);
+  auto x = noise;
+  torch::Tensor x0;
+  for (int i = 0; i < steps; ++i) {
+    const int k = steps == 1 ? kPriorDiffusionSteps - 1
+                             : static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i) / (steps - 1))));
+    const int k_prev = i + 1 < steps ? static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i + 1) / (steps - 1)))) : -1;
+    auto v2 = forward(torch::cat({x, x}, 0), torch::full({2 * B}, k, torch::kLong), text2, length2, keep2);
+    auto v_cond = v2.narrow(0, 0, B), v_uncond = v2.narrow(0, B, B);
+    auto v = v_uncond + guidance * (v_cond - v_uncond);
+    const double a = std::sqrt(ab[k]), b = std::sqrt(1 - ab[k]);
+    x0 = (a * x - b * v).clamp(-kX0Clamp, kX0Clamp);
+    if (k_prev < 0) break;
+    // DDIM (eta = 0): the noise direction implied by the clamped x0.
+    auto eps = (x - a * x0) / b;
+    x = std::sqrt(ab[k_prev]) * x0 + std::sqrt(1 - ab[k_prev]) * eps;
+  }
+  return x0 * z_std + z_mean;
+}
+
+torch::Tensor prior_length_feature(int frames, double fps, int64_t rows) {
+  return torch::full({rows, 1}, static_cast<float>(frames / (fps * kPriorLengthSeconds)));
+}
+
+}  // namespace detail
+}  // namespace sinc
