@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Trains the latent prior of a trained VAE checkpoint, measures it the way docs/GAIT.md and
 # docs/RESULTS.md report the shipped default, and installs it as models/default (weights with
-# the prior, the VAE's resume state, logs, strips, render).
+# the prior, the VAE's resume state when TRAIN_DIR has one, logs, strips, render).
 #   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE]
+# TRAIN_DIR may be models/default itself (a new prior over the shipped VAE: the prior in
+# model.sinc is replaced).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SRC=$1
@@ -19,7 +21,9 @@ build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/mode
   --focus "$LOCO" --focus-repeat 2
 # 2. install: weights with the prior, the VAE's resume state, logs
 cp "$SRC/model-prior.sinc" models/default/model.sinc
-for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do cp "$SRC/$f" models/default/; done
+for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do
+  [ ! -f "$SRC/$f" ] || [ "$SRC/$f" -ef "models/default/$f" ] || cp "$SRC/$f" models/default/
+done
 build/sinc-train --plot-only --out models/default
 # 3. gait table, evaluation with the committed evaluator, strips, a Blender render
 $PY scripts/gait.py --json "$OUT/shipped-after.json"

@@ -167,7 +167,9 @@ CheckpointData checkpoint_read(const std::string& path) {
     if (numel * sizeof(float) > body_end - r.pos)
       throw Error(path + ": truncated model file (data of " + name + ")");
     auto t = torch::empty(dims, torch::kFloat32);
-    std::memcpy(t.data_ptr<float>(), bytes.data() + r.pos, numel * sizeof(float));
+    // An empty tensor has no storage (data_ptr is null): nothing to copy (fuzzing found the
+    // memcpy from a null pointer, tests/fuzz/checkpoint/zero-element-tensor).
+    if (numel > 0) std::memcpy(t.data_ptr<float>(), bytes.data() + r.pos, numel * sizeof(float));
     r.pos += numel * sizeof(float);
     if (name == "normalizer.mean") data.normalizer.mean.assign(t.data_ptr<float>(), t.data_ptr<float>() + numel);
     else if (name == "normalizer.std") data.normalizer.std.assign(t.data_ptr<float>(), t.data_ptr<float>() + numel);

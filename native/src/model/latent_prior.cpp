@@ -43,9 +43,14 @@ PriorBlockImpl::PriorBlockImpl(int64_t h) {
   fc2 = register_module("fc2", torch::nn::Linear(2 * h, h));
 }
 
-torch::Tensor PriorBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& act) {
-  auto ss = modulation(act).chunk(2, 1);  // adaptive layer norm: scale and shift from the condition
-  return x + fc2(torch::silu(fc1(norm(x) * (1 + ss[0]) + ss[1])));
+torch::Tensor linear_with(const torch::nn::Linear& l, const torch::Tensor& x, const TransposedWeights& t) {
+  auto it = t.find(l.get());
+  return it == t.end() ? l.ptr()->forward(x) : torch::addmm(l->bias, x, it->second);
+}
+
+torch::Tensor PriorBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& act, const TransposedWeights& t) {
+  auto ss = linear_with(modulation, act, t).chunk(2, 1);  // adaptive layer norm: scale, shift
+  return x + linear_with(fc2, torch::silu(linear_with(fc1, norm(x) * (1 + ss[0]) + ss[1], t)), t);
 }
 
 LatentPriorImpl::LatentPriorImpl(const ModelConfig& c) : dim(c.latent_dim) {
@@ -69,16 +74,18 @@ LatentPriorImpl::LatentPriorImpl(const ModelConfig& c) : dim(c.latent_dim) {
 torch::Tensor LatentPriorImpl::forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
                                        const torch::Tensor& length, const torch::Tensor& keep_text) {
   auto text_used = torch::where(keep_text.unsqueeze(1), text, null_text.unsqueeze(0).expand_as(text));
-  auto emb = time2(torch::silu(time1(time_table.index_select(0, t)))) +
-             condition(torch::cat({text_used, length}, 1));
+  const TransposedWeights& w = transposed;
+  auto emb = linear_with(time2, torch::silu(linear_with(time1, time_table.index_select(0, t), w)), w) +
+             linear_with(condition, torch::cat({text_used, length}, 1), w);
   auto act = torch::silu(emb);
-  auto hid = input(x);
-  for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act);
-  return output(out_norm(hid));
+  auto hid = linear_with(input, x, w);
+  for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act, w);
+  return linear_with(output, out_norm(hid), w);
 }
 
 torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
                                     double p_unconditional, at::Generator& gen) {
+  transposed.clear();  // training changes the weights
   const int64_t B = z.size(0);
   auto x0 = (z - z_mean) / z_std;
   auto t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
@@ -94,6 +101,9 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
                                       const torch::Tensor& length, int steps, double guidance) {
   check(steps >= 1 && steps <= kPriorDiffusionSteps, "latent prior: sample steps out of range");
   torch::NoGradGuard no_grad;
+  if (transposed.empty())
+    for (const auto& m : modules())
+      if (auto* l = m->as<torch::nn::LinearImpl>()) transposed[l] = l->weight.t().contiguous();
   const std::vector<double> ab = prior_alpha_bar();
   const int64_t B = noise.size(0);
   // Conditional and unconditional rows in one batch (classifier-free guidance).

@@ -129,10 +129,17 @@ std::vector<double> prior_alpha_bar();
 // [rows,1] length condition of a motion `frames` long.
 torch::Tensor prior_length_feature(int frames, double fps, int64_t rows);
 
+// Inference copies of Linear weights as [in, out]: OpenBLAS computes x W^T with W [out, in]
+// 5x slower than x W_t at the prior's batch of 2 rows (0.36 vs 0.07 ms for 384 -> 768).
+using TransposedWeights = std::map<const torch::nn::LinearImpl*, torch::Tensor>;
+// l(x), through the transposed copy when `t` holds one for l.
+torch::Tensor linear_with(const torch::nn::Linear& l, const torch::Tensor& x, const TransposedWeights& t);
+
 // Residual MLP block with adaptive layer norm (scale/shift from the condition embedding).
 struct PriorBlockImpl : torch::nn::Module {
   explicit PriorBlockImpl(int64_t hidden);
-  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& condition_activation);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& condition_activation,
+                        const TransposedWeights& transposed);
   torch::nn::LayerNorm norm{nullptr};
   torch::nn::Linear modulation{nullptr}, fc1{nullptr}, fc2{nullptr};
 };
@@ -157,6 +164,7 @@ struct LatentPriorImpl : torch::nn::Module {
   torch::nn::ModuleList blocks{nullptr};
   torch::nn::LayerNorm out_norm{nullptr};
   torch::Tensor null_text, z_mean, z_std;
+  TransposedWeights transposed;  // filled by sample(), cleared by loss() (the weights change)
 };
 TORCH_MODULE(LatentPrior);
 
