@@ -168,7 +168,11 @@ void parse_bonedata(const std::vector<Line>& lines, size_t& i, AsfSkeleton& s, d
       if (key == "end") { ended = true; break; }
       if (key == "id") {
         if (l.tokens.size() < 2) throw Error(where(s.path, l.number) + "id needs a value");
-        bone.id = static_cast<int>(parse_number(l.tokens[1], s.path, l.number, "bone id"));
+        const double id = parse_number(l.tokens[1], s.path, l.number, "bone id");
+        // Cast only what fits an int (fuzzing found 1.1e25: undefined behaviour).
+        if (!(std::abs(id) <= 1e6) || id != std::floor(id))
+          throw Error(where(s.path, l.number) + "bone id must be a whole number in [-1000000, 1000000]");
+        bone.id = static_cast<int>(id);
       } else if (key == "name") {
         if (l.tokens.size() < 2) throw Error(where(s.path, l.number) + "name needs a value");
         bone.name = l.tokens[1];
