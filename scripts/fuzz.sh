@@ -14,6 +14,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) MINUTES=$2; shift 2 ;;
     --no-build) BUILD=0; shift ;;
+    -h|--help) echo "usage: scripts/fuzz.sh [--minutes M] [--no-build] [TARGET ...]"; sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) TARGETS+=("$1"); shift ;;
   esac
 done

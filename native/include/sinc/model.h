@@ -125,6 +125,9 @@ struct TrainParams {
   // Weight of the geometric losses (joint positions and velocities through forward kinematics,
   // planted feet; see model/geometric_loss.cpp). 0 = off (the reference objective).
   double geometric_weight = 0.0;
+  // Adds a walk backwards and a walk in a circle made from every training walk
+  // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
+  bool augment_locomotion = false;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
 void train_params_validate(const TrainParams& p);
@@ -173,6 +176,7 @@ struct PriorTrainParams {
   std::vector<std::pair<std::string, std::string>> exclude_pairs;
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;
+  bool augment_locomotion = false;
   uint64_t seed = 0;
 };
 // Trains a new prior into `model` (replacing any) and sets its sample_temperature to 1.

@@ -135,8 +135,7 @@ std::vector<float> Model::sample_latents(const std::string& text, int frames, in
   // Noise from our own seeded generator: identical across runs, processes and devices.
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const int rows = samples;
-  std::vector<float> noise(static_cast<size_t>(rows) * d);
+  std::vector<float> noise(static_cast<size_t>(samples) * d);
   for (auto& e : noise) e = mean ? 0.0f : static_cast<float>(temperature * normal(rng));
   std::vector<float> z(noise.size());
   {
@@ -145,13 +144,13 @@ std::vector<float> Model::sample_latents(const std::string& text, int frames, in
     impl_->vae->eval();
     auto batch = detail::collate_texts({text}, *impl_->vectors, impl_->device);
     auto dist = impl_->vae->text_encoder->forward(batch.words, batch.word_valid);
-    auto eps = torch::from_blob(noise.data(), {rows, d}, torch::kFloat32).to(impl_->device);
+    auto eps = torch::from_blob(noise.data(), {samples, d}, torch::kFloat32).to(impl_->device);
     torch::Tensor zt;
     if (impl_->prior) {
       // Latent diffusion prior: the noise is its starting point; mean = from zero noise.
       impl_->prior->eval();
-      auto cond = torch::cat({dist.mu, dist.logvar}, 1).expand({rows, 2 * d});
-      zt = impl_->prior->sample(eps, cond, detail::prior_length_feature(frames, impl_->config.fps, rows),
+      auto cond = torch::cat({dist.mu, dist.logvar}, 1).expand({samples, 2 * d});
+      zt = impl_->prior->sample(eps, cond, detail::prior_length_feature(frames, impl_->config.fps, samples),
                                 impl_->config.prior_sample_steps, impl_->config.prior_guidance);
     } else {
       zt = dist.mu + (0.5 * dist.logvar).exp() * eps;

@@ -89,7 +89,8 @@ torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor&
   const int64_t B = z.size(0);
   auto x0 = (z - z_mean) / z_std;
   auto t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
-  auto ab = torch::tensor(prior_alpha_bar(), torch::kFloat64).to(torch::kFloat32).index_select(0, t).unsqueeze(1);
+  static const torch::Tensor table = torch::tensor(prior_alpha_bar(), torch::kFloat64).to(torch::kFloat32);
+  auto ab = table.index_select(0, t).unsqueeze(1);
   auto eps = torch::randn({B, dim}, gen);
   auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
   auto v = ab.sqrt() * eps - (1 - ab).sqrt() * x0;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "sinc/error.h"
+#include "sinc/locomotion_augment.h"
 #include "sinc/log.h"
 #include "training_data.h"
 
@@ -104,9 +105,12 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   settings.crop_from_start = p.crop_from_start;
   settings.exclude_pairs = p.exclude_pairs;
   Labeler labeler(impl.vectors);
-  const auto train_clips = data.split("train");
+  auto train_clips = data.split("train");
   const auto val_clips = data.split("val");
   check(!train_clips.empty(), "train_latent_prior: dataset has no 'train' clips");
+  const std::vector<Clip> augmented =
+      p.augment_locomotion ? locomotion_augmentations(train_clips, p.seed) : std::vector<Clip>{};
+  for (const Clip& c : augmented) train_clips.push_back(&c);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   std::vector<int> order;
   for (int i = 0; i < train_set.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sinc/error.h"
+#include "sinc/locomotion_augment.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
 #include "training_data.h"
@@ -169,6 +170,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     check(!train_clips.empty(), "train: no 'train' clip has one of the --contents labels " +
                                     json_list(params.train_contents));
   }
+  const std::vector<Clip> augmented =
+      params.augment_locomotion ? locomotion_augmentations(train_clips, params.seed) : std::vector<Clip>{};
+  for (const Clip& c : augmented) train_clips.push_back(&c);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -239,6 +243,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << ",\"focus_contents\":" << json_list(params.focus_contents)
                      << ",\"focus_repeat\":" << params.focus_repeat
                      << ",\"geometric_weight\":" << params.geometric_weight
+                     << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
                      << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 

@@ -6,6 +6,7 @@
 //              [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]   (what reaches the decoder)
 //              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
 //              [--focus LABEL,... --focus-repeat K]   (oversample these labels K times per epoch)
+//              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
 //              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
@@ -38,6 +39,7 @@ void usage() {
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
                "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL,... --focus-repeat K] [--health-every N] [--geometric-weight W]\n"
+               "         [--augment-locomotion]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
       else if (a == "--focus") params.focus_contents = sinc_tools::split_commas(args.value());
       else if (a == "--focus-repeat") params.focus_repeat = static_cast<int>(args.number());
       else if (a == "--geometric-weight") params.geometric_weight = args.number();
+      else if (a == "--augment-locomotion") params.augment_locomotion = true;
       else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
       else if (a == "--init-from") params.init_from = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();
