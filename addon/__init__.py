@@ -21,18 +21,22 @@ import sys
 
 
 def _use_bundled_sinc() -> None:
-    """The installable zip ships the `sinc` package (native module + default model) in
-    vendor/; in the source tree `sinc` comes from the normal Python path."""
-    vendor = os.path.join(os.path.dirname(__file__), "vendor")
-    if os.path.isdir(os.path.join(vendor, "sinc")) and vendor not in sys.path:
-        sys.path.insert(0, vendor)
+    """The installable zip ships the `sinc` package (native module + default model) as the
+    sub-package vendor/sinc, imported relatively (extensions may not touch sys.path) and made
+    importable as `sinc` for the add-on's modules. In the source tree `sinc` comes from the
+    normal Python path."""
+    if "sinc" in sys.modules:
+        return
+    if os.path.isfile(os.path.join(os.path.dirname(__file__), "vendor", "sinc", "__init__.py")):
+        import importlib
+        sys.modules["sinc"] = importlib.import_module(__name__ + ".vendor.sinc")
 
 
 _use_bundled_sinc()
 
 if "bpy" in locals():  # "Reload Scripts": pick up edited modules
     import importlib
-    for _name in ("props", "prefs", "operators", "panels", "armature", "keyframes", "generation"):
+    for _name in ("props", "prefs", "operators", "panels", "armature", "keyframes", "generation", "retarget"):
         if _name in locals():
             importlib.reload(locals()[_name])
 

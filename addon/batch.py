@@ -49,10 +49,11 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
 def _ensure_addon():
     """Imports the add-on package whether it is installed or run from the source tree."""
     import addon_utils
-    installed = {m.__name__ for m in addon_utils.modules()}  # try only names Blender knows:
-    for name in ("sinc_blender", "bl_ext.user_default.sinc_blender"):  # enable() prints failures
-        if name not in installed:
-            continue
+    # An installed copy, under any repository: "sinc_blender" (legacy add-on, 3.x-4.1) or
+    # "bl_ext.<repository>.sinc_blender" (extension, 4.2+). Only names Blender lists are tried
+    # (enable() prints failures).
+    installed = sorted(m.__name__ for m in addon_utils.modules())
+    for name in (n for n in installed if n == "sinc_blender" or n.endswith(".sinc_blender")):
         try:
             addon_utils.enable(name, default_set=False)
             module = sys.modules.get(name)
@@ -149,6 +150,7 @@ def run(args: argparse.Namespace) -> None:
     import bpy
     addon = _ensure_addon()  # first: an installed add-on brings its own copy of the package
     import sinc
+    print(f"sinc batch: add-on {addon.__name__}, sinc from {os.path.dirname(sinc.__file__)}")
     from importlib import import_module
     armature = import_module(addon.__name__ + ".armature")
     generation = import_module(addon.__name__ + ".generation")

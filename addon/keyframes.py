@@ -35,15 +35,20 @@ def _new_fcurve_factory(action, obj):
     obj.animation_data.action = action
     obj.animation_data.action_slot = slot
 
+    groups = {}
+
     def new(path, index, group):
-        try:
-            return channelbag.fcurves.new(path, index=index, group_name=group)
-        except TypeError:  # 4.4 has no group_name
-            return channelbag.fcurves.new(path, index=index)
+        # channelbag.fcurves.new has no group argument (4.4, 4.5): groups are made on the
+        # channelbag and assigned to the fcurve.
+        fc = channelbag.fcurves.new(path, index=index)
+        if group not in groups:
+            groups[group] = channelbag.groups.new(group)
+        fc.group = groups[group]
+        return fc
     return new
 
 
-def _fcurves_of(obj):
+def fcurves_of(obj):
     """The fcurves that animate obj (for the reader), on any Blender version."""
     ad = obj.animation_data
     if ad is None or ad.action is None:
@@ -109,7 +114,7 @@ def read_motion(obj, fps: float):
 
     Raises ValueError when the armature lacks the channels."""
     import sinc
-    fcurves = _fcurves_of(obj)
+    fcurves = fcurves_of(obj)
     if fcurves is None:
         raise ValueError(f"'{obj.name}' has no animation to read")
     by_key = {(fc.data_path, fc.array_index): fc for fc in fcurves}

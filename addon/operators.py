@@ -350,5 +350,44 @@ class SINC_OT_export(bpy.types.Operator):
         return {'FINISHED'}
 
 
+class SINC_OT_retarget(bpy.types.Operator):
+    """Put the active SINC armature's motion on the target armature (Mixamo, Rigify, Unreal, CC_Base, SMPL-X, ...)"""
+    bl_idname = "sinc.retarget"
+    bl_label = "Retarget to Selected Armature"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        import sinc
+        from . import retarget
+        s = context.scene.sinc
+        source = context.active_object
+        target = s.retarget_target or next(
+            (o for o in context.selected_objects if o != source and o.type == 'ARMATURE'), None)
+        overrides = {p.joint: p.bone for p in s.retarget_picks if p.bone}
+        try:
+            action, result = retarget.retarget_to_armature(context, source, target, overrides)
+        except (sinc.SincError, ValueError, RuntimeError) as exc:
+            if target is not None and target.type == 'ARMATURE':
+                offer_bone_picks(s, target)
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"SINC: '{action.name}' on '{target.name}' ({result['map']} map, "
+                              f"{len(result['bones'])} bones, scale {result['scale']:.2f})")
+        return {'FINISHED'}
+
+
+def offer_bone_picks(settings, target) -> None:
+    """Rows in the Retarget panel for the SMPL joints no map found on `target` (picked bones kept)."""
+    import sinc
+    _, missing = sinc.closest_rig_map([b.name for b in target.data.bones])
+    picked = {p.joint: p.bone for p in settings.retarget_picks}
+    settings.retarget_picks.clear()
+    for joint in missing:
+        if joint in sinc.retarget.OPTIONAL_JOINTS and not picked.get(joint):
+            continue
+        row = settings.retarget_picks.add()
+        row.joint, row.bone = joint, picked.get(joint, "")
+
+
 CLASSES = (SINC_OT_action_add, SINC_OT_action_remove, SINC_OT_action_relabel, SINC_OT_generate,
-           SINC_OT_import_motion, SINC_OT_compose, SINC_OT_export)
+           SINC_OT_import_motion, SINC_OT_compose, SINC_OT_export, SINC_OT_retarget)

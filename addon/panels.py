@@ -144,4 +144,28 @@ class SINC_PT_export(_SincSidebar, bpy.types.Panel):
             col.operator("sinc.export", text=label).file_format = fmt
 
 
-CLASSES = (SINC_UL_actions, SINC_PT_generate, SINC_PT_compose, SINC_PT_export)
+class SINC_PT_retarget(_SincSidebar, bpy.types.Panel):
+    bl_label = "Retarget"
+    bl_idname = "SINC_PT_retarget"
+    bl_options = {'DEFAULT_CLOSED'}
+
+    def draw(self, context):
+        from .armature import is_smpl_armature
+        layout = self.layout
+        s = context.scene.sinc
+        obj = context.active_object
+        layout.label(text=f"Motion: {obj.name}" if is_smpl_armature(obj) else "Make a SINC armature active",
+                     icon='ARMATURE_DATA')
+        layout.prop(s, "retarget_target")
+        target = s.retarget_target
+        if s.retarget_picks and target is not None:
+            box = layout.box()
+            box.label(text="Bones no map found: pick them")
+            for pick in s.retarget_picks:
+                box.prop_search(pick, "bone", target.data, "bones", text=pick.joint)
+        row = layout.row()
+        row.enabled = is_smpl_armature(obj)
+        row.operator("sinc.retarget", icon='MOD_ARMATURE')
+
+
+CLASSES = (SINC_UL_actions, SINC_PT_generate, SINC_PT_compose, SINC_PT_export, SINC_PT_retarget)

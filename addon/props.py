@@ -1,4 +1,5 @@
-"""Scene properties of the SINC panel: the action list, generation settings, Compose inputs."""
+"""Scene properties of the SINC panel: the action list, generation settings, Compose and
+Retarget inputs."""
 
 import bpy
 from bpy.props import (BoolProperty, BoolVectorProperty, CollectionProperty, EnumProperty, FloatProperty,
@@ -82,6 +83,16 @@ def _is_smpl_armature(self, obj):
     return is_smpl_armature(obj)
 
 
+def _is_other_armature(self, obj):
+    return obj.type == 'ARMATURE' and not obj.get("sinc_smpl")
+
+
+class SINC_PG_bone_pick(bpy.types.PropertyGroup):
+    """A bone of the target armature picked by hand for an SMPL joint no map found."""
+    joint: StringProperty(name="Joint", description="SMPL joint")
+    bone: StringProperty(name="Bone", description="The target armature's bone for this joint")
+
+
 class SINC_PG_settings(bpy.types.PropertyGroup):
     actions: CollectionProperty(type=SINC_PG_action)
     active_action: IntProperty(name="Active action", default=0, min=0)
@@ -112,9 +123,14 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                                 size=6, default=(True, True, False, False, True, True))
     parts_b: BoolVectorProperty(name="Overlay parts", description="Body parts taken from the overlay motion",
                                 size=6, default=(False, False, False, True, False, False))
+    # Retarget panel
+    retarget_target: PointerProperty(name="Target", description="The character's armature (Mixamo, Rigify, "
+                                     "Unreal, CC_Base, ...) that receives the motion",
+                                     type=bpy.types.Object, poll=_is_other_armature)
+    retarget_picks: CollectionProperty(type=SINC_PG_bone_pick)
 
 
-CLASSES = (SINC_PG_action, SINC_PG_settings)
+CLASSES = (SINC_PG_action, SINC_PG_bone_pick, SINC_PG_settings)
 
 
 def register_properties() -> None:

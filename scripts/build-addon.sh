@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the installable add-on zip: addon/ + blender_manifest.toml + the `sinc` package with
-# its native module and the default model under vendor/ (the add-on puts vendor/ on sys.path).
+# its native module and the default model as the sub-package vendor/sinc (imported relatively).
 #   scripts/build-addon.sh [OUT_ZIP]     (default out/sinc_blender.zip)
 # Needs the native module built in-tree first (python/sinc/_native*.so: `make build`), or
 # SINC_NATIVE_MODULE=/path/to/_native*.so from another build folder.
@@ -18,6 +18,7 @@ STAGE="$(mktemp -d)"
 trap 'rm -rf "$STAGE"' EXIT
 PKG="$STAGE/sinc_blender"
 mkdir -p "$PKG/vendor/sinc/models"
+: > "$PKG/vendor/__init__.py"
 cp "$ROOT"/addon/*.py "$PKG/"
 cp "$ROOT/blender_manifest.toml" "$PKG/"
 cp "$ROOT"/python/sinc/*.py "${native[@]}" "$PKG/vendor/sinc/"

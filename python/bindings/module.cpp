@@ -30,6 +30,7 @@ SINC_BIND(bind_render);
 SINC_BIND(bind_dataset);
 SINC_BIND(bind_model);
 SINC_BIND(bind_timeline);
+SINC_BIND(bind_rig_retarget);
 }  // namespace sinc_py
 
 PYBIND11_MODULE(_native, m) {
@@ -57,4 +58,5 @@ PYBIND11_MODULE(_native, m) {
   bind_dataset(m);
   bind_model(m);
   bind_timeline(m);
+  bind_rig_retarget(m);
 }

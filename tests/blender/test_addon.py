@@ -65,8 +65,11 @@ def test_fcurves_hold_the_native_channels(addon, bandai_bvh):
     obj = _ops(addon).import_to_scene(bpy.context, bandai_bvh, fps=20)
     motion = sinc.load_bvh(bandai_bvh, fps=20)
     quats, loc = sinc.armature_channels(motion)
-    fcurves = obj.animation_data.action.fcurves
+    import importlib
+    fcurves = importlib.import_module(addon.__name__ + ".keyframes").fcurves_of(obj)  # no action.fcurves in 5.0
     assert len(fcurves) == 24 * 4 + 3
+    groups = {fc.group.name for fc in fcurves if fc.group is not None}
+    assert groups == set(sinc.JOINT_NAMES), "one group per bone, named after it"
     by_key = {(fc.data_path, fc.array_index): fc for fc in fcurves}
     for b in (0, 3, 16, 21, 23):
         for i in range(4):

@@ -107,17 +107,24 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
       if (auto* l = m->as<torch::nn::LinearImpl>()) transposed[l] = l->weight.t().contiguous();
   const std::vector<double> ab = prior_alpha_bar();
   const int64_t B = noise.size(0);
-  // Conditional and unconditional rows in one batch (classifier-free guidance).
-  auto text2 = torch::cat({text, text}, 0);
-  auto length2 = torch::cat({length, length}, 0);
-  auto keep2 = torch::cat({torch::ones({B}, torch::kBool), torch::zeros({B}, torch::kBool)}, 0);
+  // Conditional and unconditional rows in one batch (classifier-free guidance). What forward()
+  // would recompute at every step is hoisted: the condition embedding (fixed for the call), the
+  // step embedding (one row per step, shared by all rows) and the input layer (x is the same for
+  // both halves).
+  const TransposedWeights& w = transposed;
+  auto text2 = torch::cat({text, null_text.unsqueeze(0).expand_as(text)}, 0);
+  auto condition2 = linear_with(condition, torch::cat({text2, torch::cat({length, length}, 0)}, 1), w);
   auto x = noise;
   torch::Tensor x0;
   for (int i = 0; i < steps; ++i) {
     const int k = steps == 1 ? kPriorDiffusionSteps - 1
                              : static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i) / (steps - 1))));
     const int k_prev = i + 1 < steps ? static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i + 1) / (steps - 1)))) : -1;
-    auto v2 = forward(torch::cat({x, x}, 0), torch::full({2 * B}, k, torch::kLong), text2, length2, keep2);
+    auto step_embedding = linear_with(time2, torch::silu(linear_with(time1, time_table.narrow(0, k, 1), w)), w);
+    auto act = torch::silu(step_embedding + condition2);
+    auto hid = linear_with(input, x, w).repeat({2, 1});
+    for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act, w);
+    auto v2 = linear_with(output, out_norm(hid), w);
     auto v_cond = v2.narrow(0, 0, B), v_uncond = v2.narrow(0, B, B);
     auto v = v_uncond + guidance * (v_cond - v_uncond);
     const double a = std::sqrt(ab[k]), b = std::sqrt(1 - ab[k]);

@@ -1,0 +1,99 @@
+"""Puts a SINC motion on the user's own character: reads an armature's rest pose for
+``sinc.retarget_to_rig`` (the native core solves it) and keys the result with the one bulk
+writer. Also builds a mocap file's skeleton as an armature (``sinc.skeleton_rig``).
+"""
+from __future__ import annotations
+
+import bpy
+import numpy as np
+
+
+def _parent_first(bones) -> list:
+    order, seen = [], set()
+
+    def visit(bone):
+        if bone.name in seen:
+            return
+        if bone.parent is not None:
+            visit(bone.parent)
+        seen.add(bone.name)
+        order.append(bone)
+    for bone in bones:
+        visit(bone)
+    return order
+
+
+def rig_of(obj) -> dict:
+    """The armature object's bones at rest as a rig dict (armature space, parent-first)."""
+    if obj is None or obj.type != 'ARMATURE':
+        raise ValueError("retarget: the target must be an armature")
+    bones = _parent_first(obj.data.bones)
+    if not bones:
+        raise ValueError(f"retarget: armature '{obj.name}' has no bones")
+    index = {b.name: i for i, b in enumerate(bones)}
+    world = obj.matrix_world.to_3x3()
+    return {
+        "names": [b.name for b in bones],
+        "parents": [index[b.parent.name] if b.parent else -1 for b in bones],
+        "heads": np.array([tuple(b.head_local) for b in bones], dtype=np.float64),
+        "tails": np.array([tuple(b.tail_local) for b in bones], dtype=np.float64),
+        "rests": np.array([[tuple(row) for row in b.matrix_local.to_3x3()] for b in bones], dtype=np.float64),
+        "to_world": np.array([tuple(row) for row in world], dtype=np.float64),
+    }
+
+
+def retarget_to_armature(context, source, target, overrides=None):
+    """Keys the motion of SMPL armature `source` onto armature `target` (a new action, which
+    the user can push to the NLA). Returns (action, result dict of sinc.retarget_to_rig).
+    Nothing in the scene changes when it raises."""
+    import sinc
+    from . import armature, keyframes
+    if not armature.is_smpl_armature(source):
+        raise sinc.SincError("retarget: the source must be an SMPL armature made by SINC")
+    if target is None or target == source:
+        raise sinc.SincError("retarget: select the target armature as well as the SINC armature")
+    fps = float(source.get("sinc_fps", context.scene.render.fps))
+    motion = keyframes.read_motion(source, fps)
+    rig = rig_of(target)
+    result = sinc.retarget_to_rig(motion, rig, overrides)
+    root = result["root_bone"]
+    mapped = [root] + [rig["names"].index(b) for b in result["bones"].values() if rig["names"].index(b) != root]
+    names = [rig["names"][i] for i in mapped]
+    quaternions = result["quaternions"][:, mapped].astype(np.float32)
+    for name in names:
+        target.pose.bones[name].rotation_mode = 'QUATERNION'
+    action = keyframes.write_channels(target, quaternions, result["root_location"].astype(np.float32), names,
+                                      action_name=f"{target.name}_{source.get('sinc_text', source.name)}"[:63])
+    target["sinc_retarget_map"] = result["map"]
+    return action, result
+
+
+def add_skeleton_armature(context, path: str, frame: int = 0, name: str | None = None):
+    """A mocap file's skeleton (.bvh, .asf, .amc) as a Z-up armature in its pose of `frame`."""
+    import os
+    import sinc
+    rig = sinc.skeleton_rig(bpy.path.abspath(path), frame)
+    world = np.asarray(rig["to_world"])
+    heads, tails = rig["heads"] @ world.T, rig["tails"] @ world.T
+    data = bpy.data.armatures.new(name or os.path.splitext(os.path.basename(path))[0])
+    obj = bpy.data.objects.new(data.name, data)
+    context.scene.collection.objects.link(obj)
+    view_layer = context.view_layer
+    previous = view_layer.objects.active
+    view_layer.objects.active = obj
+    bpy.ops.object.mode_set(mode='EDIT')
+    try:
+        bones = []
+        for i, bone_name in enumerate(rig["names"]):
+            bone = data.edit_bones.new(bone_name)
+            bone.head = tuple(float(v) for v in heads[i])
+            tail = tails[i] if np.linalg.norm(tails[i] - heads[i]) > 1e-4 else heads[i] + (0.0, 0.0, 0.05)
+            bone.tail = tuple(float(v) for v in tail)
+            bones.append(bone)
+        for i, p in enumerate(rig["parents"]):
+            if p >= 0:
+                bones[i].parent = bones[p]
+    finally:
+        bpy.ops.object.mode_set(mode='OBJECT')
+        view_layer.objects.active = previous
+    return obj

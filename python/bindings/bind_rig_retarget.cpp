@@ -1,0 +1,137 @@
+// Retargeting onto user armatures: a rig is given as arrays read off the armature (names,
+// parents, rest heads/tails/frames, the armature -> world matrix).
+#include "sinc/rig_retarget.h"
+
+#include "common.h"
+#include "sinc/io_amc.h"
+#include "sinc/io_bvh.h"
+#include "sinc/load.h"
+
+namespace sinc_py {
+namespace {
+
+sinc::Rig rig_from_arrays(const std::vector<std::string>& names, const std::vector<int>& parents,
+                          const py::object& heads, const py::object& tails, const py::object& rests,
+                          const py::object& to_world) {
+  const auto n = static_cast<py::ssize_t>(names.size());
+  if (static_cast<py::ssize_t>(parents.size()) != n) throw sinc::Error("rig: names and parents differ in length");
+  auto h = require_array<double>(heads, "heads", {n, 3});
+  auto t = require_array<double>(tails, "tails", {n, 3});
+  auto r = require_array<double>(rests, "rests", {n, 3, 3});
+  auto w = require_array<double>(to_world, "to_world", {3, 3});
+  sinc::Rig rig;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    sinc::RigBone b;
+    b.name = names[i];
+    b.parent = parents[i];
+    b.head = sinc::Vec3(h.at(i, 0), h.at(i, 1), h.at(i, 2));
+    b.tail = sinc::Vec3(t.at(i, 0), t.at(i, 1), t.at(i, 2));
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) b.rest(a, c) = r.at(i, a, c);
+    rig.bones.push_back(std::move(b));
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) rig.to_world(a, c) = w.at(a, c);
+  return rig;
+}
+
+py::dict map_dict(const sinc::RigMap& map) {
+  py::dict bones;
+  for (int j = 0; j < sinc::kNumBodyJoints; ++j)
+    if (!map.bones[j].empty()) bones[py::str(sinc::smpl_joint_names()[j])] = map.bones[j];
+  return bones;
+}
+
+}  // namespace
+
+void bind_rig_retarget(py::module_& mod) {
+  mod.def("retarget_to_rig", [](const sinc::Motion& motion, const std::vector<std::string>& names,
+                                const std::vector<int>& parents, const py::object& heads, const py::object& tails,
+                                const py::object& rests, const py::object& to_world,
+                                const std::map<std::string, std::string>& overrides) {
+    const sinc::Rig rig = rig_from_arrays(names, parents, heads, tails, rests, to_world);
+    std::vector<std::pair<std::string, std::string>> extra(overrides.begin(), overrides.end());
+    sinc::RigMap map;
+    sinc::RigMotion r;
+    sinc::RigRetargetQuality q;
+    {
+      py::gil_scoped_release release;
+      map = sinc::detect_rig_map(rig, extra);
+      r = sinc::retarget_to_rig(motion, rig, map);
+      q = sinc::rig_retarget_quality(motion, rig, map, r);
+    }
+    const py::ssize_t T = r.frames, B = static_cast<py::ssize_t>(names.size());
+    py::dict out;
+    out["map"] = map.name;
+    out["bones"] = map_dict(map);
+    out["root_bone"] = r.root_bone;
+    out["quaternions"] = to_numpy(std::move(r.quaternions), {T, B, 4});
+    out["root_location"] = to_numpy(std::move(r.root_location), {T, 3});
+    out["scale"] = r.scale;
+    out["facing_deg"] = r.facing_deg;
+    py::dict quality;
+    quality["mean_angle_deg"] = q.mean_angle_deg;
+    quality["max_angle_deg"] = q.max_angle_deg;
+    quality["bones_compared"] = q.bones_compared;
+    quality["mean_lowest_foot"] = q.mean_lowest_foot;
+    quality["smpl_mean_lowest_foot"] = q.smpl_mean_lowest_foot;
+    quality["min_foot_height"] = q.min_foot_height;
+    out["quality"] = quality;
+    return out;
+  }, py::arg("motion"), py::arg("names"), py::arg("parents"), py::arg("heads"), py::arg("tails"), py::arg("rests"),
+     py::arg("to_world"), py::arg("overrides") = std::map<std::string, std::string>(),
+     "Retargets an SMPL motion onto an armature given at rest (bones parent-first: names, parent\n"
+     "indices (-1 root), heads/tails (B, 3) and rest frames (B, 3, 3) in armature space, to_world (3, 3)\n"
+     "armature -> Z-up world). overrides: SMPL joint name -> bone name. Returns a dict: map, bones\n"
+     "(SMPL joint -> bone), root_bone, quaternions (T, B, 4) pose rotations (w, x, y, z), root_location\n"
+     "(T, 3) of the root bone, scale, facing_deg, quality. SincError names missing bones.");
+  mod.def("skeleton_rig", [](const std::string& path, int frame) {
+    sinc::Rig rig;
+    {
+      py::gil_scoped_release release;
+      const bool amc = path.size() > 4 && (path.substr(path.size() - 4) == ".amc" || path.substr(path.size() - 4) == ".AMC");
+      const bool asf = path.size() > 4 && (path.substr(path.size() - 4) == ".asf" || path.substr(path.size() - 4) == ".ASF");
+      if (asf) rig = sinc::rig_from_source_skeleton(sinc::asf_rest_pose(sinc::read_asf(path)), 0);
+      else if (amc) rig = sinc::rig_from_source_skeleton(sinc::read_asf_amc(sinc::find_asf_for_amc(path), path), frame);
+      else rig = sinc::rig_from_source_skeleton(sinc::read_bvh(path), frame);
+    }
+    const auto n = static_cast<py::ssize_t>(rig.bones.size());
+    std::vector<std::string> names;
+    std::vector<int> parents;
+    std::vector<double> heads, tails, rests;
+    for (const auto& b : rig.bones) {
+      names.push_back(b.name);
+      parents.push_back(b.parent);
+      for (int k = 0; k < 3; ++k) heads.push_back(b.head[k]), tails.push_back(b.tail[k]);
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) rests.push_back(b.rest(a, c));
+    }
+    std::vector<double> world(rig.to_world.data(), rig.to_world.data() + 9);
+    py::dict out;
+    out["names"] = names;
+    out["parents"] = parents;
+    out["heads"] = to_numpy(std::move(heads), {n, 3});
+    out["tails"] = to_numpy(std::move(tails), {n, 3});
+    out["rests"] = to_numpy(std::move(rests), {n, 3, 3});
+    auto w = to_numpy(std::move(world), {3, 3});
+    out["to_world"] = w.attr("T");  // Eigen stores column-major
+    return out;
+  }, py::arg("path"), py::arg("frame") = 0,
+     "A mocap file's skeleton (.bvh, .asf, or .amc with its .asf) as a rig dict for retarget_to_rig, in\n"
+     "the pose of `frame` (an .asf: its rest pose): one bone per joint, head at the joint, tail at its\n"
+     "first child, Y up metres (to_world turns it Z up).");
+  mod.def("rig_map_missing", [](const std::vector<std::string>& names, const std::string& map_name) {
+    sinc::Rig rig;
+    for (const auto& n : names) rig.bones.push_back(sinc::RigBone{n, -1, {}, {}, sinc::Mat3::Identity()});
+    for (const auto& m : sinc::builtin_rig_maps())
+      if (m.name == map_name) return sinc::rig_map_missing(m, rig, false);
+    throw sinc::Error("rig_map_missing: unknown map '" + map_name + "'");
+  }, py::arg("names"), py::arg("map"), "SMPL joints (required first) the named bones lack for a built-in map.");
+  mod.def("rig_map_names", [] {
+    std::vector<std::string> out;
+    for (const auto& m : sinc::builtin_rig_maps()) out.push_back(m.name);
+    return out;
+  }, "Names of the built-in bone maps.");
+}
+
+}  // namespace sinc_py
