@@ -20,11 +20,6 @@ RIGIFY = ["DEF-spine", "DEF-thigh.L", "DEF-thigh.R", "DEF-spine.001", "DEF-shin.
           "DEF-foot.L", "DEF-foot.R", "DEF-spine.003", "DEF-toe.L", "DEF-toe.R", "DEF-spine.004", "DEF-shoulder.L",
           "DEF-shoulder.R", "DEF-spine.006", "DEF-upper_arm.L", "DEF-upper_arm.R", "DEF-forearm.L",
           "DEF-forearm.R", "DEF-hand.L", "DEF-hand.R"]
-# SMPL joint -> the child whose direction is its bone (the retargeter's table).
-DIRECTION = {1: 4, 2: 5, 3: 6, 4: 7, 5: 8, 6: 9, 7: 10, 8: 11, 9: 12, 12: 15, 13: 16, 14: 17, 16: 18, 17: 19, 18: 20,
-             19: 21}
-
-
 def _module(addon, name):
     return importlib.import_module(addon.__name__ + "." + name)
 
@@ -77,28 +72,8 @@ def _build_rig(names, *, prefix="", a_pose=True, y_up=True, centimetres=True, ex
     return obj
 
 
-def _world_heads(obj, frame):
-    bpy.context.scene.frame_set(frame)
-    depsgraph = bpy.context.evaluated_depsgraph_get()
-    ev = obj.evaluated_get(depsgraph)
-    return {b.name: np.array(ev.matrix_world @ b.head) for b in ev.pose.bones}
-
-
-def _direction_errors(source, target, bones, frames):
-    """Degrees between SMPL bone directions (source armature, Blender-evaluated) and the target's
-    mapped bones, over frames, after turning the source by the target's facing."""
-    errors = []
-    for f in frames:
-        src, dst = _world_heads(source, f), _world_heads(target, f)
-        for j, c in DIRECTION.items():
-            a, b = sinc.JOINT_NAMES[j], sinc.JOINT_NAMES[c]
-            if a not in bones or b not in bones:
-                continue
-            u = src[b] - src[a]
-            v = dst[bones[b]] - dst[bones[a]]
-            cos = np.dot(u, v) / (np.linalg.norm(u) * np.linalg.norm(v))
-            errors.append(math.degrees(math.acos(max(-1.0, min(1.0, cos)))))
-    return np.array(errors)
+def _direction_errors(addon, source, target, result, frames):
+    return _module(addon, "retarget").measure(bpy.context, source, target, result, frames)["angles_deg"]
 
 
 @pytest.mark.parametrize("names,prefix,expected", [(MIXAMO, "mixamorig:", "mixamo"), (RIGIFY, "", "rigify-deform")])
@@ -111,15 +86,13 @@ def test_retarget_to_built_rig_matches_bone_directions(addon, bandai_bvh, names,
     assert target.animation_data.action == action
     assert abs(result["scale"] - 1.0) < 1e-3 and abs(result["facing_deg"]) < 0.5
     frames = range(1, 120, 9)
-    errors = _direction_errors(source, target, result["bones"], frames)
+    m = _module(addon, "retarget").measure(bpy.context, source, target, result, frames)
+    errors = m["angles_deg"]
     assert len(errors) > 100
     assert errors.mean() < 3.0 and np.percentile(errors, 99) < 5.0, (errors.mean(), errors.max())
     # The feet stay on the floor: the lowest foot head tracks the SMPL source's (same size).
-    for f in frames:
-        src, dst = _world_heads(source, f), _world_heads(target, f)
-        low_src = min(src[sinc.JOINT_NAMES[j]][2] for j in (7, 8, 10, 11))
-        low_dst = min(dst[result["bones"][sinc.JOINT_NAMES[j]]][2] for j in (7, 8, 10, 11))
-        assert abs(low_dst - low_src) < 0.03, f
+    low_src, low_dst = m["lowest_feet"].T
+    assert np.abs(low_dst - low_src).max() < 0.03, np.abs(low_dst - low_src).max()
 
 
 def test_real_cc_base_and_hdm05_skeletons_as_armatures(addon, bandai_bvh):
@@ -134,7 +107,7 @@ def test_real_cc_base_and_hdm05_skeletons_as_armatures(addon, bandai_bvh):
         target.location = (3.0, 0.0, 0.0)
         _, result = rt.retarget_to_armature(bpy.context, source, target)
         assert result["map"] == expected
-        errors = _direction_errors(source, target, result["bones"], range(1, 120, 13))
+        errors = _direction_errors(addon, source, target, result, range(1, 120, 13))
         assert errors.mean() < 3.0, (expected, errors.mean(), errors.max())
 
 
