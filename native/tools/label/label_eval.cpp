@@ -32,7 +32,8 @@ std::vector<EvalItem> read_eval_set(const std::string& path) {
       header = true;
       continue;
     }
-    if (f.size() != 8) throw sinc::Error(where + ": expected 8 tab-separated fields, got " + std::to_string(f.size()));
+    if (f.size() != 8 && f.size() != 9)  // phrase, six parts, split [, source]
+      throw sinc::Error(where + ": expected 8 or 9 tab-separated fields, got " + std::to_string(f.size()));
     EvalItem it;
     it.phrase = f[0];
     it.split = f[7];
@@ -42,7 +43,8 @@ std::vector<EvalItem> read_eval_set(const std::string& path) {
         throw sinc::Error(where + ": part " + sinc::part_names()[p] + " must be y, n or s, got '" + f[1 + p] + "'");
       it.truth[p] = f[1 + p][0];
     }
-    if (it.split != "dev" && it.split != "test") throw sinc::Error(where + ": split must be dev or test");
+    if (it.split != "dev" && it.split != "test" && it.split != "open" && it.split != "sealed")
+      throw sinc::Error(where + ": split must be dev, test, open or sealed");
     items.push_back(it);
   }
   if (items.empty()) throw sinc::Error(path + ": no evaluation rows");

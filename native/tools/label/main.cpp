@@ -2,7 +2,7 @@
 //
 //   sinc-label "wave with the right hand"          six scores and the involved parts
 //   sinc-label --eval tests/data/labeler-eval.tsv  per-part / mean accuracy (paper protocol)
-//              [--split dev|test|all] [--errors]
+//              [--split dev|test|open|sealed|all] [--errors]
 //   sinc-label --velocity-eval DATASET_FILE        velocity baseline and labeler vs ground truth
 //   options: --vectors FILE (default: the shipped store), --no-vectors (lexicon only)
 #include <cstdio>
@@ -41,7 +41,7 @@ Options parse(int argc, char** argv) {
     else if (a == "--no-vectors") o.no_vectors = true;
     else if (a == "--errors") o.errors = true;
     else if (a == "-h" || a == "--help") {
-      std::cout << "usage: sinc-label TEXT... | --eval TSV [--split dev|test|all] [--errors] | "
+      std::cout << "usage: sinc-label TEXT... | --eval TSV [--split dev|test|open|sealed|all] [--errors] | "
                    "--velocity-eval DATASET\n       [--vectors FILE | --no-vectors]\n";
       std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
@@ -50,8 +50,8 @@ Options parse(int argc, char** argv) {
       o.texts.push_back(a);
     }
   }
-  if (o.split != "dev" && o.split != "test" && o.split != "all")
-    throw sinc::Error("--split must be dev, test or all, got '" + o.split + "'");
+  if (o.split != "dev" && o.split != "test" && o.split != "open" && o.split != "sealed" && o.split != "all")
+    throw sinc::Error("--split must be dev, test, open, sealed or all, got '" + o.split + "'");
   if (o.texts.empty() && o.eval_path.empty() && o.velocity_path.empty())
     throw sinc::Error("give a text, --eval TSV or --velocity-eval DATASET (see --help)");
   return o;
@@ -74,12 +74,15 @@ int run(const Options& o) {
               << "|---|---|---|---|---|---|---|---|\n";
     sinc_label_tool::print_accuracy(std::cout, "majority guess, " + o.split, sinc_label_tool::majority_baseline(items, o.split));
     if (o.split == "all") {
-      for (const char* split : {"dev", "test", "all"}) {
-        const auto a = sinc_label_tool::evaluate(labeler, items, split, o.errors ? &std::cout : nullptr);
+      for (const char* split : {"dev", "test", "open", "sealed", "all"}) {
+        // Sealed rows are scored, never shown (they must not be looked at while tuning).
+        const bool show = o.errors && std::string(split) != "sealed" && std::string(split) != "all";
+        const auto a = sinc_label_tool::evaluate(labeler, items, split, show ? &std::cout : nullptr);
         if (a.phrases > 0) sinc_label_tool::print_accuracy(std::cout, split, a);
       }
     } else {
-      sinc_label_tool::print_accuracy(std::cout, o.split, sinc_label_tool::evaluate(labeler, items, o.split, o.errors ? &std::cout : nullptr));
+      const bool show = o.errors && o.split != "sealed";  // sealed rows are scored, never shown
+      sinc_label_tool::print_accuracy(std::cout, o.split, sinc_label_tool::evaluate(labeler, items, o.split, show ? &std::cout : nullptr));
     }
   }
   if (!o.velocity_path.empty()) sinc_label_tool::velocity_eval(std::cout, labeler, o.velocity_path);
