@@ -147,7 +147,14 @@ std::vector<std::string> WordVectors::tokenize(const std::string& text) {
     if (start < current.size()) tokens.push_back(current.substr(start));
     current.clear();
   };
+  unsigned char previous = 0;
   for (unsigned char c : text) {
+    // Identifier-style names split into words: "ZombieWalk" -> zombie walk, "Lunges001" ->
+    // lunges 001 (mocap take names; CamelCase hid every word of them from the store).
+    const bool case_step = std::isupper(c) && std::islower(previous);
+    const bool digit_step = std::isalnum(c) && std::isalnum(previous) && !std::isdigit(c) != !std::isdigit(previous);
+    if (case_step || digit_step) flush();
+    previous = c;
     if (std::isalnum(c) || c == '\'') {
       current.push_back(static_cast<char>(std::tolower(c)));
     } else if (c >= 0x80) {

@@ -115,6 +115,18 @@ TEST(WordVectors, TokenizeLowerCasesSplitsHyphensAndKeepsInnerApostrophes) {
   EXPECT_TRUE(WordVectors::tokenize("  ,.;-- ").empty());
 }
 
+TEST(WordVectors, TokenizeSplitsIdentifierStyleTakeNames) {
+  // CMU / HDM05 take names: CamelCase and letter/digit runs are separate words.
+  const std::vector<std::string> zombie = {"zombie", "walk", "right", "angle", "turns"};
+  EXPECT_EQ(WordVectors::tokenize("ZombieWalkRightAngleTurns"), zombie);
+  const std::vector<std::string> lunges = {"lunges", "001"};
+  EXPECT_EQ(WordVectors::tokenize("Lunges001"), lunges);
+  const std::vector<std::string> punch = {"left", "punch", "sequence", "002"};
+  EXPECT_EQ(WordVectors::tokenize("Left_Punch_Sequence002"), punch);
+  const std::vector<std::string> grs = {"cleaned", "grs"};  // an acronym stays one word
+  EXPECT_EQ(WordVectors::tokenize("CleanedGRS"), grs);
+}
+
 TEST(WordVectors, TruncatedFileFailsClearlyAtEveryLength) {
   const std::string path = temp_path("full");
   make_store(20, 3).save(path);
