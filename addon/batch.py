@@ -46,6 +46,19 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     return args
 
 
+def _source_tree_package(addon_dir: str) -> None:
+    """From a source checkout (after `make demo`) the package lives in <repo>/python: make it
+    importable when no installed `sinc` is (Blender 4.x ignores PYTHONPATH), so the README's
+    batch command works as typed."""
+    package_dir = os.path.join(os.path.dirname(os.path.realpath(addon_dir)), "python")
+    if not os.path.isfile(os.path.join(package_dir, "sinc", "__init__.py")) or package_dir in sys.path:
+        return
+    try:
+        import sinc  # noqa: F401 - an installed (or bundled) package wins
+    except ImportError:
+        sys.path.insert(0, package_dir)
+
+
 def _ensure_addon():
     """Imports the add-on package whether it is installed or run from the source tree."""
     import addon_utils
@@ -58,6 +71,7 @@ def _ensure_addon():
             addon_utils.enable(name, default_set=False)
             module = sys.modules.get(name)
             if module is not None:
+                _source_tree_package(os.path.dirname(module.__file__))  # a link to a checkout
                 return module
         except Exception:  # noqa: BLE001 - try the next way
             pass
@@ -65,14 +79,7 @@ def _ensure_addon():
     parent, name = os.path.split(here)
     if parent not in sys.path:
         sys.path.insert(0, parent)
-    # From a source checkout (after `make demo`) the package lives in <repo>/python: the README's
-    # batch command then works as typed, without PYTHONPATH.
-    package_dir = os.path.join(parent, "python")
-    if os.path.isfile(os.path.join(package_dir, "sinc", "__init__.py")) and package_dir not in sys.path:
-        try:
-            import sinc  # noqa: F401 - an installed package wins
-        except ImportError:
-            sys.path.insert(0, package_dir)
+    _source_tree_package(here)
     import importlib
     module = importlib.import_module(name)
     module.register()

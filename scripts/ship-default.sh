@@ -2,7 +2,8 @@
 # Trains the latent prior of a trained VAE checkpoint, measures it the way docs/GAIT.md and
 # docs/RESULTS.md report the shipped default, and installs it as models/default (weights with
 # the prior, the VAE's resume state when TRAIN_DIR has one, logs, strips, render).
-#   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE]
+#   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE] [SAMPLE_STEPS]
+# With SKIP_PRIOR=1 an existing TRAIN_DIR/model-prior.sinc (trained with the same flags) is used.
 # TRAIN_DIR may be models/default itself (a new prior over the shipped VAE: the prior in
 # model.sinc is replaced).
 set -euo pipefail
@@ -10,15 +11,18 @@ cd "$(dirname "$0")/.."
 SRC=$1
 STEPS=${2:-6000}
 GUIDANCE=${3:-2}
+SAMPLE_STEPS=${4:-16}
 PY="env PYTHONPATH=python /usr/bin/python3"
 DATA=${SINC_DATA_CACHE:-build/data-cache}/dataset-20fps.bin
 OUT=docs/results/gait
-LOCO=walk,run,dash,walk-back,walk-left,walk-right,walk-turn-left,walk-turn-right,jogLeftCircle4StepsRstart,sneak2StepsLStart
+LOCO=walk,run,dash,walk-back,walk-left,walk-right,walk-turn-left,walk-turn-right,jogLeftCircle4StepsRstart,sneak2StepsLStart,walk-circle
 mkdir -p "$OUT" models/default
 # 1. the latent prior over the VAE (frozen), crops and pairs as the VAE's last stage saw them
+# (walks backwards / in a circle made from the walks, as the VAE's training had them)
+[ "${SKIP_PRIOR:-0}" = 1 ] && [ -f "$SRC/model-prior.sinc" ] ||
 build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
-  --hidden 384 --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --exclude-pairs models/unseen-pairs.txt \
-  --focus "$LOCO" --focus-repeat 2
+  --hidden 384 --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --sample-steps "$SAMPLE_STEPS" \
+  --exclude-pairs models/unseen-pairs.txt --focus "$LOCO" --focus-repeat 2 --augment-locomotion
 # 2. install: weights with the prior, the VAE's resume state, logs
 cp "$SRC/model-prior.sinc" models/default/model.sinc
 for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do
