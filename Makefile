@@ -1,6 +1,7 @@
 # SINC for Blender: short commands for the README.
 #   make demo   - build, then generate a motion with the shipped default model (.npz/.bvh/.png/.blend)
 #   make test   - build, then run every test tier (GoogleTest, pytest, tests inside Blender)
+#   make test-blender4 - the in-Blender tests and the extension install on Blender 4.3 (CI runs it too)
 PYTHON ?= /usr/bin/python3
 BUILD ?= build
 JOBS ?= 2
@@ -8,7 +9,7 @@ SHARED_DATA ?= $(abspath ../shared/data)
 export SINC_DATA_CACHE ?= $(abspath $(BUILD)/data-cache)
 OUT ?= out
 
-.PHONY: deps build test test-native test-python test-blender demo data clean bench addon
+.PHONY: deps build test test-native test-python test-blender test-blender4 demo data clean bench addon
 
 deps:
 	bash scripts/install-deps.sh
@@ -30,6 +31,10 @@ test-python: build
 
 test-blender: build
 	bash scripts/run-blender-tests.sh
+
+# Blender 4.3 (Debian 13 root under build/blender4): in-Blender tests + extension install.
+test-blender4: build
+	bash scripts/test-blender4.sh
 
 data: build
 	PYTHONPATH=python $(PYTHON) -m sinc data build --shared $(SHARED_DATA)

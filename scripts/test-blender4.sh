@@ -44,10 +44,16 @@ mkdir -p "$R/src" "$R/proc" "$CACHE/build"
 mounted=()
 cleanup() { for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[$i]}" 2>/dev/null || true; done; }
 trap cleanup EXIT
-mountpoint -q "$R/proc" || { mount -t proc proc "$R/proc"; mounted+=("$R/proc"); }
-mountpoint -q "$R/src" || { mount --bind "$HERE" "$R/src"; mounted+=("$R/src"); }
+bind() {  # bind SOURCE TARGET (or proc): a machine that may not mount is a skip, said so
+  mountpoint -q "$2" && return 0
+  if [ "$1" = proc ]; then mount -t proc proc "$2"; else mount --bind "$1" "$2"; fi ||
+    skip "cannot mount $2 (no mount privilege here)"
+  mounted+=("$2")
+}
 mkdir -p "$R/sinc-build"
-mountpoint -q "$R/sinc-build" || { mount --bind "$CACHE/build" "$R/sinc-build"; mounted+=("$R/sinc-build"); }
+bind proc "$R/proc"
+bind "$HERE" "$R/src"
+bind "$CACHE/build" "$R/sinc-build"
 in_root() { chroot "$R" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/tmp/sinc-home LANG=C.UTF-8 /bin/bash -c "$*"; }
 
 say "Blender $(in_root 'blender -b --version 2>/dev/null | head -1'), $(in_root 'python3 --version')"
