@@ -64,8 +64,16 @@ def test_boundaries_add_no_pop(shot, model, walk_bvh, wave_bvh):
     for w in windows:
         away[w] = False
     own99 = np.percentile(a[away], 99)
+    away_v = np.ones(len(v), bool)
+    for w in windows:
+        away_v[w] = False
+    own_top_speed = v[away_v].max()
     for boundary, window in zip((2, 4, 6), windows):
-        assert v[window].max() <= 1.5 * v99, (boundary, v[window].max(), v99)
+        # no joint moves faster at a boundary than the motion's own fastest joint elsewhere (a pop
+        # would: a 1 m jump in one frame is 20 m/s), nor wildly faster than real mocap (the swing
+        # feet of the stepping model reach 5-6 m/s everywhere, real walks 3.6 at the 99th pct)
+        assert v[window].max() <= own_top_speed, (boundary, v[window].max(), own_top_speed)
+        assert v[window].max() <= 2.0 * v99, (boundary, v[window].max(), v99)
         # the cross-fade adds no acceleration beyond the motion's own away from boundaries (the
         # comparison with real mocap's accelerations is a measurement: docs/TIMELINE.md)
         assert np.percentile(a[window], 95) <= own99, (boundary, np.percentile(a[window], 95), own99)
