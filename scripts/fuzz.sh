@@ -54,21 +54,23 @@ PY
 
 mkdir -p docs/results/fuzz
 for t in "${TARGETS[@]}"; do
-  work=build/fuzz/$t; mkdir -p "$work/corpus" "$work/findings" "tests/fuzz/$t"
+  work=build/fuzz/$t
+  found="$work/findings/$(date -u +%Y%m%dT%H%M%S)"  # this run's artefacts only (older ones are known)
+  mkdir -p "$work/corpus" "$found" "tests/fuzz/$t"
   [ -n "$(ls -A "$work/corpus")" ] || seed "$t" "$work/corpus"
   cp -n tests/fuzz/"$t"/* "$work/corpus/" 2>/dev/null || true
   echo "== fuzz-$t for $MINUTES min =="
   set +e
   build-fuzz/fuzz-$t "$work/corpus" -max_total_time=$((MINUTES * 60)) -max_len=131072 -rss_limit_mb=4096 \
-    -timeout=10 -print_final_stats=1 -artifact_prefix="$work/findings/" > "$work/log" 2>&1
+    -timeout=10 -print_final_stats=1 -artifact_prefix="$found/" > "$work/log" 2>&1
   rc=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o '[0-9]*$' || echo 0)
   cov=$(grep -o 'cov: [0-9]*' "$work/log" | tail -1 | grep -o '[0-9]*' || echo 0)
   corpus=$(ls "$work/corpus" | wc -l)
-  findings=$(ls "$work/findings" | wc -l)
-  cp -n "$work"/findings/* "tests/fuzz/$t/" 2>/dev/null || true
+  findings=$(ls "$found" | wc -l)
+  cp -n "$found"/* "tests/fuzz/$t/" 2>/dev/null || true
   printf '{"target":"%s","date":"%s","minutes":%s,"executions":%s,"coverage_edges":%s,"corpus":%s,"findings":%s,"exit":%s}\n' \
     "$t" "$(date -u +%F)" "$MINUTES" "${execs:-0}" "${cov:-0}" "$corpus" "$findings" "$rc" | tee -a docs/results/fuzz/runs.jsonl
-  [ "$findings" -eq 0 ] || { echo "fuzz-$t: findings in $work/findings (copied to tests/fuzz/$t):"; tail -30 "$work/log"; }
+  [ "$findings" -eq 0 ] || { echo "fuzz-$t: findings in $found (copied to tests/fuzz/$t):"; tail -30 "$work/log"; }
 done
