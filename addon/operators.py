@@ -379,11 +379,11 @@ class SINC_OT_retarget(bpy.types.Operator):
 def offer_bone_picks(settings, target) -> None:
     """Rows in the Retarget panel for the SMPL joints no map found on `target` (picked bones kept)."""
     import sinc
-    _, missing = sinc.closest_rig_map([b.name for b in target.data.bones])
+    _, required, missing = sinc.closest_rig_map([b.name for b in target.data.bones])
     picked = {p.joint: p.bone for p in settings.retarget_picks}
     settings.retarget_picks.clear()
     for joint in missing:
-        if joint in sinc.retarget.OPTIONAL_JOINTS and not picked.get(joint):
+        if joint not in required and not picked.get(joint):
             continue
         row = settings.retarget_picks.add()
         row.joint, row.bone = joint, picked.get(joint, "")

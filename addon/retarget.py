@@ -57,7 +57,8 @@ def retarget_to_armature(context, source, target, overrides=None):
     rig = rig_of(target)
     result = sinc.retarget_to_rig(motion, rig, overrides)
     root = result["root_bone"]
-    mapped = [root] + [rig["names"].index(b) for b in result["bones"].values() if rig["names"].index(b) != root]
+    index = {name: i for i, name in enumerate(rig["names"])}
+    mapped = [root] + [index[b] for b in result["bones"].values() if index[b] != root]
     names = [rig["names"][i] for i in mapped]
     quaternions = result["quaternions"][:, mapped].astype(np.float32)
     for name in names:

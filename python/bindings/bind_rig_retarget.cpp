@@ -120,13 +120,15 @@ void bind_rig_retarget(py::module_& mod) {
      "A mocap file's skeleton (.bvh, .asf, or .amc with its .asf) as a rig dict for retarget_to_rig, in\n"
      "the pose of `frame` (an .asf: its rest pose): one bone per joint, head at the joint, tail at its\n"
      "first child, Y up metres (to_world turns it Z up).");
-  mod.def("rig_map_missing", [](const std::vector<std::string>& names, const std::string& map_name) {
-    sinc::Rig rig;
-    for (const auto& n : names) rig.bones.push_back(sinc::RigBone{n, -1, {}, {}, sinc::Mat3::Identity()});
+  mod.def("rig_map_missing", [](const std::vector<std::string>& names, const std::string& map_name, bool required_only) {
+    sinc::Rig rig;  // only the names matter here
+    for (const auto& n : names) rig.bones.push_back(sinc::RigBone{n, -1, sinc::Vec3::Zero(), sinc::Vec3::Zero(), sinc::Mat3::Identity()});
     for (const auto& m : sinc::builtin_rig_maps())
-      if (m.name == map_name) return sinc::rig_map_missing(m, rig, false);
+      if (m.name == map_name) return sinc::rig_map_missing(m, rig, required_only);
     throw sinc::Error("rig_map_missing: unknown map '" + map_name + "'");
-  }, py::arg("names"), py::arg("map"), "SMPL joints (required first) the named bones lack for a built-in map.");
+  }, py::arg("names"), py::arg("map"), py::arg("required_only") = false,
+     "SMPL joints the named bones lack for a built-in map: the required ones, then (unless\n"
+     "required_only) the optional ones.");
   mod.def("rig_map_names", [] {
     std::vector<std::string> out;
     for (const auto& m : sinc::builtin_rig_maps()) out.push_back(m.name);

@@ -39,19 +39,15 @@ def skeleton_rig(path, frame: int = 0) -> dict:
     return _native.skeleton_rig(str(path), frame)
 
 
-def closest_rig_map(names) -> tuple[str, list[str]]:
-    """(map name, SMPL joints it lacks, required first) of the built-in map that misses the
-    fewest required joints for these bone names: what a user must pick by hand."""
+def closest_rig_map(names) -> tuple[str, list[str], list[str]]:
+    """(map name, required SMPL joints it lacks, every joint it lacks) of the built-in map that
+    misses the fewest required joints for these bone names: what a user must pick by hand."""
     best = None
     for name in _native.rig_map_names():
-        missing = _native.rig_map_missing(list(names), name)
-        required = [j for j in missing if j not in OPTIONAL_JOINTS]
-        if best is None or len(required) < best[2]:
-            best = (name, missing, len(required))
-    return best[0], best[1]
-
-
-OPTIONAL_JOINTS = ("spine2", "spine3", "left_foot", "right_foot", "neck", "left_collar", "right_collar")
+        required = _native.rig_map_missing(list(names), name, True)
+        if best is None or len(required) < len(best[1]):
+            best = (name, required, _native.rig_map_missing(list(names), name))
+    return best
 
 
 def rig_map_names() -> list[str]:

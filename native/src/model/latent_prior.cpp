@@ -71,16 +71,31 @@ LatentPriorImpl::LatentPriorImpl(const ModelConfig& c) : dim(c.latent_dim) {
   z_std = register_parameter("z_std", torch::ones({d}), false);
 }
 
+namespace {
+// The pieces of the denoiser, shared by forward() (training) and sample() (which computes the
+// condition once per call and the step embedding once per step).
+torch::Tensor step_embedding(LatentPriorImpl& p, const torch::Tensor& table_rows, const TransposedWeights& w) {
+  return linear_with(p.time2, torch::silu(linear_with(p.time1, table_rows, w)), w);
+}
+torch::Tensor condition_embedding(LatentPriorImpl& p, const torch::Tensor& text, const torch::Tensor& length,
+                                  const TransposedWeights& w) {
+  return linear_with(p.condition, torch::cat({text, length}, 1), w);
+}
+// v from the input layer's output and the embedding (step + condition) of each row.
+torch::Tensor denoise(LatentPriorImpl& p, torch::Tensor hid, const torch::Tensor& embedding,
+                      const TransposedWeights& w) {
+  const auto act = torch::silu(embedding);
+  for (const auto& block : *p.blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act, w);
+  return linear_with(p.output, p.out_norm(hid), w);
+}
+}  // namespace
+
 torch::Tensor LatentPriorImpl::forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
                                        const torch::Tensor& length, const torch::Tensor& keep_text) {
   auto text_used = torch::where(keep_text.unsqueeze(1), text, null_text.unsqueeze(0).expand_as(text));
   const TransposedWeights& w = transposed;
-  auto emb = linear_with(time2, torch::silu(linear_with(time1, time_table.index_select(0, t), w)), w) +
-             linear_with(condition, torch::cat({text_used, length}, 1), w);
-  auto act = torch::silu(emb);
-  auto hid = linear_with(input, x, w);
-  for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act, w);
-  return linear_with(output, out_norm(hid), w);
+  auto emb = step_embedding(*this, time_table.index_select(0, t), w) + condition_embedding(*this, text_used, length, w);
+  return denoise(*this, linear_with(input, x, w), emb, w);
 }
 
 torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
@@ -113,18 +128,15 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
   // both halves).
   const TransposedWeights& w = transposed;
   auto text2 = torch::cat({text, null_text.unsqueeze(0).expand_as(text)}, 0);
-  auto condition2 = linear_with(condition, torch::cat({text2, torch::cat({length, length}, 0)}, 1), w);
+  auto condition2 = condition_embedding(*this, text2, torch::cat({length, length}, 0), w);
   auto x = noise;
   torch::Tensor x0;
   for (int i = 0; i < steps; ++i) {
     const int k = steps == 1 ? kPriorDiffusionSteps - 1
                              : static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i) / (steps - 1))));
     const int k_prev = i + 1 < steps ? static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i + 1) / (steps - 1)))) : -1;
-    auto step_embedding = linear_with(time2, torch::silu(linear_with(time1, time_table.narrow(0, k, 1), w)), w);
-    auto act = torch::silu(step_embedding + condition2);
-    auto hid = linear_with(input, x, w).repeat({2, 1});
-    for (const auto& block : *blocks) hid = block->as<PriorBlockImpl>()->forward(hid, act, w);
-    auto v2 = linear_with(output, out_norm(hid), w);
+    auto v2 = denoise(*this, linear_with(input, x, w).repeat({2, 1}),
+                      step_embedding(*this, time_table.narrow(0, k, 1), w) + condition2, w);
     auto v_cond = v2.narrow(0, 0, B), v_uncond = v2.narrow(0, B, B);
     auto v = v_uncond + guidance * (v_cond - v_uncond);
     const double a = std::sqrt(ab[k]), b = std::sqrt(1 - ab[k]);
