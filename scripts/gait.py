@@ -7,7 +7,9 @@ Prints, for real test-split walks and runs and for generated prompts, the three 
                 ~0 planted feet, 1 a gliding body
   cadence       switches of the lower ankle per second (2 cm hysteresis)
   thigh swing   std of the thigh's sagittal angle in the body's facing frame, degrees
-plus travel along the frame-0 facing (negative = backwards) and the heading's turn.
+plus travel along the frame-0 facing (negative = backwards) and the heading's turn, averaged as
+|turn| (a prompt that names no side, "walk in a circle", may circle either way: a signed mean
+would count a left and a right circle as no turn).
 Generated rows are measured with foot lock OFF and ON (foot lock must not hide gliding legs).
 
     PYTHONPATH=python /usr/bin/python3 scripts/gait.py [--model M.sinc] [--samples 3]
@@ -43,7 +45,8 @@ COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m",
 def mean_of(rows):
     out = {}
     for k in COLUMNS:
-        vals = [r[k] for r in rows if not (isinstance(r[k], float) and math.isnan(r[k]))]
+        vals = [abs(r[k]) if k == "turn_deg" else r[k] for r in rows
+                if not (isinstance(r[k], float) and math.isnan(r[k]))]
         out[k] = float(np.mean(vals)) if vals else float("nan")
     out["n"] = len(rows)
     return out
@@ -87,7 +90,7 @@ def main() -> int:
                                     model=model, foot_lock=lock, temperature=args.temperature)
             name = " + ".join(actions) + (" [foot lock]" if lock else "")
             results[name] = mean_of([sinc.gait_figures(m) for m in motions])
-    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | turn ° |")
+    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | abs turn ° |")
     print("|---|---|---|---|---|---|")
     for name, r in results.items():
         print(f"| {name} | " + " | ".join(f"{r[c]:.2f}" for c in COLUMNS) + " |")

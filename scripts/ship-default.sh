@@ -4,6 +4,8 @@
 # the prior, the VAE's resume state when TRAIN_DIR has one, logs, strips, render).
 #   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE] [SAMPLE_STEPS]
 # With SKIP_PRIOR=1 an existing TRAIN_DIR/model-prior.sinc (trained with the same flags) is used.
+# FOCUS overrides the prior's --focus list (default: LOCO below, each twice per pass); HIDDEN its
+# width (default 384).
 # TRAIN_DIR may be models/default itself (a new prior over the shipped VAE: the prior in
 # model.sinc is replaced).
 set -euo pipefail
@@ -21,8 +23,8 @@ mkdir -p "$OUT" models/default
 # (walks backwards / in a circle made from the walks, as the VAE's training had them)
 [ "${SKIP_PRIOR:-0}" = 1 ] && [ -f "$SRC/model-prior.sinc" ] ||
 build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
-  --hidden 384 --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --sample-steps "$SAMPLE_STEPS" \
-  --exclude-pairs models/unseen-pairs.txt --focus "$LOCO" --focus-repeat 2 --augment-locomotion
+  --hidden "${HIDDEN:-384}" --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --sample-steps "$SAMPLE_STEPS" \
+  --exclude-pairs models/unseen-pairs.txt --focus "${FOCUS:-$LOCO}" --focus-repeat 2 --augment-locomotion
 # 2. install: weights with the prior, the VAE's resume state, logs
 cp "$SRC/model-prior.sinc" models/default/model.sinc
 for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do

@@ -44,7 +44,7 @@ Motion bent_onto_circle(const Motion& m, double degrees_per_second) {
 
 std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips, uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x10c0a06e17ULL);
-  std::uniform_real_distribution<double> rate(45.0, 75.0);
+  std::uniform_real_distribution<double> rate(60.0, 90.0);
   std::vector<Clip> out;
   for (const Clip* c : clips) {
     if (c->content != "walk") continue;

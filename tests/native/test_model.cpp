@@ -454,6 +454,34 @@ TEST_F(ModelTest, CropsStartAtFrameZeroOnlyWhenAsked) {
   }
 }
 
+TEST_F(ModelTest, FocusEntriesSetHowOftenTheirClipsAppear) {
+  sinc::Clip walk, run, wave;
+  walk.content = "walk";
+  run.content = "run";
+  wave.content = "wave";
+  const std::vector<const sinc::Clip*> clips = {&walk, &run, &wave};
+  auto times = [&](const std::vector<std::string>& focus, int repeat) {
+    std::vector<int> n(clips.size(), 0);
+    for (int i : sinc::detail::focus_epoch_order(clips, focus, repeat)) ++n[i];
+    return n;
+  };
+  EXPECT_EQ(times({}, 3), (std::vector<int>{1, 1, 1}));
+  EXPECT_EQ(times({"walk", "run"}, 2), (std::vector<int>{2, 2, 1}));
+  EXPECT_EQ(times({"walk", "run:5"}, 2), (std::vector<int>{2, 5, 1}));
+  EXPECT_EQ(times({"wave:1", "walk:100"}, 7), (std::vector<int>{100, 1, 1}));
+  for (const char* bad : {"run:", "run:0", "run:101", "run:2x", ":3"}) {
+    try {
+      sinc::detail::focus_epoch_order(clips, {bad}, 2);
+      FAIL() << bad;
+    } catch (const sinc::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.focus_contents = {"run:0"};
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);  // before any data is read
+}
+
 namespace {
 // One collated batch of the tiny clips (normalised with the model's statistics).
 sinc::detail::Batch tiny_batch(const sinc::Model& model, const sinc::Dataset& data) {

@@ -18,7 +18,7 @@ Motion time_reversed(const Motion& m);
 Motion bent_onto_circle(const Motion& m, double degrees_per_second);
 
 // For every clip whose content is "walk": one walk backwards (content "walk-back") and one walk
-// in a circle (content "walk-circle", 45-75 degrees per second, left or right at random), with
+// in a circle (content "walk-circle", 60-90 degrees per second, left or right at random), with
 // texts of those actions. Deterministic in `seed`. The clips keep id (+ "#back" / "#circle"),
 // dataset, split, style and parts.
 std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips, uint64_t seed);

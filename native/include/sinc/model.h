@@ -115,7 +115,8 @@ struct TrainParams {
   // on the whole train split, so a later stage on all clips keeps the same statistics.
   std::vector<std::string> train_contents;
   bool normalizer_on_contents = false;  // fit the normaliser on the train_contents clips instead
-  // Clips with these content labels appear focus_repeat times per epoch (oversampling).
+  // Clips with these content labels appear focus_repeat times per epoch (oversampling); an
+  // entry "content:K" gives its clips K appearances instead (1 <= K <= 100).
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;
   // Every N steps a "health" line in train.jsonl: latent spread across crop offsets against

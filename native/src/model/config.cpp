@@ -4,6 +4,7 @@
 
 #include "sinc/error.h"
 #include "sinc/model.h"
+#include "training_data.h"
 
 namespace sinc {
 
@@ -149,6 +150,7 @@ void train_params_validate(const TrainParams& p) {
     throw Error("train: motion_latent must be sample or mean, got '" + p.motion_latent + "'");
   if (p.focus_repeat < 1 || p.focus_repeat > 100)
     throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
+  (void)detail::focus_epoch_order({}, p.focus_contents, p.focus_repeat);  // checks "content:K" entries
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
   if (!(p.geometric_weight >= 0 && p.geometric_weight <= 100))
     throw Error("train: geometric_weight must be in [0, 100], got " + std::to_string(p.geometric_weight));

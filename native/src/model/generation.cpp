@@ -47,7 +47,7 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
         "decode: frames must be in [1, " + std::to_string(impl_->config.max_frames) + "]");
   check(impl_->normalizer.valid(), "decode: model has no normalisation statistics");
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;  // no autograd bookkeeping: less per-op overhead than NoGradGuard
   impl_->vae->eval();
   const int64_t B = static_cast<int64_t>(z.size()) / d;
   auto zt = torch::from_blob(const_cast<float*>(z.data()), {B, d}, torch::kFloat32).clone().to(impl_->device);
@@ -140,7 +140,7 @@ std::vector<float> Model::sample_latents(const std::string& text, int frames, in
   std::vector<float> z(noise.size());
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    torch::NoGradGuard no_grad;
+    c10::InferenceMode inference;
     impl_->vae->eval();
     auto batch = detail::collate_texts({text}, *impl_->vectors, impl_->device);
     auto dist = impl_->vae->text_encoder->forward(batch.words, batch.word_valid);

@@ -7,7 +7,6 @@
 #include <fstream>
 
 #include "sinc/error.h"
-#include "sinc/locomotion_augment.h"
 #include "sinc/log.h"
 #include "training_data.h"
 
@@ -108,16 +107,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   auto train_clips = data.split("train");
   const auto val_clips = data.split("val");
   check(!train_clips.empty(), "train_latent_prior: dataset has no 'train' clips");
-  const std::vector<Clip> augmented =
-      p.augment_locomotion ? locomotion_augmentations(train_clips, p.seed) : std::vector<Clip>{};
-  for (const Clip& c : augmented) train_clips.push_back(&c);
+  std::vector<Clip> augmented;
+  train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.seed, augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
-  std::vector<int> order;
-  for (int i = 0; i < train_set.size(); ++i) {
-    const bool focus = std::find(p.focus_contents.begin(), p.focus_contents.end(), train_clips[i]->content) !=
-                       p.focus_contents.end();
-    for (int k = 0; k < (focus ? p.focus_repeat : 1); ++k) order.push_back(i);
-  }
+  const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat);
   const auto t0 = Clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const Pool pool = make_pool(impl, train_set, order, p.passes, p.seed);

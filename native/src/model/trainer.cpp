@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "sinc/error.h"
-#include "sinc/locomotion_augment.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
 #include "training_data.h"
@@ -170,9 +169,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     check(!train_clips.empty(), "train: no 'train' clip has one of the --contents labels " +
                                     json_list(params.train_contents));
   }
-  const std::vector<Clip> augmented =
-      params.augment_locomotion ? locomotion_augmentations(train_clips, params.seed) : std::vector<Clip>{};
-  for (const Clip& c : augmented) train_clips.push_back(&c);
+  std::vector<Clip> augmented;
+  train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion, params.seed, augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -258,12 +256,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     impl.vae->train();
   };
 
-  // One epoch's clip indices: focus clips repeated (oversampled), the rest once.
-  std::vector<int> epoch_clips_base;
-  for (int i = 0; i < train_set.size(); ++i) {
-    const int times = contains(params.focus_contents, train_clips[i]->content) ? params.focus_repeat : 1;
-    for (int k = 0; k < times; ++k) epoch_clips_base.push_back(i);
-  }
+  const std::vector<int> epoch_clips_base =
+      detail::focus_epoch_order(train_clips, params.focus_contents, params.focus_repeat);
   const int n = static_cast<int>(epoch_clips_base.size());
   const int64_t steps_per_epoch = (n + params.batch_size - 1) / params.batch_size;
   const detail::HealthProbe probe = detail::health_probe_make(train_clips, config.fps);

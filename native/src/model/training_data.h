@@ -46,5 +46,16 @@ class SampleMaker {
   SampleSettings settings_;
 };
 
+// The clips a training draws from: `clips`, plus (augment) the walks backwards / in a circle
+// made from its walks, owned by `storage` (which must outlive the result).
+std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
+                                                        uint64_t seed, std::vector<Clip>& storage);
+
+// One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
+// times for an entry written "content:K" (1 <= K <= 100); every other clip once. A malformed
+// entry throws SincError naming it.
+std::vector<int> focus_epoch_order(const std::vector<const Clip*>& clips, const std::vector<std::string>& focus,
+                                   int repeat);
+
 }  // namespace detail
 }  // namespace sinc

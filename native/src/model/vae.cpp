@@ -158,7 +158,7 @@ void Model::drop_latent_prior() {
 
 std::vector<float> Model::encode_text_mean(const std::vector<std::string>& texts) const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   impl_->vae->eval();
   auto batch = detail::collate_texts(texts, *impl_->vectors, impl_->device);
   auto mu = impl_->vae->text_encoder->forward(batch.words, batch.word_valid).mu.to(torch::kCPU).contiguous();
@@ -184,7 +184,7 @@ std::vector<float> Model::encode_motion_mean(const std::vector<Motion>& motions)
     samples.push_back(std::move(s));
   }
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode inference;
   impl_->vae->eval();
   auto batch = detail::collate(samples, *impl_->vectors, impl_->device);
   auto mu = impl_->vae->motion_encoder->forward(batch.features, batch.valid).mu.to(torch::kCPU).contiguous();

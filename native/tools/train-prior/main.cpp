@@ -4,7 +4,7 @@
 //                    [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256]
 //                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
 //                    [--max-crop-seconds 5] [--random-crops] [--p-synthetic 0.5]
-//                    [--exclude-pairs FILE] [--focus LABEL,... --focus-repeat K]
+//                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]
 //                    [--augment-locomotion] [--max-minutes M] [--seed S]
 #include <ATen/Parallel.h>
 
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
         std::printf("usage: sinc-train-prior --model IN.sinc --data DATASET --out OUT.sinc [--log FILE.jsonl]\n"
                     "  [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256] [--learning-rate 1e-3]\n"
                     "  [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2] [--max-crop-seconds 5] [--random-crops]\n"
-                    "  [--p-synthetic 0.5] [--exclude-pairs FILE] [--focus LABEL,... --focus-repeat K]\n"
+                    "  [--p-synthetic 0.5] [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]\n"
                     "  [--augment-locomotion] [--max-minutes M] [--seed S]\n");
         return 0;
       } else throw sinc::Error("unknown argument '" + a + "'");

@@ -5,7 +5,7 @@
 //              [--seed S] [--device cpu|cuda]
 //              [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]   (what reaches the decoder)
 //              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
-//              [--focus LABEL,... --focus-repeat K]   (oversample these labels K times per epoch)
+//              [--focus LABEL[:K],... --focus-repeat K]   (oversample these labels K times per epoch)
 //              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
 //              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
 //   sinc-train --plot-only --out DIR
@@ -38,7 +38,7 @@ void usage() {
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
-               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL,... --focus-repeat K] [--health-every N] [--geometric-weight W]\n"
+               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W]\n"
                "         [--augment-locomotion]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");

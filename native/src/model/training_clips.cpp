@@ -1,0 +1,62 @@
+// Which clips a training sees, and how often (training_data.h); shared by the VAE and prior trainings.
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sinc/error.h"
+#include "sinc/locomotion_augment.h"
+#include "training_data.h"
+
+namespace sinc {
+namespace detail {
+
+std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
+                                                        uint64_t seed, std::vector<Clip>& storage) {
+  storage = augment ? locomotion_augmentations(clips, seed) : std::vector<Clip>{};
+  for (const Clip& c : storage) clips.push_back(&c);
+  return clips;
+}
+
+namespace {
+
+// (content, times per epoch) of each focus entry: "content" -> repeat, "content:K" -> K.
+std::vector<std::pair<std::string, int>> parse_focus(const std::vector<std::string>& focus, int repeat) {
+  std::vector<std::pair<std::string, int>> out;
+  for (const std::string& entry : focus) {
+    const size_t colon = entry.rfind(':');
+    if (colon == std::string::npos) {
+      out.emplace_back(entry, repeat);
+      continue;
+    }
+    const std::string count = entry.substr(colon + 1);
+    char* end = nullptr;
+    const long k = std::strtol(count.c_str(), &end, 10);
+    check(colon > 0 && !count.empty() && *end == '\0' && k >= 1 && k <= 100,
+          "focus entry '" + entry + "': expected CONTENT or CONTENT:K with K an integer in [1, 100]");
+    out.emplace_back(entry.substr(0, colon), static_cast<int>(k));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> focus_epoch_order(const std::vector<const Clip*>& clips, const std::vector<std::string>& focus,
+                                   int repeat) {
+  check(repeat >= 1 && repeat <= 100, "focus_repeat must be in [1, 100], got " + std::to_string(repeat));
+  const auto times = parse_focus(focus, repeat);
+  std::vector<int> order;
+  for (int i = 0; i < static_cast<int>(clips.size()); ++i) {
+    int k = 1;
+    for (const auto& [content, n] : times)
+      if (content == clips[i]->content) {
+        k = n;
+        break;
+      }
+    for (; k > 0; --k) order.push_back(i);
+  }
+  return order;
+}
+
+}  // namespace detail
+}  // namespace sinc
