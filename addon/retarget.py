@@ -55,7 +55,7 @@ def retarget_to_armature(context, source, target, overrides=None):
     fps = float(source.get("sinc_fps", context.scene.render.fps))
     motion = keyframes.read_motion(source, fps)
     rig = rig_of(target)
-    result = sinc.retarget_to_rig(motion, rig, overrides)
+    result = sinc.retarget_to_rig(motion, rig, overrides, quality=False)  # measure() checks in Blender
     root = result["root_bone"]
     index = {name: i for i, name in enumerate(rig["names"])}
     mapped = [root] + [index[b] for b in result["bones"].values() if index[b] != root]

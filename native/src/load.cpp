@@ -11,13 +11,14 @@
 #include "sinc/resample.h"
 
 namespace sinc {
-namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
+
+namespace {
 
 Motion at_rate(Motion m, double target_fps) {
   if (target_fps > 0) return resample(m, target_fps);

@@ -3,9 +3,6 @@
 #include "sinc/rig_retarget.h"
 
 #include "common.h"
-#include "sinc/io_amc.h"
-#include "sinc/io_bvh.h"
-#include "sinc/load.h"
 
 namespace sinc_py {
 namespace {
@@ -48,7 +45,7 @@ void bind_rig_retarget(py::module_& mod) {
   mod.def("retarget_to_rig", [](const sinc::Motion& motion, const std::vector<std::string>& names,
                                 const std::vector<int>& parents, const py::object& heads, const py::object& tails,
                                 const py::object& rests, const py::object& to_world,
-                                const std::map<std::string, std::string>& overrides) {
+                                const std::map<std::string, std::string>& overrides, bool with_quality) {
     const sinc::Rig rig = rig_from_arrays(names, parents, heads, tails, rests, to_world);
     std::vector<std::pair<std::string, std::string>> extra(overrides.begin(), overrides.end());
     sinc::RigMap map;
@@ -58,7 +55,7 @@ void bind_rig_retarget(py::module_& mod) {
       py::gil_scoped_release release;
       map = sinc::detect_rig_map(rig, extra);
       r = sinc::retarget_to_rig(motion, rig, map);
-      q = sinc::rig_retarget_quality(motion, rig, map, r);
+      if (with_quality) q = sinc::rig_retarget_quality(motion, rig, map, r);
     }
     const py::ssize_t T = r.frames, B = static_cast<py::ssize_t>(names.size());
     py::dict out;
@@ -69,31 +66,33 @@ void bind_rig_retarget(py::module_& mod) {
     out["root_location"] = to_numpy(std::move(r.root_location), {T, 3});
     out["scale"] = r.scale;
     out["facing_deg"] = r.facing_deg;
-    py::dict quality;
-    quality["mean_angle_deg"] = q.mean_angle_deg;
-    quality["max_angle_deg"] = q.max_angle_deg;
-    quality["bones_compared"] = q.bones_compared;
-    quality["mean_lowest_foot"] = q.mean_lowest_foot;
-    quality["smpl_mean_lowest_foot"] = q.smpl_mean_lowest_foot;
-    quality["min_foot_height"] = q.min_foot_height;
-    out["quality"] = quality;
+    if (with_quality) {
+      py::dict quality;
+      quality["mean_angle_deg"] = q.mean_angle_deg;
+      quality["max_angle_deg"] = q.max_angle_deg;
+      quality["bones_compared"] = q.bones_compared;
+      quality["mean_lowest_foot"] = q.mean_lowest_foot;
+      quality["smpl_mean_lowest_foot"] = q.smpl_mean_lowest_foot;
+      quality["min_foot_height"] = q.min_foot_height;
+      out["quality"] = quality;
+    } else {
+      out["quality"] = py::none();
+    }
     return out;
   }, py::arg("motion"), py::arg("names"), py::arg("parents"), py::arg("heads"), py::arg("tails"), py::arg("rests"),
-     py::arg("to_world"), py::arg("overrides") = std::map<std::string, std::string>(),
+     py::arg("to_world"), py::arg("overrides") = std::map<std::string, std::string>(), py::arg("quality") = true,
      "Retargets an SMPL motion onto an armature given at rest (bones parent-first: names, parent\n"
      "indices (-1 root), heads/tails (B, 3) and rest frames (B, 3, 3) in armature space, to_world (3, 3)\n"
      "armature -> Z-up world). overrides: SMPL joint name -> bone name. Returns a dict: map, bones\n"
      "(SMPL joint -> bone), root_bone, quaternions (T, B, 4) pose rotations (w, x, y, z), root_location\n"
-     "(T, 3) of the root bone, scale, facing_deg, quality. SincError names missing bones.");
+     "(T, 3) of the root bone, scale, facing_deg, quality (None unless quality: the SMPL motion's bone\n"
+     "directions and foot heights compared with the rig's, by forward kinematics of every frame).\n"
+     "SincError names missing bones.");
   mod.def("skeleton_rig", [](const std::string& path, int frame) {
     sinc::Rig rig;
     {
       py::gil_scoped_release release;
-      const bool amc = path.size() > 4 && (path.substr(path.size() - 4) == ".amc" || path.substr(path.size() - 4) == ".AMC");
-      const bool asf = path.size() > 4 && (path.substr(path.size() - 4) == ".asf" || path.substr(path.size() - 4) == ".ASF");
-      if (asf) rig = sinc::rig_from_source_skeleton(sinc::asf_rest_pose(sinc::read_asf(path)), 0);
-      else if (amc) rig = sinc::rig_from_source_skeleton(sinc::read_asf_amc(sinc::find_asf_for_amc(path), path), frame);
-      else rig = sinc::rig_from_source_skeleton(sinc::read_bvh(path), frame);
+      rig = sinc::rig_from_skeleton_file(path, frame);
     }
     const auto n = static_cast<py::ssize_t>(rig.bones.size());
     std::vector<std::string> names;

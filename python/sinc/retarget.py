@@ -18,20 +18,24 @@ from ._native import Motion
 RIG_KEYS = ("names", "parents", "heads", "tails", "rests")
 
 
-def retarget_to_rig(motion: Motion, rig: Mapping, overrides: Mapping[str, str] | None = None) -> dict:
+def retarget_to_rig(motion: Motion, rig: Mapping, overrides: Mapping[str, str] | None = None,
+                    quality: bool = True) -> dict:
     """Pose channels that make the armature `rig` perform `motion`.
 
     Returns {"map", "bones" (SMPL joint -> bone), "root_bone", "quaternions" (T, B, 4) pose
     rotations w, x, y, z in each bone's rest frame, "root_location" (T, 3) of the root bone (its
-    rest frame, armature units), "scale", "facing_deg", "quality"}. Raises SincError naming the
-    bones no map could find (pass them in `overrides`, SMPL joint name -> bone name)."""
+    rest frame, armature units), "scale", "facing_deg", "quality" (how closely the rig follows
+    the SMPL motion, by forward kinematics of every frame; None when quality=False)}. Raises
+    SincError naming the bones no map could find (pass them in `overrides`, SMPL joint name ->
+    bone name)."""
     missing = [k for k in RIG_KEYS if k not in rig]
     if missing:
         raise _native.SincError(f"retarget_to_rig: rig lacks {', '.join(missing)}")
     to_world = np.asarray(rig.get("to_world", np.eye(3)), dtype=np.float64)
     return _native.retarget_to_rig(motion, list(rig["names"]), [int(p) for p in rig["parents"]],
                                    np.asarray(rig["heads"], np.float64), np.asarray(rig["tails"], np.float64),
-                                   np.asarray(rig["rests"], np.float64), to_world, dict(overrides or {}))
+                                   np.asarray(rig["rests"], np.float64), to_world, dict(overrides or {}),
+                                   bool(quality))
 
 
 def skeleton_rig(path, frame: int = 0) -> dict:

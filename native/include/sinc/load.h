@@ -20,6 +20,8 @@ Motion load_amc_smpl(const std::string& asf_path, const std::string& amc_path, d
 // The Acclaim skeleton for an AMC file: <dir>/HDM_<actor>.asf for HDM05 names
 // (HDM_<actor>_..._<fps>.amc), else the only .asf in the AMC's folder. Throws if none.
 std::string find_asf_for_amc(const std::string& amc_path);
+// The file's extension in lower case, with its dot (".bvh" for "Take.BVH"; "" without one).
+std::string lower_extension(const std::string& path);
 // Dispatch on the extension (case-insensitive): .bvh, .npz, .amc (rate from an HDM05-style
 // name ending in _<fps>, else 120). Throws sinc::Error for anything else.
 Motion load_motion_file(const std::string& path);
