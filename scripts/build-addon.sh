@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Builds the installable add-on zip: addon/ + blender_manifest.toml + the `sinc` package with
 # its native module and the default model as the sub-package vendor/sinc (imported relatively).
-#   scripts/build-addon.sh [OUT_ZIP]     (default out/sinc_blender.zip)
+#   scripts/build-addon.sh [--self-contained] [OUT_ZIP]     (default out/sinc_blender.zip)
+# --self-contained also copies every shared library the native module loads (LibTorch, OpenBLAS
+# and theirs; not the C runtime) into vendor/sinc/libs/ (scripts/bundle-native-libs.sh), for a
+# Blender on a machine without LibTorch, e.g. an official build (bundled Python 3.11).
 # Needs the native module built in-tree first (python/sinc/_native*.so: `make build`), or
 # SINC_NATIVE_MODULE=/path/to/_native*.so from another build folder.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SELF_CONTAINED=0
+if [ "${1:-}" = --self-contained ]; then SELF_CONTAINED=1; shift; fi
 OUT="${1:-$ROOT/out/sinc_blender.zip}"
 case "$OUT" in /*) ;; *) OUT="$PWD/$OUT" ;; esac
 shopt -s nullglob
@@ -22,6 +27,10 @@ mkdir -p "$PKG/vendor/sinc/models"
 cp "$ROOT"/addon/*.py "$PKG/"
 cp "$ROOT/blender_manifest.toml" "$PKG/"
 cp "$ROOT"/python/sinc/*.py "${native[@]}" "$PKG/vendor/sinc/"
+if [ "$SELF_CONTAINED" = 1 ]; then
+  [ ${#native[@]} -eq 1 ] || { echo "build-addon: --self-contained takes one native module, found ${#native[@]}" >&2; exit 1; }
+  bash "$ROOT/scripts/bundle-native-libs.sh" "$PKG/vendor/sinc/$(basename "${native[0]}")"
+fi
 models=0
 for f in word-vectors-100d.bin default/model.sinc default/README.md default/config.txt; do
   if [ -f "$ROOT/models/$f" ]; then

@@ -7,7 +7,7 @@ PKGS=(
   libtorch-dev libopenblas0-pthread libeigen3-dev zlib1g-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip python3-venv
   libgtest-dev libgmock-dev libbenchmark-dev
-  blender
+  blender patchelf
   # npm (only for scripts/build-word-vectors.sh; the store is committed) is not installed here:
   # machines with Node.js from elsewhere already have it and Debian's package would conflict.
 )

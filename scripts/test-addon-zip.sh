@@ -36,5 +36,7 @@ if model is not None and model.is_file():
     print("generated with", model)
 else:
     print("no default model in the zip: Generate not checked")
+torch_libs = sorted({l.split()[-1] for l in open("/proc/self/maps") if "libtorch_cpu" in l})
+print("libtorch_cpu loaded from", torch_libs)
 print("ADDON ZIP OK")
 '
