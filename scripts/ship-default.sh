@@ -32,7 +32,7 @@ for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl
 done
 build/sinc-train --plot-only --out models/default
 # 3. gait table, evaluation with the committed evaluator, strips, a Blender render
-$PY scripts/gait.py --json "$OUT/shipped-after.json"
+$PY scripts/gait.py --samples 8 --json "$OUT/shipped-after.json"
 build/sinc-eval --model models/default/model.sinc --data "$DATA" --set all --seed 0 \
   --unseen-pairs models/unseen-pairs.txt --json docs/results/evaluator-2026-12-16/default-prior-sinc.json
 for p in "walk forward" "run forward" "walk backwards" "walk forward|wave with the right hand"; do
