@@ -26,41 +26,16 @@ SINC_NATIVE_MODULE="$HERE/python/sinc/$module" bash "$HERE/scripts/build-addon.s
   fail "build-addon.sh --self-contained"
 
 PACKAGES="blender python3-numpy"  # numpy takes the reference BLAS (libblas3), not OpenBLAS
-if [ ! -x "$R/usr/bin/blender" ] || [ "$(cat "$R/.sinc-packages" 2>/dev/null)" != "$PACKAGES" ]; then
-  free_kb=$(df -Pk "$(dirname "$CACHE")" 2>/dev/null | awk 'NR == 2 {print $4}')
-  [ "${free_kb:-0}" -gt $((4 * 1024 * 1024)) ] || skip "less than 4 GB free under $(dirname "$CACHE") for the clean root"
-  command -v debootstrap >/dev/null || apt-get install -y -q debootstrap >/dev/null 2>&1 || skip "debootstrap is not installed and apt-get could not install it"
-  mkdir -p "$CACHE"
-  if [ ! -x "$R/usr/bin/apt-get" ]; then
-    say "creating a clean Debian 12 root in $R (debootstrap, ~2 min)"
-    rm -rf "$R"
-    debootstrap --variant=minbase bookworm "$R" "$MIRROR" > "$CACHE/debootstrap.log" 2>&1 ||
-      { rm -rf "$R"; skip "debootstrap bookworm from $MIRROR failed (network?): see $CACHE/debootstrap.log"; }
-  fi
-  cp /etc/resolv.conf "$R/etc/resolv.conf" 2>/dev/null || true
-  say "installing $PACKAGES in the root (~3 min)"
-  chroot "$R" /bin/bash -c "apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $PACKAGES" \
-    > "$CACHE/apt.log" 2>&1 || skip "apt-get install $PACKAGES in the clean root failed (network?): see $CACHE/apt.log"
-  echo "$PACKAGES" > "$R/.sinc-packages"
-fi
+. "$HERE/scripts/debian-root.sh"
+debian_root bookworm 4 "$PACKAGES"
 # What "clean" means, checked rather than assumed.
 present=$(chroot "$R" dpkg-query -W -f '${Package}\n' 2>/dev/null | grep -E '^(libtorch|libopenblas|libc10|libdnnl|libsleef)' || true)
 [ -z "$present" ] || fail "the clean root has $(echo $present) installed"
 [ ! -e "$R/usr/lib/x86_64-linux-gnu/libtorch_cpu.so.1.13" ] || fail "the clean root has libtorch_cpu"
 
-mkdir -p "$R/proc" "$R/src" "$R/zip"
-mounted=()
-cleanup() { for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[$i]}" 2>/dev/null || true; done; }
-trap cleanup EXIT
-bind() {
-  mountpoint -q "$2" && return 0
-  if [ "$1" = proc ]; then mount -t proc proc "$2"; else mount --bind "$1" "$2"; fi || skip "cannot mount $2 (no mount privilege here)"
-  mounted+=("$2")
-}
-bind proc "$R/proc"
-bind "$HERE" "$R/src"
-bind "$(dirname "$ZIP")" "$R/zip"
-in_root() { chroot "$R" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/tmp/sinc-home LANG=C.UTF-8 /bin/bash -c "$*"; }
+root_bind proc "$R/proc"
+root_bind "$HERE" "$R/src"
+root_bind "$(dirname "$ZIP")" "$R/zip"
 say "Blender $(in_root 'blender -b --version 2>/dev/null | head -1') in the clean root; zip $(du -h "$ZIP" | cut -f1)"
 in_root "SINC_DATA_CACHE=/nonexistent bash /src/scripts/test-addon-zip.sh /zip/$(basename "$ZIP")" > "$CACHE/run.log" 2>&1 ||
   { cat "$CACHE/run.log" >&2; fail "install / enable / generate in the clean root"; }

@@ -20,41 +20,15 @@ skip() { echo "test-blender4: SKIPPED: $*" >&2; exit 0; }
 say() { echo "test-blender4: $*" >&2; }
 
 [ "$(id -u)" = 0 ] || skip "needs root (debootstrap, chroot, mount)"
-if [ ! -x "$R/usr/bin/blender" ] || [ ! -f "$R/.sinc-packages-ok" ]; then
-  free_kb=$(df -Pk "$(dirname "$CACHE")" 2>/dev/null | awk 'NR == 2 {print $4}')
-  [ "${free_kb:-0}" -gt $((6 * 1024 * 1024)) ] || skip "less than 6 GB free under $(dirname "$CACHE") for the Debian 13 root"
-  command -v debootstrap >/dev/null || apt-get install -y -q debootstrap >/dev/null 2>&1 || skip "debootstrap is not installed and apt-get could not install it"
-  mkdir -p "$CACHE"
-  if [ ! -x "$R/usr/bin/apt-get" ]; then
-    say "creating the Debian 13 root in $R (debootstrap, ~2 min)"
-    rm -rf "$R"
-    debootstrap --variant=minbase trixie "$R" "$MIRROR" > "$CACHE/debootstrap.log" 2>&1 ||
-      { rm -rf "$R"; skip "debootstrap trixie from $MIRROR failed (network?): see $CACHE/debootstrap.log"; }
-  fi
-  cp /etc/resolv.conf "$R/etc/resolv.conf" 2>/dev/null || true
-  say "installing Blender 4.3, LibTorch, pybind11 in the root (~3 min)"
-  chroot "$R" /bin/bash -c "apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $PACKAGES" \
-    > "$CACHE/apt.log" 2>&1 || skip "apt-get install in the Debian 13 root failed (network?): see $CACHE/apt.log"
-  touch "$R/.sinc-packages-ok"
-fi
+. "$HERE/scripts/debian-root.sh"
+debian_root trixie 6 "$PACKAGES"
 
 # The source tree (read-write: the build writes python/sinc/_native.cpython-313-*.so, which
 # Python 3.11 ignores) and the data cache, mounted into the root for this run only.
-mkdir -p "$R/src" "$R/proc" "$CACHE/build"
-mounted=()
-cleanup() { for ((i = ${#mounted[@]} - 1; i >= 0; i--)); do umount -l "${mounted[$i]}" 2>/dev/null || true; done; }
-trap cleanup EXIT
-bind() {  # bind SOURCE TARGET (or proc): a machine that may not mount is a skip, said so
-  mountpoint -q "$2" && return 0
-  if [ "$1" = proc ]; then mount -t proc proc "$2"; else mount --bind "$1" "$2"; fi ||
-    skip "cannot mount $2 (no mount privilege here)"
-  mounted+=("$2")
-}
-mkdir -p "$R/sinc-build"
-bind proc "$R/proc"
-bind "$HERE" "$R/src"
-bind "$CACHE/build" "$R/sinc-build"
-in_root() { chroot "$R" /usr/bin/env -i PATH=/usr/sbin:/usr/bin:/sbin:/bin HOME=/tmp/sinc-home LANG=C.UTF-8 /bin/bash -c "$*"; }
+mkdir -p "$CACHE/build"
+root_bind proc "$R/proc"
+root_bind "$HERE" "$R/src"
+root_bind "$CACHE/build" "$R/sinc-build"
 
 say "Blender $(in_root 'blender -b --version 2>/dev/null | head -1'), $(in_root 'python3 --version')"
 say "building the native module inside the root"

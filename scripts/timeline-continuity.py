@@ -43,7 +43,8 @@ def real_percentiles(clips, fps):
         vs.append(v.ravel())
         accs.append(a.ravel())
     v, a = np.concatenate(vs), np.concatenate(accs)
-    return {"clips": len(vs), "speed_p99": float(np.percentile(v, 99)), "accel_p95": float(np.percentile(a, 95)),
+    return {"clips": len(vs), "speed_p95": float(np.percentile(v, 95)), "speed_p99": float(np.percentile(v, 99)),
+            "accel_p95": float(np.percentile(a, 95)),
             "accel_p99": float(np.percentile(a, 99))}
 
 
@@ -71,23 +72,25 @@ def main() -> int:
             w = slice(int(b * fps) - HALF_WINDOW, int(b * fps) + HALF_WINDOW)
             away_a[w] = False
             away_v[w] = False
-            rows[f"{b} s"] = {"speed_max": float(v[w].max()), "accel_p95": float(np.percentile(a[w], 95)),
+            rows[f"{b} s"] = {"speed_max": float(v[w].max()), "speed_p95": float(np.percentile(v[w], 95)),
+                              "accel_p95": float(np.percentile(a[w], 95)),
                               "accel_max": float(a[w].max())}
         rows["away from boundaries"] = {"speed_max": float(v[away_v].max()),
+                                        "speed_p95": float(np.percentile(v[away_v], 95)),
                                         "accel_p95": float(np.percentile(a[away_a], 95)),
                                         "accel_p99": float(np.percentile(a[away_a], 99))}
         shots.append({"seed": seed, "rows": rows})
-    print("| reference | clips | speed p99 m/s | accel p95 m/s² | accel p99 m/s² |")
-    print("|---|---|---|---|---|")
+    print("| reference | clips | speed p95 / p99 m/s | accel p95 / p99 m/s² |")
+    print("|---|---|---|---|")
     for name, r in real.items():
-        print(f"| {name} | {r['clips']} | {r['speed_p99']:.2f} | {r['accel_p95']:.1f} | {r['accel_p99']:.1f} |")
+        print(f"| {name} | {r['clips']} | {r['speed_p95']:.2f} / {r['speed_p99']:.2f} | {r['accel_p95']:.1f} / {r['accel_p99']:.1f} |")
     print()
-    print("| seed | window | max speed m/s | accel p95 m/s² | accel max (p99 away) m/s² |")
+    print("| seed | window | speed p95 / max m/s | accel p95 m/s² | accel max (p99 away) m/s² |")
     print("|---|---|---|---|---|")
     for s in shots:
         for name, r in s["rows"].items():
             top = r.get("accel_max", r.get("accel_p99"))
-            print(f"| {s['seed']} | {name} | {r['speed_max']:.2f} | {r['accel_p95']:.1f} | {top:.1f} |")
+            print(f"| {s['seed']} | {name} | {r['speed_p95']:.2f} / {r['speed_max']:.2f} | {r['accel_p95']:.1f} | {top:.1f} |")
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:
