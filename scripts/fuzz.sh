@@ -27,6 +27,13 @@ SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fram
   -DCMAKE_CXX_FLAGS="$SAN -fsanitize=fuzzer-no-link" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DSINC_FUZZ=ON -DSINC_BUILD_TESTS=OFF -DSINC_BUILD_PYTHON=OFF -DSINC_BUILD_TOOLS=OFF > build-fuzz.log
 [ $BUILD = 0 ] || cmake --build build-fuzz -j "$(nproc)" --target $(printf 'fuzz-%s ' "${TARGETS[@]}") >> build-fuzz.log
+if [ $BUILD = 0 ]; then  # a stale binary fuzzes old code (it once re-found a bug already fixed)
+  for t in "${TARGETS[@]}"; do
+    [ -x "build-fuzz/fuzz-$t" ] || { echo "fuzz: build-fuzz/fuzz-$t is missing: run without --no-build" >&2; exit 1; }
+    newer=$(find native -newer "build-fuzz/fuzz-$t" -name '*.[ch]*' | head -1)
+    [ -z "$newer" ] || { echo "fuzz: build-fuzz/fuzz-$t is older than $newer: run without --no-build" >&2; exit 1; }
+  done
+fi
 
 seed() {  # seed TARGET DIR: real inputs, cut to 64 KiB (headers and the first frames)
   local t=$1 dir=$2 i=0
