@@ -18,13 +18,16 @@ SYSTEM='^(linux-vdso|ld-linux.*|libc|libm|libdl|libpthread|librt|libresolv|libut
 declare -A RENAME=([libblas.so.3]=libsinc-blas.so.3 [liblapack.so.3]=libsinc-lapack.so.3)
 rm -rf "$LIBS"
 mkdir -p "$LIBS"
-# name => resolved path of every library the module loads (ldd walks the whole closure)
-while read -r name arrow path _; do
-  [ "$arrow" = "=>" ] || continue
-  [[ "$name" =~ $SYSTEM ]] && continue
+# "NAME PATH" of every library the module loads but the C runtime (ldd walks the whole closure).
+bundled_deps() {
+  ldd "$MODULE" | while read -r name arrow path _; do
+    [ "$arrow" = "=>" ] && ! [[ "$name" =~ $SYSTEM ]] && echo "$name $path"
+  done || true
+}
+while read -r name path; do
   [ -f "$path" ] || { echo "bundle-native-libs: $name not found ($path)" >&2; exit 1; }
   cp -L "$path" "$LIBS/${RENAME[$name]:-$name}"
-done < <(ldd "$MODULE")
+done < <(bundled_deps)
 chmod u+w "$LIBS"/*
 for f in "$MODULE" "$LIBS"/*; do
   for old in "${!RENAME[@]}"; do
@@ -38,10 +41,8 @@ for f in "$LIBS"/*; do patchelf --set-rpath '$ORIGIN' "$f"; done
 patchelf --set-rpath '$ORIGIN/libs' "$MODULE"
 # Every dependency must now resolve inside libs/ (or to the C runtime).
 outside=0
-while read -r name arrow path _; do
-  [ "$arrow" = "=>" ] || continue
-  [[ "$name" =~ $SYSTEM ]] && continue
+while read -r name path; do
   case "$path" in "$LIBS"/*) ;; *) echo "bundle-native-libs: $name resolves to $path, not libs/" >&2; outside=1 ;; esac
-done < <(ldd "$MODULE")
+done < <(bundled_deps)
 [ "$outside" = 0 ] || exit 1
 echo "bundle-native-libs: $(ls "$LIBS" | wc -l) libraries, $(du -sh "$LIBS" | cut -f1) in $LIBS" >&2
