@@ -9,6 +9,9 @@ of the window and quits.
 """
 import glob
 import os
+import shutil
+import struct
+import subprocess
 import sys
 
 import bpy
@@ -99,10 +102,47 @@ def frame_all():
     return None
 
 
+def is_black(path):
+    """True when no pixel of the saved file has any colour (alpha aside)."""
+    import numpy as np
+    image = bpy.data.images.load(path)
+    try:
+        return float(np.asarray(image.pixels[:], np.float32).reshape(-1, 4)[:, :3].max(initial=0.0)) == 0.0
+    finally:
+        bpy.data.images.remove(image)
+
+
+def save_x_screen(path):
+    """Blender 4.x under Xvfb (Mesa llvmpipe) saves a black window screenshot, while the X
+    server's copy of the screen holds the drawn window: read that with xwd (ZPixmap, 32 bits a
+    pixel) and save it through a Blender image."""
+    data = subprocess.run(["xwd", "-root", "-silent"], capture_output=True, check=True).stdout
+    header = struct.unpack(">25I", data[:100])
+    size, width, height, bits, line, colours = header[0], header[4], header[5], header[11], header[12], header[19]
+    if bits != 32:
+        raise RuntimeError(f"xwd: {bits} bits a pixel, expected 32")
+    import numpy as np
+    start = size + colours * 12
+    pixels = np.frombuffer(data[start:start + line * height], np.uint8).reshape(height, line)[:, :width * 4]
+    bgrx = pixels.reshape(height, width, 4)
+    rgba = np.ones((height, width, 4), np.float32)
+    rgba[..., :3] = bgrx[..., [2, 1, 0]] / 255.0 if header[7] == 0 else bgrx[..., [1, 2, 3]] / 255.0
+    image = bpy.data.images.new("sinc-screenshot", width, height)
+    image.pixels.foreach_set(rgba[::-1].ravel())  # Blender's rows run bottom-up
+    image.filepath_raw = path
+    image.file_format = 'PNG'
+    image.save()
+    bpy.data.images.remove(image)
+
+
 def shoot():
     window = bpy.context.window_manager.windows[0]
+    bpy.ops.wm.redraw_timer(type='DRAW_WIN_SWAP', iterations=1)
     with bpy.context.temp_override(window=window, screen=window.screen):
         bpy.ops.screen.screenshot(filepath=OUT)
+    if is_black(OUT) and shutil.which("xwd"):
+        print("the window screenshot is black (Blender 4 on Xvfb): taking the X screen instead")
+        save_x_screen(OUT)
     print("screenshot:", OUT)
     bpy.ops.wm.quit_blender()
     return None

@@ -351,6 +351,35 @@ TEST_F(ModelTest, PaddingDoesNotChangeTheTextEncoding) {
   for (int k = 0; k < 64; ++k) EXPECT_NEAR(alone[k], batched[k], 1e-5);
 }
 
+// The text encoder's inference path multiplies by transposed copies of its weights; it must give
+// the plain products' result, never serve a copy of weights that changed since, and leave the
+// training path (with gradients) on the weights themselves.
+TEST_F(ModelTest, TransposedWeightCopiesMatchAndFollowTheWeights) {
+  sinc::Model model = fresh_model();
+  auto& encoder = *model.impl().vae->text_encoder;
+  const auto fast = model.encode_text_mean({"walk forward while waving"});
+  ASSERT_FALSE(encoder.transposed.empty());  // eval + no grad: the copies were made
+  // The plain path: grad mode on (as in training), so no copy is made or used.
+  auto batch = sinc::detail::collate_texts({"walk forward while waving"}, *model.impl().vectors, torch::kCPU);
+  auto mu = encoder.forward(batch.words, batch.word_valid).mu.detach().contiguous();
+  const std::vector<float> plain(mu.data_ptr<float>(), mu.data_ptr<float>() + mu.numel());
+  ASSERT_EQ(fast.size(), plain.size());
+  for (size_t k = 0; k < fast.size(); ++k) EXPECT_NEAR(fast[k], plain[k], 1e-5);
+  // An in-place change of a weight (what an optimiser step or a load does) bumps its version:
+  // the stale copy is not used and the next inference call remakes it.
+  {
+    torch::NoGradGuard no_grad;
+    encoder.projection->weight.mul_(2.0);
+  }
+  const auto changed = model.encode_text_mean({"walk forward while waving"});
+  double moved = 0;
+  for (size_t k = 0; k < fast.size(); ++k) moved = std::max(moved, double(std::abs(changed[k] - fast[k])));
+  EXPECT_GT(moved, 1e-3);
+  const auto& copy = encoder.transposed.at(encoder.projection->weight.unsafeGetTensorImpl());
+  EXPECT_EQ(copy.version, static_cast<int64_t>(encoder.projection->weight._version()));
+  EXPECT_TRUE(copy.weight_t.equal(encoder.projection->weight.t()));
+}
+
 // Quick training settings for the resume tests: batch 2, no step log.
 sinc::TrainParams quick_train_params(const std::string& out_dir, int epochs) {
   sinc::TrainParams tp = sinc::train_params_default();

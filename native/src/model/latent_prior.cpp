@@ -43,11 +43,6 @@ PriorBlockImpl::PriorBlockImpl(int64_t h) {
   fc2 = register_module("fc2", torch::nn::Linear(2 * h, h));
 }
 
-torch::Tensor linear_with(const torch::nn::Linear& l, const torch::Tensor& x, const TransposedWeights& t) {
-  auto it = t.find(l.get());
-  return it == t.end() ? l.ptr()->forward(x) : torch::addmm(l->bias, x, it->second);
-}
-
 torch::Tensor PriorBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& act, const TransposedWeights& t) {
   auto ss = linear_with(modulation, act, t).chunk(2, 1);  // adaptive layer norm: scale, shift
   return x + linear_with(fc2, torch::silu(linear_with(fc1, norm(x) * (1 + ss[0]) + ss[1], t)), t);
@@ -100,7 +95,6 @@ torch::Tensor LatentPriorImpl::forward(const torch::Tensor& x, const torch::Tens
 
 torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
                                     double p_unconditional, at::Generator& gen) {
-  transposed.clear();  // training changes the weights
   const int64_t B = z.size(0);
   auto x0 = (z - z_mean) / z_std;
   auto t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
@@ -117,9 +111,7 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
                                       const torch::Tensor& length, int steps, double guidance) {
   check(steps >= 1 && steps <= kPriorDiffusionSteps, "latent prior: sample steps out of range");
   torch::NoGradGuard no_grad;
-  if (transposed.empty())
-    for (const auto& m : modules())
-      if (auto* l = m->as<torch::nn::LinearImpl>()) transposed[l] = l->weight.t().contiguous();
+  refresh_transposed(*this, transposed);
   const std::vector<double> ab = prior_alpha_bar();
   const int64_t B = noise.size(0);
   // Conditional and unconditional rows in one batch (classifier-free guidance). What forward()

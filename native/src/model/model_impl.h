@@ -19,13 +19,33 @@ namespace detail {
 // Sinusoidal encoding [length, dim] (Vaswani et al.; TEMOS PositionalEncoding).
 torch::Tensor sinusoidal_encoding(int64_t length, int64_t dim);
 
+// --- transposed_weights.cpp ---
+// Inference copies of weights as [in, out]: OpenBLAS computes x W^T with W [out, in] by packing
+// W at every call, 5x slower than x W_t for a few rows (the prior's 2 rows: 0.36 vs 0.07 ms for
+// 384 -> 768; the text encoder's ~8 tokens). Only modules run on a few rows use them (the
+// decoder's 100-frame products are faster the plain way). Each copy remembers the version of
+// the weight it was made from, so an in-place update (optimiser step, loading) makes it stale.
+struct TransposedWeight {
+  torch::Tensor weight_t;
+  int64_t version = -1;
+};
+using TransposedWeights = std::map<const c10::TensorImpl*, TransposedWeight>;
+// (Re)makes the copies of every Linear weight and attention in-projection of `module` whose
+// weight changed since; a no-op in training or with grad mode on (the copies carry no gradient).
+void refresh_transposed(const torch::nn::Module& module, TransposedWeights& t);
+// x W^T + b, through the transposed copy when `t` holds an up-to-date one for `weight`.
+torch::Tensor linear_t(const torch::Tensor& x, const torch::Tensor& weight, const torch::Tensor& bias,
+                       const TransposedWeights& t);
+torch::Tensor linear_with(const torch::nn::Linear& l, const torch::Tensor& x, const TransposedWeights& t);
+extern const TransposedWeights kNoTransposedWeights;
+
 // --- transformer.cpp ---
 // Multi-head attention with PyTorch's parameter layout (in_proj = [Wq; Wk; Wv]).
 struct AttentionImpl : torch::nn::Module {
   AttentionImpl(int64_t dim, int64_t heads, double dropout);
   // query [B,Tq,d], memory [B,Tk,d], key_valid [B,Tk] (undefined = all valid) -> [B,Tq,d].
   torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& memory,
-                        const torch::Tensor& key_valid);
+                        const torch::Tensor& key_valid, const TransposedWeights& t = kNoTransposedWeights);
   // Exact shortcut for a single memory token: softmax over one key is 1, so every query gets
   // out_proj(v(memory)). memory [B,d] -> [B,1,d] in eval mode (broadcasts over frames),
   // [B,frames,d] in training (attention dropout differs per frame).
@@ -40,7 +60,8 @@ TORCH_MODULE(Attention);
 // Post-LN encoder layer with GELU (nn.TransformerEncoderLayer, norm_first=False).
 struct EncoderLayerImpl : torch::nn::Module {
   EncoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, double dropout);
-  torch::Tensor forward(torch::Tensor x, const torch::Tensor& valid);
+  torch::Tensor forward(torch::Tensor x, const torch::Tensor& valid,
+                        const TransposedWeights& t = kNoTransposedWeights);
   Attention self_attn{nullptr};
   torch::nn::Linear linear1{nullptr}, linear2{nullptr};
   torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
@@ -74,7 +95,8 @@ struct Distribution {
 // dropout when `positional`), encoder layers under the padding mask; outputs 0, 1 = mu, logvar.
 Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& mu_token,
                                  const torch::Tensor& logvar_token, torch::nn::ModuleList& layers,
-                                 bool positional, double dropout, bool training);
+                                 bool positional, double dropout, bool training,
+                                 const TransposedWeights& t = kNoTransposedWeights);
 
 // --- text_encoder.cpp ---
 // Frozen word vectors -> Linear(100 -> d) -> [mu token, logvar token, words] -> encoder.
@@ -87,6 +109,7 @@ struct TextEncoderImpl : torch::nn::Module {
   torch::nn::ModuleList layers{nullptr};
   bool positional_encoding;
   double dropout;
+  TransposedWeights transposed;  // refreshed by forward() at inference (a few tokens a text)
 };
 TORCH_MODULE(TextEncoder);
 
@@ -129,12 +152,6 @@ std::vector<double> prior_alpha_bar();
 // [rows,1] length condition of a motion `frames` long.
 torch::Tensor prior_length_feature(int frames, double fps, int64_t rows);
 
-// Inference copies of Linear weights as [in, out]: OpenBLAS computes x W^T with W [out, in]
-// 5x slower than x W_t at the prior's batch of 2 rows (0.36 vs 0.07 ms for 384 -> 768).
-using TransposedWeights = std::map<const torch::nn::LinearImpl*, torch::Tensor>;
-// l(x), through the transposed copy when `t` holds one for l.
-torch::Tensor linear_with(const torch::nn::Linear& l, const torch::Tensor& x, const TransposedWeights& t);
-
 // Residual MLP block with adaptive layer norm (scale/shift from the condition embedding).
 struct PriorBlockImpl : torch::nn::Module {
   explicit PriorBlockImpl(int64_t hidden);
@@ -164,7 +181,7 @@ struct LatentPriorImpl : torch::nn::Module {
   torch::nn::ModuleList blocks{nullptr};
   torch::nn::LayerNorm out_norm{nullptr};
   torch::Tensor null_text, z_mean, z_std;
-  TransposedWeights transposed;  // filled by sample(), cleared by loss() (the weights change)
+  TransposedWeights transposed;  // refreshed by sample()
 };
 TORCH_MODULE(LatentPrior);
 

@@ -19,7 +19,8 @@ TextEncoderImpl::TextEncoderImpl(const ModelConfig& c)
 
 Distribution TextEncoderImpl::forward(const torch::Tensor& words, const torch::Tensor& valid_in) {
   const int64_t d = mu_token.size(0);
-  auto x = projection(words);  // [B,L,d]
+  refresh_transposed(*this, transposed);  // inference only (no-op with grad mode on)
+  auto x = linear_with(projection, words, transposed);  // [B,L,d]
   // Texts with no known word: slot 0 becomes <unk> and counts as valid.
   auto empty = valid_in.any(1).logical_not();  // [B]
   auto valid = valid_in.clone();
@@ -31,7 +32,7 @@ Distribution TextEncoderImpl::forward(const torch::Tensor& words, const torch::T
     valid = valid.logical_or(unk_slot);
   }
   return encode_distribution(x, valid, mu_token, logvar_token, layers, positional_encoding, dropout,
-                             is_training());
+                             is_training(), transposed);
 }
 
 }  // namespace detail

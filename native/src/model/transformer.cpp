@@ -18,13 +18,13 @@ AttentionImpl::AttentionImpl(int64_t dim_, int64_t heads_, double dropout_)
 }
 
 torch::Tensor AttentionImpl::forward(const torch::Tensor& query, const torch::Tensor& memory,
-                                     const torch::Tensor& key_valid) {
+                                     const torch::Tensor& key_valid, const TransposedWeights& t) {
   const int64_t B = query.size(0), Tq = query.size(1), Tk = memory.size(1), hd = dim / heads;
   auto w = in_proj_weight.chunk(3, 0);
   auto b = in_proj_bias.chunk(3, 0);
   torch::Tensor q, k, v;
   if (query.is_same(memory)) {
-    auto qkv = torch::linear(query, in_proj_weight, in_proj_bias).chunk(3, -1);
+    auto qkv = linear_t(query, in_proj_weight, in_proj_bias, t).chunk(3, -1);
     q = qkv[0]; k = qkv[1]; v = qkv[2];
   } else {
     q = torch::linear(query, w[0], b[0]);
@@ -41,7 +41,7 @@ torch::Tensor AttentionImpl::forward(const torch::Tensor& query, const torch::Te
   auto attn = torch::softmax(scores, -1);
   attn = torch::dropout(attn, dropout, is_training());
   auto out = torch::matmul(attn, v).transpose(1, 2).reshape({B, Tq, dim});
-  return out_proj(out);
+  return linear_with(out_proj, out, t);
 }
 
 torch::Tensor AttentionImpl::single_key(const torch::Tensor& memory, int64_t frames) {
@@ -66,16 +66,16 @@ EncoderLayerImpl::EncoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, doubl
   norm2 = register_module("norm2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({dim})));
 }
 
-torch::Tensor EncoderLayerImpl::forward(torch::Tensor x, const torch::Tensor& valid) {
+torch::Tensor EncoderLayerImpl::forward(torch::Tensor x, const torch::Tensor& valid, const TransposedWeights& t) {
   const bool train = is_training();
-  x = norm1(x + torch::dropout(self_attn(x, x, valid), dropout, train));
-  auto h = linear2(torch::dropout(torch::gelu(linear1(x)), dropout, train));
+  x = norm1(x + torch::dropout(self_attn->forward(x, x, valid, t), dropout, train));
+  auto h = linear_with(linear2, torch::dropout(torch::gelu(linear_with(linear1, x, t)), dropout, train), t);
   return norm2(x + torch::dropout(h, dropout, train));
 }
 
 Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& mu_token,
                                  const torch::Tensor& logvar_token, torch::nn::ModuleList& layers,
-                                 bool positional, double dropout, bool training) {
+                                 bool positional, double dropout, bool training, const TransposedWeights& t) {
   const int64_t B = x.size(0), d = mu_token.size(0);
   auto tokens = torch::stack({mu_token, logvar_token}).unsqueeze(0).expand({B, 2, d});
   x = torch::cat({tokens, x}, 1);
@@ -84,7 +84,7 @@ Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, co
     x = torch::dropout(x, dropout, training);
   }
   auto full_valid = torch::cat({torch::ones({B, 2}, valid.options()), valid}, 1);
-  for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid);
+  for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid, t);
   return {x.select(1, 0), x.select(1, 1)};
 }
 
