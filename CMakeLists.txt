@@ -37,7 +37,11 @@ if(SINC_MODEL_SOURCES)
   add_library(sinc_model STATIC ${SINC_MODEL_SOURCES})
   target_include_directories(sinc_model PUBLIC ${CMAKE_SOURCE_DIR}/native/include
                                         PRIVATE ${CMAKE_SOURCE_DIR}/native/src)
-  target_link_libraries(sinc_model PUBLIC sinc_core ${TORCH_LIBRARIES})
+  # The prior's sampler calls BLAS's sgemm_ itself (prior_sampler.cpp): the same BLAS LibTorch
+  # loads (libblas.so.3, OpenBLAS through Debian's alternatives); the runtime name serves where
+  # no -dev link name is installed.
+  find_library(SINC_BLAS_LIBRARY NAMES blas libblas.so.3 REQUIRED)
+  target_link_libraries(sinc_model PUBLIC sinc_core ${TORCH_LIBRARIES} ${SINC_BLAS_LIBRARY})
   target_compile_options(sinc_model PRIVATE -Wall)
 else()
   add_library(sinc_model INTERFACE)

@@ -734,6 +734,24 @@ TEST_F(ModelTest, PriorSamplesLandOnTheLatentsOfTheirText) {
     }
   }
   EXPECT_GE(right, total * 7 / 8) << right << " of " << total;
+
+  // Generation samples through the Eigen copy of the prior: the same DDIM pass as the LibTorch
+  // reference, for 1 and 8 steps and with guidance, and remade after the weights change.
+  auto& prior = *model.impl().prior;
+  torch::NoGradGuard no_grad;
+  auto noise = torch::randn({3, d}, at::detail::createCPUGenerator(5));
+  auto text = torch::randn({3, 2 * d}, at::detail::createCPUGenerator(6));
+  auto length = sinc::detail::prior_length_feature(40, model.config().fps, 3);
+  for (const auto& [steps, guidance] : std::vector<std::pair<int, double>>{{1, 2.0}, {8, 2.0}, {8, 0.0}}) {
+    auto reference = prior.sample(noise, text, length, steps, guidance);
+    auto fast = prior.sample_fast(noise, text, length, steps, guidance);
+    EXPECT_LT((reference - fast).abs().max().item<float>(), 1e-3) << steps << " steps";
+    EXPECT_GT(reference.abs().max().item<float>(), 0.1f);
+  }
+  prior.output->bias.add_(0.5);
+  auto reference = prior.sample(noise, text, length, 8, 2.0);
+  EXPECT_LT((reference - prior.sample_fast(noise, text, length, 8, 2.0)).abs().max().item<float>(), 1e-3);
+  EXPECT_THROW(prior.sample_fast(noise, text, length, 0, 2.0), sinc::Error);
 }
 
 TEST_F(ModelTest, PriorIsSavedSeededAndDroppedForVaeTraining) {

@@ -150,7 +150,7 @@ std::vector<float> Model::sample_latents(const std::string& text, int frames, in
       // Latent diffusion prior: the noise is its starting point; mean = from zero noise.
       impl_->prior->eval();
       auto cond = torch::cat({dist.mu, dist.logvar}, 1).expand({samples, 2 * d});
-      zt = impl_->prior->sample(eps, cond, detail::prior_length_feature(frames, impl_->config.fps, samples),
+      zt = impl_->prior->sample_fast(eps, cond, detail::prior_length_feature(frames, impl_->config.fps, samples),
                                 impl_->config.prior_sample_steps, impl_->config.prior_guidance);
     } else {
       zt = dist.mu + (0.5 * dist.logvar).exp() * eps;

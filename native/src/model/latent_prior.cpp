@@ -18,7 +18,6 @@ namespace {
 constexpr int64_t kTimeEncodingDim = 128;
 constexpr double kCosineOffset = 0.008;   // Nichol & Dhariwal 2021
 constexpr double kMaxBeta = 0.999;
-constexpr double kX0Clamp = 8.0;          // standardised latents: |x0| beyond this is divergence
 }  // namespace
 
 std::vector<double> prior_alpha_bar() {
@@ -33,6 +32,17 @@ std::vector<double> prior_alpha_bar() {
     prod *= 1.0 - beta;
     out[k] = prod;
   }
+  return out;
+}
+
+std::vector<std::pair<int, int>> ddim_schedule(int steps) {
+  check(steps >= 1 && steps <= kPriorDiffusionSteps, "latent prior: sample steps out of range");
+  auto step = [steps](int i) {
+    return steps == 1 ? kPriorDiffusionSteps - 1
+                      : static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i) / (steps - 1))));
+  };
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < steps; ++i) out.emplace_back(step(i), i + 1 < steps ? step(i + 1) : -1);
   return out;
 }
 
@@ -109,7 +119,6 @@ torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor&
 
 torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::Tensor& text,
                                       const torch::Tensor& length, int steps, double guidance) {
-  check(steps >= 1 && steps <= kPriorDiffusionSteps, "latent prior: sample steps out of range");
   torch::NoGradGuard no_grad;
   refresh_transposed(*this, transposed);
   const std::vector<double> ab = prior_alpha_bar();
@@ -123,16 +132,13 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
   auto condition2 = condition_embedding(*this, text2, torch::cat({length, length}, 0), w);
   auto x = noise;
   torch::Tensor x0;
-  for (int i = 0; i < steps; ++i) {
-    const int k = steps == 1 ? kPriorDiffusionSteps - 1
-                             : static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i) / (steps - 1))));
-    const int k_prev = i + 1 < steps ? static_cast<int>(std::lround((kPriorDiffusionSteps - 1) * (1.0 - double(i + 1) / (steps - 1)))) : -1;
+  for (const auto& [k, k_prev] : ddim_schedule(steps)) {
     auto v2 = denoise(*this, linear_with(input, x, w).repeat({2, 1}),
                       step_embedding(*this, time_table.narrow(0, k, 1), w) + condition2, w);
     auto v_cond = v2.narrow(0, 0, B), v_uncond = v2.narrow(0, B, B);
     auto v = v_uncond + guidance * (v_cond - v_uncond);
     const double a = std::sqrt(ab[k]), b = std::sqrt(1 - ab[k]);
-    x0 = (a * x - b * v).clamp(-kX0Clamp, kX0Clamp);
+    x0 = (a * x - b * v).clamp(-kPriorX0Clamp, kPriorX0Clamp);
     if (k_prev < 0) break;
     // DDIM (eta = 0): the noise direction implied by the clamped x0.
     auto eps = (x - a * x0) / b;
@@ -143,6 +149,18 @@ torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::T
 
 torch::Tensor prior_length_feature(int frames, double fps, int64_t rows) {
   return torch::full({rows, 1}, static_cast<float>(frames / (fps * kPriorLengthSeconds)));
+}
+
+torch::Tensor LatentPriorImpl::sample_fast(const torch::Tensor& noise, const torch::Tensor& text,
+                                           const torch::Tensor& length, int steps, double guidance) {
+  int64_t version = 0;  // any in-place change of a parameter (training, loading) bumps its version
+  for (const auto& p : parameters()) version += static_cast<int64_t>(p._version());
+  if (!sampler || sampler_version != version) {
+    torch::NoGradGuard no_grad;
+    sampler = make_prior_sampler(*this);
+    sampler_version = version;
+  }
+  return prior_sample_fast(*sampler, noise, text, length, steps, guidance).to(noise.device());
 }
 
 }  // namespace detail

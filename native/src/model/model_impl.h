@@ -147,8 +147,11 @@ TORCH_MODULE(MotionDecoder);
 // --- latent_prior.cpp ---
 constexpr int kPriorDiffusionSteps = 1000;
 constexpr double kPriorLengthSeconds = 10.0;  // length condition = seconds / 10
+constexpr float kPriorX0Clamp = 8.0f;  // standardised latents: |x0| beyond this is divergence
 // Cumulative signal fraction alpha_bar[k] of the cosine schedule, k = 0..kPriorDiffusionSteps-1.
 std::vector<double> prior_alpha_bar();
+// The (k, k_prev) diffusion steps of a DDIM pass in `steps` steps; k_prev = -1 at the last one.
+std::vector<std::pair<int, int>> ddim_schedule(int steps);
 // [rows,1] length condition of a motion `frames` long.
 torch::Tensor prior_length_feature(int frames, double fps, int64_t rows);
 
@@ -161,6 +164,16 @@ struct PriorBlockImpl : torch::nn::Module {
   torch::nn::Linear modulation{nullptr}, fc1{nullptr}, fc2{nullptr};
 };
 TORCH_MODULE(PriorBlock);
+
+struct LatentPriorImpl;
+// --- prior_sampler.cpp ---
+// The DDIM loop of LatentPriorImpl::sample on plain Eigen copies of the weights: at 2 rows a
+// step each of its ~50 tensor ops costs more in LibTorch's dispatch than in arithmetic (8 steps
+// at width 192: 5.7 ms, ~1.5 ms of it products).
+struct PriorSampler;
+std::shared_ptr<const PriorSampler> make_prior_sampler(const LatentPriorImpl& prior);
+torch::Tensor prior_sample_fast(const PriorSampler& sampler, const torch::Tensor& noise, const torch::Tensor& text,
+                                const torch::Tensor& length, int steps, double guidance);
 
 // Denoiser of standardised latents: v(x_t, t | text mu & logvar, length), v-prediction.
 struct LatentPriorImpl : torch::nn::Module {
@@ -175,6 +188,9 @@ struct LatentPriorImpl : torch::nn::Module {
   // DDIM from standard-normal noise [B,d] in `steps` steps with guidance scale w -> latents z.
   torch::Tensor sample(const torch::Tensor& noise, const torch::Tensor& text, const torch::Tensor& length,
                        int steps, double guidance);
+  // The same through PriorSampler (remade when any parameter changed): what generation uses.
+  torch::Tensor sample_fast(const torch::Tensor& noise, const torch::Tensor& text, const torch::Tensor& length,
+                            int steps, double guidance);
   int64_t dim;
   torch::Tensor time_table;  // [steps, 128] sinusoidal encoding of the diffusion step
   torch::nn::Linear input{nullptr}, time1{nullptr}, time2{nullptr}, condition{nullptr}, output{nullptr};
@@ -182,6 +198,8 @@ struct LatentPriorImpl : torch::nn::Module {
   torch::nn::LayerNorm out_norm{nullptr};
   torch::Tensor null_text, z_mean, z_std;
   TransposedWeights transposed;  // refreshed by sample()
+  std::shared_ptr<const PriorSampler> sampler;  // made by sample_fast()
+  int64_t sampler_version = -1;                 // sum of the parameters' versions it was made at
 };
 TORCH_MODULE(LatentPrior);
 
