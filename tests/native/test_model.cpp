@@ -686,7 +686,17 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   EXPECT_NEAR(sinc::detail::geometric_loss(features, features, contacts, valid, g).item<float>(), 0.f, 1e-6);
   auto off = features.clone();
   off.narrow(-1, 3 + 6 * 4, 6).add_(0.3);  // the left knee's rotation
-  EXPECT_GT(sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>(), 1e-3);
+  const float all = sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>();
+  EXPECT_GT(all, 1e-3);
+  // Position weight 0 leaves the velocity and planted-foot terms (the moved knee moves the
+  // planted feet): smaller, not zero; the position term scales linearly with its weight.
+  contacts.fill_(1.0f);
+  const float with_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>();
+  const float no_position = sinc::detail::geometric_loss(off, features, contacts, valid, g, 0.0).item<float>();
+  EXPECT_GT(no_position, 0.f);
+  EXPECT_LT(no_position, with_feet);
+  EXPECT_NEAR(sinc::detail::geometric_loss(off, features, contacts, valid, g, 2.0).item<float>() - with_feet,
+              with_feet - no_position, 1e-4);
 }
 
 // --- latent diffusion prior ---

@@ -126,6 +126,9 @@ struct TrainParams {
   // Weight of the geometric losses (joint positions and velocities through forward kinematics,
   // planted feet; see model/geometric_loss.cpp). 0 = off (the reference objective).
   double geometric_weight = 0.0;
+  // Weight of the joint-position term inside them (1 = as written; 0 keeps only the velocity and
+  // planted-foot terms: an L1 on positions pulls an uncertain leg toward its median pose).
+  double geometric_position_weight = 1.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;

@@ -53,13 +53,14 @@ torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g) {
 }
 
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
-                             const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g) {
+                             const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
+                             double position_weight) {
   auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
   const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
   const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
   auto w = valid.to(pred.dtype());                                             // [B,T]
   const auto frames = w.sum().clamp_min(1.0);
-  auto position = ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
+  auto position = position_weight * ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
   // World velocities: joints relative to the root, plus the root's own ground velocity and height change.
   auto world_velocity = [&](const torch::Tensor& f, const torch::Tensor& p) {
     const int64_t T = p.size(1);

@@ -57,6 +57,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
                                              : TextRecon::Full;
   s.motion_mean = p.motion_latent == "mean";
   s.geometric_weight = p.geometric_weight;
+  s.geometric_position_weight = p.geometric_position_weight;
   return s;
 }
 
@@ -92,7 +93,8 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
                                                            : decode_frozen(*vae.decoder, z_text, batch.valid);
     rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
     contacts = masked_contact_bce(out_text, batch.contacts, batch.valid);
-    if (with_geometry) geometric = geometric_loss(out_text, batch.features, batch.contacts, batch.valid, *settings.geometry);
+    if (with_geometry) geometric = geometric_loss(out_text, batch.features, batch.contacts, batch.valid, *settings.geometry,
+                                                settings.geometric_position_weight);
     kl_t = kl_standard(text).mean();
     kl_tm = kl_normal(text, motion).mean();
     kl_mt = kl_normal(motion, text).mean();
@@ -110,7 +112,8 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   auto kl_m = kl_standard(motion).mean();
   contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
   if (with_geometry)
-    geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry);
+    geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry,
+                                          settings.geometric_position_weight);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +

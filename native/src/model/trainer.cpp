@@ -241,6 +241,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << ",\"focus_contents\":" << json_list(params.focus_contents)
                      << ",\"focus_repeat\":" << params.focus_repeat
                      << ",\"geometric_weight\":" << params.geometric_weight
+                     << ",\"geometric_position_weight\":" << params.geometric_position_weight
                      << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
                      << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
