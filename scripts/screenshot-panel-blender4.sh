@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # The README's Blender 4.3 panel screenshot: scripts/screenshot-panel.py under Xvfb inside the
 # Debian 13 root of scripts/test-blender4.sh (run that first: it makes the root and builds the
-# Python 3.13 native module into python/sinc). Xvfb, xauth and xwd (x11-apps) are added to the root if missing.
+# Python 3.13 native module into python/sinc). Xvfb, xauth and xwd (x11-apps) are added to the
+# root if missing. OUT must lie inside the repository (the root sees it as /src).
 #   scripts/screenshot-panel-blender4.sh [OUT.png]   (default docs/images/sinc-panel-blender4.png)
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CACHE="${SINC_BLENDER4_CACHE:-$HERE/build/blender4}"
 R="$CACHE/root"
-OUT="${1:-docs/images/sinc-panel-blender4.png}"
+OUT="${1:-$HERE/docs/images/sinc-panel-blender4.png}"
 skip() { echo "screenshot-panel-blender4: cannot run: $*" >&2; exit 1; }
 say() { echo "screenshot-panel-blender4: $*" >&2; }
+OUT="$(realpath -m "$OUT")"
+case "$OUT" in "$HERE"/*) OUT="${OUT#"$HERE"/}" ;; *) skip "$OUT is outside the repository $HERE" ;; esac
 
 [ "$(id -u)" = 0 ] || skip "needs root (chroot, mount)"
 [ -x "$R/usr/bin/blender" ] || skip "no Blender 4 root in $R: run scripts/test-blender4.sh first"

@@ -72,7 +72,8 @@ struct PriorSampler {
   Dense input, time1, time2, condition, output;
   std::vector<Block> blocks;
   Eigen::VectorXf out_norm_weight, out_norm_bias, null_text, z_mean, z_std;
-  RowMatrix time_table;  // [steps, 128]
+  RowMatrix time_table;     // [steps, 128]
+  std::vector<double> ab;   // prior_alpha_bar(), once per sampler instead of once per call
   int64_t hidden = 0, dim = 0;
 };
 
@@ -94,6 +95,7 @@ std::shared_ptr<const PriorSampler> make_prior_sampler(const LatentPriorImpl& p)
   s->z_std = vector_of(p.z_std);
   auto table = p.time_table.to(torch::kFloat32).contiguous();
   s->time_table = Eigen::Map<const RowMatrix>(table.data_ptr<float>(), table.size(0), table.size(1));
+  s->ab = prior_alpha_bar();
   s->hidden = p.input->weight.size(0);
   s->dim = p.dim;
   return s;
@@ -110,7 +112,7 @@ torch::Tensor prior_sample_fast(const PriorSampler& s, const torch::Tensor& nois
     condition_in.col(B + c) << s.null_text, length_columns(0, c);
   }
   const Columns condition = apply(s.condition, condition_in);
-  const std::vector<double> ab = prior_alpha_bar();
+  const std::vector<double>& ab = s.ab;
   Columns x = columns_of(noise), x0;
   for (const auto& [k, k_prev] : ddim_schedule(steps)) {
     Columns step = s.time_table.row(k).transpose();
