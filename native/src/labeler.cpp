@@ -10,7 +10,9 @@
 //  4. movers/instruments add their part, targets add nothing (head/face targets a weak torso).
 //  5. when nothing above matched, unknown words borrow the profile of their nearest labelled
 //     neighbours in word-vector space, damped by the similarity; no match at all = all zeros.
-// Scores combine by per-part maximum.
+// Scores combine by per-part maximum. Then, with word vectors, a learned per-part logistic
+// regression over these scores and the phrase's vectors gives the final probability
+// (part_classifier.h); text with no rule match and no known word still scores all zeros.
 #include "sinc/labeler.h"
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include <mutex>
 
 #include "labeler_lexicon.h"
+#include "sinc/part_classifier.h"
 #include "sinc/error.h"
 #include "sinc/log.h"
 
@@ -109,11 +112,20 @@ bool is_number(const std::string& w) {
 
 struct Labeler::Impl {
   std::shared_ptr<const WordVectors> vectors;
+  const PartClassifier* classifier = nullptr;  // null: the rules alone
   std::unordered_map<std::string, const ActionEntry*> action_index;  // joined lemmas -> entry
   NeighbourPool pool;
 
-  explicit Impl(std::shared_ptr<const WordVectors> v) : vectors(std::move(v)) {
+  Impl(std::shared_ptr<const WordVectors> v, bool learned) : vectors(std::move(v)) {
     const Lexicon& lex = lexicon();
+    if (learned && vectors) {
+      const PartClassifier& c = shipped_part_classifier();
+      if (c.store_words == vectors->size()) classifier = &c;
+      else if (c.store_words > 0)
+        log_message(SINC_LOG_WARN, "labeler: the word-vector store has " + std::to_string(vectors->size()) +
+                                       " words, the part classifier was trained with " + std::to_string(c.store_words) +
+                                       ": using the rules alone");
+    }
     for (const auto& e : lex.actions) action_index[join(e.lemmas, 0, e.lemmas.size())] = &e;
     if (!vectors) return;
     std::vector<float> u;
@@ -212,6 +224,17 @@ struct Labeler::Impl {
   }
 
   PartScores score(const std::string& text) const {
+    const PartScores rules = rule_scores(text);
+    if (!classifier) return rules;
+    const std::vector<float> x = part_classifier_features(text, rules, *vectors);
+    const bool any_rule = std::any_of(rules.begin(), rules.end(), [](float v) { return v > 0; });
+    const bool any_vector = std::any_of(x.begin() + 2 * kNumParts, x.begin() + 2 * kNumParts + WordVectors::kDim,
+                                        [](float v) { return v != 0; });
+    if (!any_rule && !any_vector) return rules;  // nothing recognised: no part involved
+    return classifier->apply(x);
+  }
+
+  PartScores rule_scores(const std::string& text) const {
     const Lexicon& lex = lexicon();
     const std::vector<std::string> tokens = WordVectors::tokenize(text);
     check(!tokens.empty(), "labeler: the action text is empty (got '" + text + "'); give a phrase such as 'walk forward'");
@@ -361,9 +384,12 @@ struct Labeler::Impl {
   }
 };
 
-Labeler::Labeler(std::shared_ptr<const WordVectors> vectors) : impl_(std::make_shared<const Impl>(std::move(vectors))) {}
+Labeler::Labeler(std::shared_ptr<const WordVectors> vectors, bool learned)
+    : impl_(std::make_shared<const Impl>(std::move(vectors), learned)) {}
 
 PartScores Labeler::score(const std::string& text) const { return impl_->score(text); }
+PartScores Labeler::rule_scores(const std::string& text) const { return impl_->rule_scores(text); }
+bool Labeler::learned() const { return impl_->classifier != nullptr; }
 
 const Labeler& default_labeler() {
   static const Labeler labeler = [] {

@@ -1,7 +1,7 @@
 """The `sinc` command line (also `python3 -m sinc`).
 
     sinc generate "walk in a circle" "wave with the right hand" --seconds 5 --samples 3 --out out/walk_wave
-    sinc label "wave with the right hand" "kick with the left leg"
+    sinc label "wave with the right hand" "raise the left hand"
     sinc compose walk.bvh wave.npz --parts-a walk --parts-b right_arm --out both.bvh
     sinc data build --shared ../shared/data            sinc data summary DATASET
     sinc train --data DATASET --out models/mine --max-minutes 60

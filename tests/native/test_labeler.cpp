@@ -1,4 +1,6 @@
-// Body-part labeler: key phrases (sides, stance, direction words), bad input, determinism,
+// Body-part labeler: key phrases (sides, stance, direction words) through the rules (the learned
+// stage on top has its own tests, test_part_classifier.cpp, and follows the conventions of the
+// outside annotators: "kick" both legs, "turn left" steps), bad input, determinism,
 // generalisation through word vectors, and the evaluation-set accuracy as a regression guard.
 #include <gtest/gtest.h>
 
@@ -36,7 +38,7 @@ std::string describe(PartSet s) {
 void expect_parts(const std::string& text, std::initializer_list<BodyPart> expected) {
   PartSet want;
   for (BodyPart p : expected) want.set(p);
-  EXPECT_EQ(describe(labeler().parts(text)), describe(want)) << "text: " << text;
+  EXPECT_EQ(describe(part_set_from_scores(labeler().rule_scores(text))), describe(want)) << "text: " << text;
 }
 
 }  // namespace
@@ -49,8 +51,9 @@ TEST(Labeler, SidesComeFromTheTextAndDefaultToTheRight) {
   expect_parts("using both arms, push forward", {PART_LEFT_ARM, PART_RIGHT_ARM});
   expect_parts("raise the left hand", {PART_LEFT_ARM});
   expect_parts("punch with the right fist", {PART_RIGHT_ARM});
-  // No side named: the dominant right, the left stays below 0.5.
-  const PartScores s = labeler().score("wave");
+  // No side named: the rules take the dominant right, the left stays below 0.5 (the learned
+  // stage, as the outside annotators, marks both arms).
+  const PartScores s = labeler().rule_scores("wave");
   EXPECT_GE(s[PART_RIGHT_ARM], 0.5f);
   EXPECT_LT(s[PART_LEFT_ARM], 0.5f);
   EXPECT_LE(s[PART_RIGHT_ARM], 0.7f) << "a guessed side is not a certain one";

@@ -36,9 +36,9 @@ def test_label_prints_parts_and_json():
     assert r.returncode == 0, r.stderr
     scores = json.loads(r.stdout)["wave with the right hand"]
     assert scores["right_arm"] >= 0.5 > scores["left_arm"] and all(0 <= v <= 1 for v in scores.values())
-    r = run("label", "kick with the left leg")
-    assert r.returncode == 0 and r.stdout.startswith("kick with the left leg: left_leg")
-    assert "left_leg 0.95" in r.stdout
+    r = run("label", "raise the left hand")
+    assert r.returncode == 0 and r.stdout.startswith("raise the left hand: left_arm   [global 0.")
+    assert "right_arm 0.0" in r.stdout
 
 
 def test_empty_text_is_a_clear_failure():

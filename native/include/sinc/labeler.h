@@ -14,8 +14,14 @@ namespace sinc {
 class Labeler {
  public:
   // vectors may be null (lexicon only; unknown verbs then get no parts from similarity).
-  explicit Labeler(std::shared_ptr<const WordVectors> vectors);
+  // learned: the rules' scores go through the shipped per-part classifier (part_classifier.h)
+  // when vectors are given and match the store it was trained with; false = the rules alone.
+  explicit Labeler(std::shared_ptr<const WordVectors> vectors, bool learned = true);
   PartScores score(const std::string& text) const;
+  // The lexicon rules alone (the classifier's input features, and its fallback).
+  PartScores rule_scores(const std::string& text) const;
+  // Whether score() uses the learned classifier.
+  bool learned() const;
   PartSet parts(const std::string& text) const { return part_set_from_scores(score(text)); }
  private:
   struct Impl;

@@ -51,13 +51,14 @@ std::vector<EvalItem> read_eval_set(const std::string& path) {
   return items;
 }
 
-Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& items, const std::string& split,
-                  std::ostream* errors) {
+Accuracy evaluate_scores(const std::vector<EvalItem>& items, const std::vector<sinc::PartScores>& scores,
+                         const std::string& split, std::ostream* errors) {
   Accuracy a;
-  for (const auto& it : items) {
+  for (size_t i = 0; i < items.size(); ++i) {
+    const auto& it = items[i];
     if (split != "all" && it.split != split) continue;
     ++a.phrases;
-    const sinc::PartScores s = labeler.score(it.phrase);
+    const sinc::PartScores& s = scores[i];
     for (int p = 0; p < sinc::kNumParts; ++p) {
       if (it.truth[p] == 's') continue;
       const bool predicted = s[p] >= 0.5f, truth = it.truth[p] == 'y';
@@ -73,6 +74,15 @@ Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& ite
     }
   }
   return a;
+}
+
+Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& items, const std::string& split,
+                  std::ostream* errors) {
+  std::vector<sinc::PartScores> scores(items.size(), sinc::PartScores{});
+  for (size_t i = 0; i < items.size(); ++i)
+    if (split == "all" || items[i].split == split)
+      scores[i] = labeler.score(items[i].phrase);
+  return evaluate_scores(items, scores, split, errors);
 }
 
 Accuracy majority_baseline(const std::vector<EvalItem>& items, const std::string& split) {

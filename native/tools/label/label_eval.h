@@ -27,9 +27,16 @@ struct Accuracy {
 
 // Throws sinc::Error naming the file and line on a malformed row.
 std::vector<EvalItem> read_eval_set(const std::string& path);
-// split: "dev", "test" or "all"; errors (optional) gets one line per wrong part.
+// split: "dev", "test", "open", "sealed" or "all"; errors (optional) gets one line per wrong part.
 Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& items, const std::string& split,
                   std::ostream* errors);
+// The same for given scores (one per item, in order).
+Accuracy evaluate_scores(const std::vector<EvalItem>& items, const std::vector<sinc::PartScores>& scores,
+                         const std::string& split, std::ostream* errors);
+// Trains the part classifier on the open/dev rows of the sets, prints its K-fold
+// cross-validated accuracy and calibration, and writes the weights as C++ source to out_path.
+void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const std::vector<std::string>& set_paths,
+                      double lambda, int folds, const std::string& out_path);
 // Constant guess per part: its more frequent y/n answer in the same rows (an optimistic floor).
 Accuracy majority_baseline(const std::vector<EvalItem>& items, const std::string& split);
 Accuracy score_sets(const std::vector<sinc::PartSet>& predicted, const std::vector<sinc::PartSet>& truth);

@@ -4,7 +4,10 @@
 //   sinc-label --eval tests/data/labeler-eval.tsv  per-part / mean accuracy (paper protocol)
 //              [--split dev|test|open|sealed|all] [--errors]
 //   sinc-label --velocity-eval DATASET_FILE        velocity baseline and labeler vs ground truth
-//   options: --vectors FILE (default: the shipped store), --no-vectors (lexicon only)
+//   sinc-label --train-classifier OUT.inc --train TSV [--train TSV...] [--lambda 0.3] [--cv 5]
+//              the learned stage from the open/dev rows (cross-validated), as C++ source
+//   options: --vectors FILE (default: the shipped store), --no-vectors (lexicon only),
+//            --rules-only (the lexicon rules without the learned classifier)
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -22,8 +25,11 @@ namespace {
 
 struct Options {
   std::vector<std::string> texts;
-  std::string eval_path, velocity_path, vectors_path, split = "all";
-  bool no_vectors = false, errors = false;
+  std::string eval_path, velocity_path, vectors_path, split = "all", classifier_out;
+  std::vector<std::string> train_sets;
+  double lambda = 0.3;
+  int folds = 5;
+  bool no_vectors = false, errors = false, rules_only = false;
 };
 
 Options parse(int argc, char** argv) {
@@ -39,10 +45,16 @@ Options parse(int argc, char** argv) {
     else if (a == "--vectors") o.vectors_path = next();
     else if (a == "--split") o.split = next();
     else if (a == "--no-vectors") o.no_vectors = true;
+    else if (a == "--rules-only") o.rules_only = true;
+    else if (a == "--train-classifier") o.classifier_out = next();
+    else if (a == "--train") o.train_sets.push_back(next());
+    else if (a == "--lambda") o.lambda = std::stod(next());
+    else if (a == "--cv") o.folds = std::stoi(next());
     else if (a == "--errors") o.errors = true;
     else if (a == "-h" || a == "--help") {
       std::cout << "usage: sinc-label TEXT... | --eval TSV [--split dev|test|open|sealed|all] [--errors] | "
-                   "--velocity-eval DATASET\n       [--vectors FILE | --no-vectors]\n";
+                   "--velocity-eval DATASET\n       | --train-classifier OUT.inc --train TSV... [--lambda L] [--cv K]\n"
+                   "       [--vectors FILE | --no-vectors] [--rules-only]\n";
       std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
       throw sinc::Error("unknown option '" + a + "' (see --help)");
@@ -52,15 +64,21 @@ Options parse(int argc, char** argv) {
   }
   if (o.split != "dev" && o.split != "test" && o.split != "open" && o.split != "sealed" && o.split != "all")
     throw sinc::Error("--split must be dev, test, open, sealed or all, got '" + o.split + "'");
-  if (o.texts.empty() && o.eval_path.empty() && o.velocity_path.empty())
-    throw sinc::Error("give a text, --eval TSV or --velocity-eval DATASET (see --help)");
+  if (o.texts.empty() && o.eval_path.empty() && o.velocity_path.empty() && o.classifier_out.empty())
+    throw sinc::Error("give a text, --eval TSV, --velocity-eval DATASET or --train-classifier OUT (see --help)");
+  if (!o.classifier_out.empty() && (o.train_sets.empty() || o.no_vectors || !o.vectors_path.empty()))
+    throw sinc::Error("--train-classifier needs --train TSV and the shipped word vectors (no --vectors / --no-vectors)");
   return o;
 }
 
 int run(const Options& o) {
   std::shared_ptr<const sinc::WordVectors> vectors;
   if (!o.no_vectors) vectors = sinc::WordVectors::load(o.vectors_path.empty() ? sinc::WordVectors::default_path() : o.vectors_path);
-  const sinc::Labeler labeler(vectors);
+  const sinc::Labeler labeler(vectors, !o.rules_only);
+  if (!o.classifier_out.empty()) {
+    sinc_label_tool::train_classifier(std::cout, labeler, o.train_sets, o.lambda, o.folds, o.classifier_out);
+    return 0;
+  }
   const auto& names = sinc::part_names();
   for (const auto& text : o.texts) {
     const sinc::PartScores s = labeler.score(text);
