@@ -228,9 +228,7 @@ struct Labeler::Impl {
     if (!classifier) return rules;
     const std::vector<float> x = part_classifier_features(text, rules, *vectors);
     const bool any_rule = std::any_of(rules.begin(), rules.end(), [](float v) { return v > 0; });
-    const bool any_vector = std::any_of(x.begin() + 2 * kNumParts, x.begin() + 2 * kNumParts + WordVectors::kDim,
-                                        [](float v) { return v != 0; });
-    if (!any_rule && !any_vector) return rules;  // nothing recognised: no part involved
+    if (!any_rule && !part_classifier_saw_a_word(x)) return rules;  // nothing recognised: no part involved
     return classifier->apply(x);
   }
 

@@ -62,6 +62,12 @@ std::vector<float> part_classifier_features(const std::string& text, const PartS
   return x;
 }
 
+bool part_classifier_saw_a_word(const std::vector<float>& features) {
+  check(features.size() == static_cast<size_t>(kPartClassifierFeatures), "part classifier: wrong feature count");
+  const auto mean = features.begin() + 2 * kNumParts;
+  return std::any_of(mean, mean + WordVectors::kDim, [](float v) { return v != 0; });
+}
+
 PartScores PartClassifier::apply(const std::vector<float>& features) const {
   check(features.size() == static_cast<size_t>(kPartClassifierFeatures), "part classifier: wrong feature count");
   PartScores s{};

@@ -10,19 +10,13 @@
 #include "sinc/error.h"
 #include "sinc/labeler.h"
 #include "sinc/word_vectors.h"
+#include "test_support.h"
 
 using namespace sinc;
 
 namespace {
 
-std::shared_ptr<const WordVectors> shipped_vectors() {
-  static const std::shared_ptr<const WordVectors> v = []() -> std::shared_ptr<const WordVectors> {
-    const std::string path = std::string(SINC_SOURCE_DIR) + "/models/word-vectors-100d.bin";
-    if (!std::ifstream(path)) return nullptr;
-    return WordVectors::load(path);
-  }();
-  return v;
-}
+std::shared_ptr<const WordVectors> shipped_vectors() { return sinc_test::shipped_word_vectors(); }
 
 const Labeler& labeler() {
   static const Labeler l(shipped_vectors());
@@ -142,18 +136,11 @@ struct EvalResult {
 
 EvalResult evaluate_file(const std::string& name) {
   EvalResult r;
-  std::ifstream in(std::string(SINC_SOURCE_DIR) + "/tests/data/" + name);
-  EXPECT_TRUE(in) << name << " missing";
+  const auto rows = sinc_test::labeler_eval_rows(name);
+  EXPECT_FALSE(rows.empty()) << name << " missing";
   std::array<int, kNumParts> correct{}, total{};
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) { header = true; continue; }
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, '\t');) f.push_back(c);
-    EXPECT_EQ(f.size(), 8u) << line;
+  for (const auto& f : rows) {
+    EXPECT_EQ(f.size(), 8u) << f[0];
     if (f.size() != 8) continue;
     ++r.rows;
     const PartScores s = labeler().score(f[0]);

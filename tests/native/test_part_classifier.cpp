@@ -11,13 +11,15 @@
 #include "sinc/labeler.h"
 #include "sinc/part_classifier.h"
 #include "sinc/word_vectors.h"
+#include "test_support.h"
 
 using namespace sinc;
 
 namespace {
 
 std::shared_ptr<const WordVectors> shipped_vectors() {
-  static const auto v = WordVectors::load(std::string(SINC_SOURCE_DIR) + "/models/word-vectors-100d.bin");
+  const auto v = sinc_test::shipped_word_vectors();
+  if (!v) throw Error("models/word-vectors-100d.bin is missing: these tests need the shipped store");
   return v;
 }
 
@@ -136,15 +138,11 @@ TEST(PartClassifierTest, ShippedWeightsServeTheShippedStoreOnly) {
 
 TEST(PartClassifierTest, BeatsTheRulesOnTheSealedOutsideRows) {
   // Scored only, never printed (sealed rows must not be looked at).
-  std::ifstream in(std::string(SINC_SOURCE_DIR) + "/tests/data/labeler-eval-sources.tsv");
-  ASSERT_TRUE(in);
+  const auto rows = sinc_test::labeler_eval_rows("labeler-eval-sources.tsv");
+  ASSERT_FALSE(rows.empty());
   const Labeler learned(shipped_vectors()), rules(shipped_vectors(), false);
   int judged = 0, right_learned = 0, right_rules = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#' || line.rfind("phrase\t", 0) == 0) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, '\t');) f.push_back(cell);
+  for (const auto& f : rows) {
     ASSERT_GE(f.size(), 8u);
     if (f[7] != "sealed") continue;
     const auto a = learned.score(f[0]), b = rules.score(f[0]);

@@ -1,10 +1,16 @@
-// Helpers shared by the native tests: a per-process scratch folder and fixture files in it.
+// Helpers shared by the native tests: a per-process scratch folder and fixture files in it, the
+// shipped word-vector store, and the rows of the labeler's evaluation sets.
 #pragma once
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "sinc/word_vectors.h"
 
 namespace sinc_test {
 
@@ -20,6 +26,33 @@ inline std::string write_scratch_text(const std::string& prefix, const std::stri
   const auto p = scratch_dir(prefix) / name;
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
+}
+
+// models/word-vectors-100d.bin, loaded once; null when the checkout has none.
+inline std::shared_ptr<const sinc::WordVectors> shipped_word_vectors() {
+  static const std::shared_ptr<const sinc::WordVectors> v = []() -> std::shared_ptr<const sinc::WordVectors> {
+    const std::string path = std::string(SINC_SOURCE_DIR) + "/models/word-vectors-100d.bin";
+    if (!std::ifstream(path)) return nullptr;
+    return sinc::WordVectors::load(path);
+  }();
+  return v;
+}
+
+// The tab-separated cells of each data row of tests/data/<name> (comments and the header row
+// skipped): phrase, six parts (y / n / s), split[, source]. Empty when the file is missing.
+inline std::vector<std::vector<std::string>> labeler_eval_rows(const std::string& name) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(std::string(SINC_SOURCE_DIR) + "/tests/data/" + name);
+  bool header = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) { header = true; continue; }
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, '\t');) f.push_back(c);
+    rows.push_back(f);
+  }
+  return rows;
 }
 
 }  // namespace sinc_test

@@ -21,6 +21,8 @@ constexpr int kPartClassifierFeatures = 2 * kNumParts + 2 * WordVectors::kDim + 
 
 std::vector<float> part_classifier_features(const std::string& text, const PartScores& rule_scores,
                                             const WordVectors& vectors);
+// Whether any content word of the phrase had a word vector (the mean-vector block is not zero).
+bool part_classifier_saw_a_word(const std::vector<float>& features);
 
 struct PartClassifier {
   // weights[p] has kPartClassifierFeatures entries; probability = sigmoid(weights[p] . x).

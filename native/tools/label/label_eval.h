@@ -8,6 +8,7 @@
 
 #include "sinc/labeler.h"
 #include "sinc/parts.h"
+#include "sinc/word_vectors.h"
 
 namespace sinc_label_tool {
 
@@ -35,8 +36,9 @@ Accuracy evaluate_scores(const std::vector<EvalItem>& items, const std::vector<s
                          const std::string& split, std::ostream* errors);
 // Trains the part classifier on the open/dev rows of the sets, prints its K-fold
 // cross-validated accuracy and calibration, and writes the weights as C++ source to out_path.
-void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const std::vector<std::string>& set_paths,
-                      double lambda, int folds, const std::string& out_path);
+// vectors: the store the labeler was built with (the shipped one: the weights are for it).
+void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sinc::WordVectors& vectors,
+                      const std::vector<std::string>& set_paths, double lambda, int folds, const std::string& out_path);
 // Constant guess per part: its more frequent y/n answer in the same rows (an optimistic floor).
 Accuracy majority_baseline(const std::vector<EvalItem>& items, const std::string& split);
 Accuracy score_sets(const std::vector<sinc::PartSet>& predicted, const std::vector<sinc::PartSet>& truth);

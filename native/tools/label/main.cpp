@@ -76,7 +76,7 @@ int run(const Options& o) {
   if (!o.no_vectors) vectors = sinc::WordVectors::load(o.vectors_path.empty() ? sinc::WordVectors::default_path() : o.vectors_path);
   const sinc::Labeler labeler(vectors, !o.rules_only);
   if (!o.classifier_out.empty()) {
-    sinc_label_tool::train_classifier(std::cout, labeler, o.train_sets, o.lambda, o.folds, o.classifier_out);
+    sinc_label_tool::train_classifier(std::cout, labeler, *vectors, o.train_sets, o.lambda, o.folds, o.classifier_out);
     return 0;
   }
   const auto& names = sinc::part_names();
