@@ -78,14 +78,22 @@ def main() -> int:
     ap.add_argument("--real-limit", type=int, default=14)
     ap.add_argument("--data", default=os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"),
                                                    "dataset-20fps.bin"))
+    ap.add_argument("--guidance", type=float, default=None,
+                    help="the latent prior's classifier-free guidance (default: the model's own)")
+    ap.add_argument("--prior-steps", type=int, default=None, help="DDIM steps (default: the model's own)")
+    ap.add_argument("--no-locked", action="store_true", help="measure with foot lock off only")
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
     model = sinc.load_model(args.model)
+    if args.guidance is not None or args.prior_steps is not None:
+        config = model.config
+        model.set_prior_sampling(args.prior_steps or config["prior_sample_steps"],
+                                 args.guidance if args.guidance is not None else config["prior_guidance"])
     results = real_rows(args.data, model.fps, args.real_limit)
     prompts = PROMPTS if not args.prompts else [[a.strip() for a in p.split("+")] for p in args.prompts.split(";")]
     for actions in prompts:
-        for lock in (False, True):
+        for lock in (False,) if args.no_locked else (False, True):
             motions = sinc.generate(actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
                                     model=model, foot_lock=lock, temperature=args.temperature)
             name = " + ".join(actions) + (" [foot lock]" if lock else "")
@@ -97,7 +105,8 @@ def main() -> int:
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
-                       "seed": args.seed, "temperature": args.temperature, "rows": results}, f, indent=2)
+                       "seed": args.seed, "temperature": args.temperature, "guidance": args.guidance,
+                       "prior_steps": args.prior_steps, "rows": results}, f, indent=2)
     return 0
 
 

@@ -1,10 +1,16 @@
 // Walks backwards and walks in a circle made from forward walks (see locomotion_augment.h).
 #include "sinc/locomotion_augment.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 
+#include "sinc/error.h"
 #include "sinc/kinematics.h"
+#include "sinc/metrics.h"
+#include "sinc/rotations.h"
 #include "sinc/skeleton.h"
 
 namespace sinc {
@@ -64,6 +70,106 @@ std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips
     circle.texts = {"walk in a circle", "walk around in a circle", std::string("walk in a circle to the ") + side};
     circle.motion = bent_onto_circle(c->motion, left ? degrees : -degrees);
     out.push_back(std::move(circle));
+  }
+  return out;
+}
+
+namespace {
+// Per frame: the 22 joints relative to the pelvis and their velocities (scaled by 0.1 s, so a
+// 1 m/s mismatch weighs as 0.1 m), both in the body's heading frame: what must match at a seam.
+std::vector<Vec3> heading_frame_pose(const JointTrack& track, std::vector<double>& heading) {
+  const int T = track.frames, J = kNumBodyJoints;
+  heading.resize(T);
+  std::vector<Vec3> out(static_cast<size_t>(T) * 2 * J);
+  for (int t = 0; t < T; ++t) heading[t] = joint_track_heading(track, t);
+  for (int t = 0; t < T; ++t) {
+    const Mat3 undo = axis_rotation('z', -heading[t]);
+    const int next = std::min(T - 1, t + 1), prev = next - 1;
+    for (int j = 0; j < J; ++j) {
+      Vec3 rel = track.at(t, j) - track.at(t, SMPL_PELVIS);
+      rel.z() = track.at(t, j).z();  // heights stay absolute: a crouch must not match a stand
+      out[static_cast<size_t>(t) * 2 * J + j] = undo * rel;
+      out[static_cast<size_t>(t) * 2 * J + J + j] = undo * (track.at(next, j) - track.at(prev, j)) * (0.1 * track.fps);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds) {
+  m.validate("best_gait_cycle");
+  const JointTrack track = joint_track_from_motion(m);
+  const int T = track.frames, J = kNumBodyJoints;
+  const int min_cycle = std::max(2, static_cast<int>(std::lround(min_cycle_seconds * m.fps)));
+  check(T >= 2 * min_cycle + 1, "best_gait_cycle: " + std::to_string(T) + " frames are fewer than two cycles of " +
+                                    std::to_string(min_cycle) + " frames");
+  std::vector<double> heading;
+  const std::vector<Vec3> pose = heading_frame_pose(track, heading);
+  GaitCycle best;
+  best.error = std::numeric_limits<double>::infinity();
+  for (int a = 0; a + min_cycle < T - 1; ++a)
+    for (int b = a + min_cycle; b < T - 1; ++b) {  // b < T-1: frame b's successor exists for the tail
+      double sum = 0;
+      for (int k = 0; k < 2 * J; ++k)
+        sum += (pose[static_cast<size_t>(a) * 2 * J + k] - pose[static_cast<size_t>(b) * 2 * J + k]).squaredNorm();
+      const double e = std::sqrt(sum / (2 * J));
+      if (e < best.error) best = {a, b, e};
+    }
+  return best;
+}
+
+Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds) {
+  m.validate("looped_gait");
+  const int T = m.frames();
+  check(cycle.a >= 0 && cycle.a < cycle.b && cycle.b < T,
+        "looped_gait: cycle " + std::to_string(cycle.a) + ".." + std::to_string(cycle.b) + " is not inside " +
+            std::to_string(T) + " frames");
+  check(std::isfinite(seconds) && seconds <= 600, "looped_gait: seconds must be finite and at most 600");
+  const int target = static_cast<int>(std::ceil(seconds * m.fps));
+  if (T >= target) return m;
+  const JointTrack track = joint_track_from_motion(m);
+  // The rigid move taking frame a's pelvis and heading onto frame b's (ground plane only).
+  const double turn = joint_track_heading(track, cycle.b) - joint_track_heading(track, cycle.a);
+  const Mat3 R = axis_rotation('z', turn);
+  Vec3 shift = m.translation(cycle.b) - R * m.translation(cycle.a);
+  shift.z() = 0;
+  const int period = cycle.b - cycle.a, repeats = (target - T + period - 1) / period;
+  Motion out(T + repeats * period, m.fps, m.num_joints);
+  int f = 0;
+  auto copy = [&](int src, const Mat3& Rg, const Vec3& tg) {
+    for (int j = 1; j < m.num_joints; ++j) out.set_rotation(f, j, m.rotation(src, j));
+    out.set_rotation(f, 0, Rg * m.rotation(src, 0));
+    out.set_translation(f, Rg * m.translation(src) + tg);
+    ++f;
+  };
+  Mat3 Rg = Mat3::Identity();
+  Vec3 tg = Vec3::Zero();
+  for (int src = 0; src < cycle.b; ++src) copy(src, Rg, tg);
+  for (int r = 0; r < repeats; ++r) {
+    tg = Rg * shift + tg;  // G_{r+1} = G_r o G_1
+    Rg = Rg * R;
+    for (int src = cycle.a; src < cycle.b; ++src) copy(src, Rg, tg);
+  }
+  for (int src = cycle.b; src < T; ++src) copy(src, Rg, tg);
+  return out;
+}
+
+bool is_loopable_gait(const std::string& content) {
+  return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart";
+}
+
+std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double seconds, double max_seam_m) {
+  std::vector<Clip> out;
+  for (const Clip* c : clips) {
+    if (!is_loopable_gait(c->content) || c->motion.seconds() >= seconds) continue;
+    const int min_cycle = static_cast<int>(std::lround(0.6 * c->motion.fps));
+    if (c->motion.frames() < 2 * min_cycle + 1) continue;
+    const GaitCycle cycle = best_gait_cycle(c->motion);
+    if (cycle.error > max_seam_m) continue;
+    Clip looped = *c;
+    looped.id += "#loop";
+    looped.motion = looped_gait(c->motion, cycle, seconds);
+    out.push_back(std::move(looped));
   }
   return out;
 }

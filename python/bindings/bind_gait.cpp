@@ -2,6 +2,7 @@
 #include "common.h"
 #include "sinc/foot_contact.h"
 #include "sinc/gait.h"
+#include "sinc/locomotion_augment.h"
 
 namespace sinc_py {
 
@@ -40,6 +41,13 @@ void bind_gait(py::module_& mod) {
     return sinc::foot_lock(m, flat);
   }, py::arg("motion"), py::arg("contacts"),
      "The motion with each ankle pinned while its contact (T, 4) exceeds 0.5 (two-bone leg IK, blended).");
+  mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
+    py::gil_scoped_release release;
+    const sinc::GaitCycle cycle = sinc::best_gait_cycle(m, min_cycle_seconds);
+    return std::make_tuple(sinc::looped_gait(m, cycle, seconds), cycle.a, cycle.b, cycle.error);
+  }, py::arg("motion"), py::arg("seconds"), py::arg("min_cycle_seconds") = 0.6,
+     "(motion, a, b, seam_error_m): the motion extended to `seconds` by repeating frames a..b-1, its\n"
+     "best-matching gait cycle (what training's --loop-gaits adds for short runs).");
 }
 
 }  // namespace sinc_py

@@ -149,7 +149,7 @@ void bind_model(py::module_& mod) {
                       bool crop_from_start, const std::string& init_from, const std::string& text_recon,
                       const std::string& motion_latent, const std::vector<std::string>& contents,
                       const std::vector<std::string>& focus, int focus_repeat, int health_every,
-                      double geometric_weight, bool augment_locomotion) {
+                      double geometric_weight, bool augment_locomotion, double loop_gaits_seconds) {
     if (out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::TrainParams p = sinc::train_params_default();
     p.out_dir = out_dir;
@@ -169,6 +169,7 @@ void bind_model(py::module_& mod) {
     if (health_every >= 0) p.health_every_steps = health_every;
     p.geometric_weight = geometric_weight;
     p.augment_locomotion = augment_locomotion;
+    p.loop_gaits_seconds = loop_gaits_seconds;
     sinc::train_params_validate(p);
     p.seed = seed;
     p.resume = resume;
@@ -212,7 +213,7 @@ void bind_model(py::module_& mod) {
      py::arg("crop_from_start") = false, py::arg("init_from") = "", py::arg("text_recon") = "full",
      py::arg("motion_latent") = "sample", py::arg("contents") = std::vector<std::string>(),
      py::arg("focus") = std::vector<std::string>(), py::arg("focus_repeat") = 1, py::arg("health_every") = -1,
-     py::arg("geometric_weight") = 0.0, py::arg("augment_locomotion") = false,
+     py::arg("geometric_weight") = 0.0, py::arg("augment_locomotion") = false, py::arg("loop_gaits_seconds") = 0.0,
      "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
      "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
 }

@@ -241,7 +241,8 @@ def cmd_train(args) -> int:
                        text_recon=args.text_recon, motion_latent=args.motion_latent,
                        contents=_split_commas(args.contents), focus=_split_commas(args.focus),
                        focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every,
-                       geometric_weight=args.geometric_weight, augment_locomotion=args.augment_locomotion)
+                       geometric_weight=args.geometric_weight, augment_locomotion=args.augment_locomotion,
+                       loop_gaits_seconds=args.loop_gaits)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -349,6 +350,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="weight of joint position/velocity/planted-foot losses through forward kinematics")
     t.add_argument("--augment-locomotion", action="store_true",
                    help="add a walk backwards and a walk in a circle made from every training walk")
+    t.add_argument("--loop-gaits", type=float, default=0.0, metavar="SECONDS",
+                   help="also show short runs extended to SECONDS by repeating their own gait cycle")
     t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")

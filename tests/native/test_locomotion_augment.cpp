@@ -1,11 +1,14 @@
-// Walks backwards and in a circle made from a real forward walk (sinc/locomotion_augment.h):
-// the made motions do what their texts say, and the feet stay as planted as in the source.
+// Walks backwards and in a circle made from a real forward walk, and runs made longer by their
+// own gait cycle (sinc/locomotion_augment.h): the made motions do what their texts say, and the
+// feet stay as planted as in the source.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 
+#include "sinc/error.h"
 #include "sinc/gait.h"
 #include "sinc/load.h"
 #include "sinc/locomotion_augment.h"
@@ -14,12 +17,22 @@
 namespace sinc {
 namespace {
 
-Motion real_walk() {
+Motion real_take(const std::string& name) {
   const char* env = std::getenv("SINC_DATA_CACHE");
   const std::string cache = env && *env ? env : std::string(SINC_SOURCE_DIR) + "/build/data-cache";
-  const std::string path = cache + "/bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh";
+  const std::string path = cache + "/bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/" + name + ".bvh";
   if (!std::ifstream(path)) return Motion();
   return load_bvh_smpl(path, 20.0);
+}
+Motion real_walk() { return real_take("dataset-2_walk_normal_001"); }
+
+// Largest frame-to-frame move of any joint (m): a seam that pops shows here.
+double largest_joint_step(const Motion& m) {
+  const JointTrack t = joint_track_from_motion(m);
+  double out = 0;
+  for (int f = 1; f < t.frames; ++f)
+    for (int j = 0; j < t.joints; ++j) out = std::max(out, (t.at(f, j) - t.at(f - 1, j)).norm());
+  return out;
 }
 
 GaitFigures figures(const Motion& m) { return gait_figures(joint_track_from_motion(m)); }
@@ -90,6 +103,72 @@ TEST(LocomotionAugment, OnlyWalksAreAugmentedDeterministically) {
   EXPECT_EQ(a[1].texts.front(), "walk in a circle");
   EXPECT_EQ(a[1].motion.trans, b[1].motion.trans);
   EXPECT_EQ(a[0].id, "w#back");
+}
+
+TEST(LocomotionAugment, LoopedRunRunsOnWithTheSameGaitAndNoPop) {
+  const Motion run = real_take("dataset-2_run_normal_001");
+  if (run.frames() == 0) GTEST_SKIP() << "Bandai-Namco set 2 not unpacked";
+  ASSERT_LT(run.seconds(), 5.0);
+  const GaitCycle cycle = best_gait_cycle(run);
+  EXPECT_GE(cycle.b - cycle.a, 12);
+  EXPECT_LT(cycle.error, 0.06);
+  const Motion looped = looped_gait(run, cycle, 8.0);
+  ASSERT_GE(looped.seconds(), 8.0);
+  // It starts as the take does and ends as it ends.
+  for (int t = 0; t < cycle.b; ++t) EXPECT_EQ(looped.translation(t), run.translation(t));
+  for (int j = 1; j < run.num_joints; ++j)
+    EXPECT_TRUE(looped.rotation(looped.frames() - 1, j).isApprox(run.rotation(run.frames() - 1, j), 1e-9));
+  const GaitFigures src = figures(run), g = figures(looped);
+  EXPECT_NEAR(g.thigh_swing_deg, src.thigh_swing_deg, 1.5);
+  EXPECT_NEAR(g.cadence, src.cadence, 0.3);
+  EXPECT_NEAR(g.stance_slip, src.stance_slip, 0.06);
+  EXPECT_NEAR(g.pelvis_speed, src.pelvis_speed, 0.1 * src.pelvis_speed);
+  // Going on along its path, seams no bigger than the take's own fastest joint move.
+  EXPECT_GT(g.travel_along_facing_m, 1.5 * src.travel_along_facing_m);
+  EXPECT_LT(largest_joint_step(looped), 1.1 * largest_joint_step(run));
+}
+
+TEST(LocomotionAugment, LoopedTurnKeepsTurning) {
+  // A body stepping in place while turning at 90 degrees per second, one 0.8 s cycle.
+  Motion turn(40, 20.0);
+  for (int t = 0; t < 40; ++t) {
+    const double phase = 2 * M_PI * t / 16.0;
+    turn.set_rotation(t, 0, axis_rotation('z', M_PI / 2 * t / 20.0) * axis_rotation('x', M_PI / 2));
+    turn.set_rotation(t, SMPL_LEFT_HIP, axis_rotation('x', 0.4 * std::sin(phase)));
+    turn.set_rotation(t, SMPL_RIGHT_HIP, axis_rotation('x', -0.4 * std::sin(phase)));
+    turn.set_translation(t, Vec3(0, 0, 0.9));
+  }
+  const GaitCycle cycle = best_gait_cycle(turn);
+  EXPECT_EQ((cycle.b - cycle.a) % 16, 0);
+  EXPECT_LT(cycle.error, 1e-6);
+  const Motion looped = looped_gait(turn, cycle, 6.0);
+  EXPECT_NEAR(figures(looped).turn_deg, 90.0 * (looped.frames() - 1) / 20.0, 1.0);
+  EXPECT_EQ(looped_gait(turn, cycle, 1.0).frames(), 40);  // long enough already
+  EXPECT_THROW(best_gait_cycle(turn.slice(0, 20)), Error);
+  EXPECT_THROW(looped_gait(turn, GaitCycle{10, 50, 0}, 6.0), Error);
+}
+
+TEST(LocomotionAugment, OnlyShortRunsAreLooped) {
+  Clip run, walk, long_run;
+  run.id = "r";
+  run.content = "run";
+  run.texts = {"run forward"};
+  run.motion = Motion(40, 20.0);
+  for (int t = 0; t < 40; ++t) {
+    run.motion.set_rotation(t, 0, axis_rotation('x', M_PI / 2));
+    run.motion.set_rotation(t, SMPL_LEFT_KNEE, axis_rotation('x', 0.5 + 0.5 * std::sin(2 * M_PI * t / 16.0)));
+    run.motion.set_translation(t, Vec3(0, 0.15 * t, 0.9));
+  }
+  walk = run;
+  walk.content = "walk";
+  long_run = run;
+  long_run.motion = looped_gait(run.motion, best_gait_cycle(run.motion), 6.0);
+  const std::vector<Clip> out = looped_gaits({&run, &walk, &long_run}, 5.0);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].id, "r#loop");
+  EXPECT_EQ(out[0].content, "run");
+  EXPECT_EQ(out[0].texts, run.texts);
+  EXPECT_GE(out[0].motion.seconds(), 5.0);
 }
 
 }  // namespace

@@ -65,3 +65,20 @@ def test_generate_foot_lock_switch(model):
 def test_dataset_clips_filters(tmp_path):
     with pytest.raises(sinc.SincError):
         sinc.dataset_clips(str(tmp_path / "missing.bin"))
+
+
+def test_looped_gait_extends_a_real_walk_without_a_pop(walk_bvh):
+    take = sinc.load_bvh(walk_bvh).resample(20.0)
+    walk = take.slice(0, 60)
+    looped, a, b, seam = sinc.looped_gait(walk, 8.0)
+    assert looped.frames >= 160 and 0 <= a < b < walk.frames and b - a >= 12
+    assert seam < 0.08, seam
+    joints, src = sinc.forward_kinematics(looped), sinc.forward_kinematics(walk)
+    np.testing.assert_allclose(joints[:b], src[:b], atol=1e-9)  # it starts as the take
+    step = lambda j: np.linalg.norm(np.diff(j, axis=0), axis=2).max()
+    assert step(joints) < 1.2 * step(src)  # the seams jump no more than the take moves
+    g, g_src, g_take = sinc.gait_figures(looped), sinc.gait_figures(walk), sinc.gait_figures(take)
+    assert abs(g["cadence"] - g_take["cadence"]) < 0.3  # (3 s of it count too few steps to compare) and abs(g["thigh_swing_deg"] - g_src["thigh_swing_deg"]) < 2.0
+    assert g["travel_along_facing_m"] > 2.0 * g_src["travel_along_facing_m"]
+    with pytest.raises(sinc.SincError, match="fewer than two cycles"):
+        sinc.looped_gait(walk.slice(0, 20), 8.0)

@@ -2,7 +2,9 @@
 //  - a walk played backwards is a walk backwards (same facing, feet stepping back): the data has
 //    15 training walk-back takes against 209 walks, and a model trained on them walked forwards;
 //  - a walk bent onto a circle: the whole body turns at a constant yaw rate about the stance
-//    ankle (so the planted foot stays planted), as no walk in the data turns in a circle.
+//    ankle (so the planted foot stays planted), as no walk in the data turns in a circle;
+//  - a short run made longer by repeating its own best-matching gait cycle: 90 % of the runs are
+//    under 5 s (median 3.2 s), and a model asked for 5 s of running ran for 3 and then glided.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -22,5 +24,26 @@ Motion bent_onto_circle(const Motion& m, double degrees_per_second);
 // texts of those actions. Deterministic in `seed`. The clips keep id (+ "#back" / "#circle"),
 // dataset, split, style and parts.
 std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips, uint64_t seed);
+
+// Where a motion's gait repeats: frames a < b whose poses (joints relative to the pelvis in the
+// body's heading frame, and their velocities) match best, b - a >= min_cycle_seconds. error: the
+// RMS joint mismatch between frames a and b (m), the seam's size when a..b-1 is repeated.
+struct GaitCycle {
+  int a = 0, b = 0;
+  double error = 0;
+};
+// Throws sinc::Error when the motion is shorter than two cycles of min_cycle_seconds.
+GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = 0.6);
+// The motion with its frames a..b-1 repeated after frame b-1 until it is at least `seconds` long,
+// then its frames b.. (so it ends as it ended). Each repetition is moved rigidly (yaw about Z and
+// a ground-plane shift) so that its first frame stands where frame b stood: the path and the
+// heading carry on (a circle keeps circling). A motion already that long is returned unchanged.
+Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds);
+
+// Contents whose clips looped_gaits() extends: steady gaits the data has mostly in short takes.
+bool is_loopable_gait(const std::string& content);
+// For every clip of a loopable gait shorter than `seconds` whose best cycle's seam is under
+// max_seam_m: the clip extended by looped_gait (id + "#loop", same texts, content and split).
+std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double seconds, double max_seam_m = 0.06);
 
 }  // namespace sinc

@@ -132,6 +132,9 @@ struct TrainParams {
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;
+  // Runs, dashes and jogs shorter than this are also seen extended to it by repeating their own
+  // best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
+  double loop_gaits_seconds = 0.0;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
 void train_params_validate(const TrainParams& p);
@@ -181,6 +184,7 @@ struct PriorTrainParams {
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;
   bool augment_locomotion = false;
+  double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
   uint64_t seed = 0;
 };
 // Trains a new prior into `model` (replacing any) and sets its sample_temperature to 1.

@@ -151,6 +151,8 @@ void train_params_validate(const TrainParams& p) {
   if (p.focus_repeat < 1 || p.focus_repeat > 100)
     throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
   (void)detail::focus_epoch_order({}, p.focus_contents, p.focus_repeat);  // checks "content:K" entries
+  if (!(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60))
+    throw Error("train: loop_gaits_seconds must be in [0, 60], got " + std::to_string(p.loop_gaits_seconds));
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
   if (!(p.geometric_weight >= 0 && p.geometric_weight <= 100))
     throw Error("train: geometric_weight must be in [0, 100], got " + std::to_string(p.geometric_weight));

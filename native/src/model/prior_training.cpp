@@ -81,6 +81,7 @@ void validate_params(const PriorTrainParams& p) {
   check(p.min_crop_seconds > 0 && p.max_crop_seconds >= p.min_crop_seconds,
         "train_latent_prior: need 0 < min_crop_seconds <= max_crop_seconds");
   check(p.focus_repeat >= 1 && p.focus_repeat <= 100, "train_latent_prior: focus_repeat must be in [1, 100]");
+  check(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60, "train_latent_prior: loop_gaits_seconds must be in [0, 60]");
 }
 }  // namespace
 
@@ -108,7 +109,8 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   const auto val_clips = data.split("val");
   check(!train_clips.empty(), "train_latent_prior: dataset has no 'train' clips");
   std::vector<Clip> augmented;
-  train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.seed, augmented);
+  train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.loop_gaits_seconds,
+                                                          p.seed, augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat);
   const auto t0 = Clock::now();

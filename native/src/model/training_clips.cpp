@@ -6,14 +6,22 @@
 
 #include "sinc/error.h"
 #include "sinc/locomotion_augment.h"
+#include "sinc/log.h"
 #include "training_data.h"
 
 namespace sinc {
 namespace detail {
 
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
-                                                        uint64_t seed, std::vector<Clip>& storage) {
+                                                        double loop_seconds, uint64_t seed,
+                                                        std::vector<Clip>& storage) {
   storage = augment ? locomotion_augmentations(clips, seed) : std::vector<Clip>{};
+  if (loop_seconds > 0) {
+    std::vector<Clip> looped = looped_gaits(clips, loop_seconds);
+    log_message(SINC_LOG_INFO, "training clips: " + std::to_string(looped.size()) + " short runs looped to " +
+                                   std::to_string(loop_seconds) + " s");
+    for (Clip& l : looped) storage.push_back(std::move(l));
+  }
   for (const Clip& c : storage) clips.push_back(&c);
   return clips;
 }

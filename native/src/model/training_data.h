@@ -47,9 +47,11 @@ class SampleMaker {
 };
 
 // The clips a training draws from: `clips`, plus (augment) the walks backwards / in a circle
-// made from its walks, owned by `storage` (which must outlive the result).
+// made from its walks, plus (loop_seconds > 0) its short runs extended to loop_seconds by their
+// own gait cycle, owned by `storage` (which must outlive the result).
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
-                                                        uint64_t seed, std::vector<Clip>& storage);
+                                                        double loop_seconds, uint64_t seed,
+                                                        std::vector<Clip>& storage);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
 // times for an entry written "content:K" (1 <= K <= 100); every other clip once. A malformed

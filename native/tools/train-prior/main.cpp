@@ -5,7 +5,7 @@
 //                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
 //                    [--max-crop-seconds 5] [--random-crops] [--p-synthetic 0.5]
 //                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]
-//                    [--augment-locomotion] [--max-minutes M] [--seed S]
+//                    [--augment-locomotion] [--loop-gaits SECONDS] [--max-minutes M] [--seed S]
 #include <ATen/Parallel.h>
 
 #include <cstdio>
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
       else if (a == "--focus") p.focus_contents = sinc_tools::split_commas(args.value());
       else if (a == "--focus-repeat") p.focus_repeat = static_cast<int>(args.number());
       else if (a == "--augment-locomotion") p.augment_locomotion = true;
+      else if (a == "--loop-gaits") p.loop_gaits_seconds = args.number();
       else if (a == "--max-minutes") p.max_minutes = args.number();
       else if (a == "--seed") p.seed = static_cast<uint64_t>(args.number());
       else if (a == "-h" || a == "--help") {
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
                     "  [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256] [--learning-rate 1e-3]\n"
                     "  [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2] [--max-crop-seconds 5] [--random-crops]\n"
                     "  [--p-synthetic 0.5] [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]\n"
-                    "  [--augment-locomotion] [--max-minutes M] [--seed S]\n");
+                    "  [--augment-locomotion] [--loop-gaits SECONDS] [--max-minutes M] [--seed S]\n");
         return 0;
       } else throw sinc::Error("unknown argument '" + a + "'");
     }

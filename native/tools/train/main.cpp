@@ -7,6 +7,7 @@
 //              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
 //              [--focus LABEL[:K],... --focus-repeat K]   (oversample these labels K times per epoch)
 //              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
+//              [--loop-gaits SECONDS]   (+ short runs extended to SECONDS by their own gait cycle)
 //              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
@@ -39,7 +40,7 @@ void usage() {
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
                "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P]]\n"
-               "         [--augment-locomotion]\n"
+               "         [--augment-locomotion] [--loop-gaits SECONDS]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
       else if (a == "--geometric-weight") params.geometric_weight = args.number();
       else if (a == "--geometric-position-weight") params.geometric_position_weight = args.number();
       else if (a == "--augment-locomotion") params.augment_locomotion = true;
+      else if (a == "--loop-gaits") params.loop_gaits_seconds = args.number();
       else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
       else if (a == "--init-from") params.init_from = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();
