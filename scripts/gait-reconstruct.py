@@ -3,7 +3,8 @@
 through the motion encoder (latent mean) and decoder, with the gait figures of scripts/gait.py
 for the real take and its reconstruction. A reconstruction that swings less than the real take
 says the VAE lost the gait; one that swings fully while generated motion does not says the
-text side (the prior) is the limit.
+text side (the prior) is the limit. "walk-circle" rows: the test walks bent onto a 75 °/s circle
+(sinc.bent_onto_circle, as training makes its circles).
 
     PYTHONPATH=python /usr/bin/python3 scripts/gait-reconstruct.py [--model M.sinc ...] [--takes 8]
 """
@@ -15,7 +16,9 @@ import numpy as np
 
 import sinc
 
-CONTENTS = ["walk", "run", "walk-back"]
+CONTENTS = ["walk", "run", "walk-back", "walk-circle"]
+# "walk-circle": the test walks bent onto a circle at this rate, as --augment-locomotion makes them
+CIRCLE_DEGREES_PER_SECOND = 75.0
 FIGURES = ["thigh_swing_deg", "cadence", "stance_slip"]
 
 
@@ -33,12 +36,15 @@ def main() -> int:
     for path in args.model or [None]:
         model = sinc.load_model(path)
         for content in CONTENTS:
-            clips = sinc.dataset_clips(args.data, split="test", contents=[content])[:args.takes]
+            circle = content == "walk-circle"
+            clips = sinc.dataset_clips(args.data, split="test", contents=["walk" if circle else content])[:args.takes]
             real, rec = [], []
             for c in clips:
                 motion = sinc.resample(c["motion"], model.fps)
                 frames = min(motion.frames, int(round(args.seconds * model.fps)))
                 motion = motion.slice(0, frames)
+                if circle:
+                    motion = sinc.bent_onto_circle(motion, CIRCLE_DEGREES_PER_SECOND)
                 real.append(sinc.gait_figures(motion))
                 rec.append(sinc.gait_figures(sinc.reconstruct(motion, model)))
             if not clips:

@@ -5,7 +5,7 @@
 #   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE] [SAMPLE_STEPS]
 # With SKIP_PRIOR=1 an existing TRAIN_DIR/model-prior.sinc (trained with the same flags) is used.
 # FOCUS overrides the prior's --focus list (default: LOCO below, each twice per pass); HIDDEN its
-# width (default 384).
+# width (default 384); LOOP_GAITS its --loop-gaits seconds (default: none).
 # TRAIN_DIR may be models/default itself (a new prior over the shipped VAE: the prior in
 # model.sinc is replaced).
 set -euo pipefail
@@ -24,7 +24,8 @@ mkdir -p "$OUT" models/default
 [ "${SKIP_PRIOR:-0}" = 1 ] && [ -f "$SRC/model-prior.sinc" ] ||
 build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
   --hidden "${HIDDEN:-384}" --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --sample-steps "$SAMPLE_STEPS" \
-  --exclude-pairs models/unseen-pairs.txt --focus "${FOCUS:-$LOCO}" --focus-repeat 2 --augment-locomotion
+  --exclude-pairs models/unseen-pairs.txt --focus "${FOCUS:-$LOCO}" --focus-repeat 2 --augment-locomotion \
+  ${LOOP_GAITS:+--loop-gaits "$LOOP_GAITS"}
 # 2. install: weights with the prior, the VAE's resume state, logs
 cp "$SRC/model-prior.sinc" models/default/model.sinc
 for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do

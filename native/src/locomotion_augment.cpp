@@ -155,7 +155,9 @@ Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds) {
 }
 
 bool is_loopable_gait(const std::string& content) {
-  return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart";
+  // (a turn is not a cycle: looped, it would spiral)
+  return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart" || content == "walk" ||
+         content == "walk-left" || content == "walk-right";
 }
 
 std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double seconds, double max_seam_m) {

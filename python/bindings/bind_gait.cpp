@@ -41,6 +41,12 @@ void bind_gait(py::module_& mod) {
     return sinc::foot_lock(m, flat);
   }, py::arg("motion"), py::arg("contacts"),
      "The motion with each ankle pinned while its contact (T, 4) exceeds 0.5 (two-bone leg IK, blended).");
+  mod.def("bent_onto_circle", [](const sinc::Motion& m, double degrees_per_second) {
+    py::gil_scoped_release release;
+    return sinc::bent_onto_circle(m, degrees_per_second);
+  }, py::arg("motion"), py::arg("degrees_per_second"),
+     "The motion turned progressively about Z (positive = left), pivoting on the lower ankle: the walks\n"
+     "in a circle that training's --augment-locomotion makes from walks.");
   mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
     py::gil_scoped_release release;
     const sinc::GaitCycle cycle = sinc::best_gait_cycle(m, min_cycle_seconds);

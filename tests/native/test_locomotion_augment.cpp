@@ -148,8 +148,8 @@ TEST(LocomotionAugment, LoopedTurnKeepsTurning) {
   EXPECT_THROW(looped_gait(turn, GaitCycle{10, 50, 0}, 6.0), Error);
 }
 
-TEST(LocomotionAugment, OnlyShortRunsAreLooped) {
-  Clip run, walk, long_run;
+TEST(LocomotionAugment, OnlyShortGaitsAreLooped) {
+  Clip run, wave, long_run;
   run.id = "r";
   run.content = "run";
   run.texts = {"run forward"};
@@ -159,11 +159,11 @@ TEST(LocomotionAugment, OnlyShortRunsAreLooped) {
     run.motion.set_rotation(t, SMPL_LEFT_KNEE, axis_rotation('x', 0.5 + 0.5 * std::sin(2 * M_PI * t / 16.0)));
     run.motion.set_translation(t, Vec3(0, 0.15 * t, 0.9));
   }
-  walk = run;
-  walk.content = "walk";
+  wave = run;
+  wave.content = "wave-right-hand";
   long_run = run;
   long_run.motion = looped_gait(run.motion, best_gait_cycle(run.motion), 6.0);
-  const std::vector<Clip> out = looped_gaits({&run, &walk, &long_run}, 5.0);
+  const std::vector<Clip> out = looped_gaits({&run, &wave, &long_run}, 5.0);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].id, "r#loop");
   EXPECT_EQ(out[0].content, "run");

@@ -697,6 +697,11 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   EXPECT_LT(no_position, with_feet);
   EXPECT_NEAR(sinc::detail::geometric_loss(off, features, contacts, valid, g, 2.0).item<float>() - with_feet,
               with_feet - no_position, 1e-4);
+  // So does the planted-foot term with its own weight (0.1 by default).
+  const float no_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g, 1.0, 0.0).item<float>();
+  const float feet_x10 = sinc::detail::geometric_loss(off, features, contacts, valid, g, 1.0, 1.0).item<float>();
+  EXPECT_LT(no_feet, with_feet);
+  EXPECT_NEAR(feet_x10 - no_feet, 10.0 * (with_feet - no_feet), 1e-3);
 }
 
 // --- latent diffusion prior ---

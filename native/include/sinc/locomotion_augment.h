@@ -3,8 +3,9 @@
 //    15 training walk-back takes against 209 walks, and a model trained on them walked forwards;
 //  - a walk bent onto a circle: the whole body turns at a constant yaw rate about the stance
 //    ankle (so the planted foot stays planted), as no walk in the data turns in a circle;
-//  - a short run made longer by repeating its own best-matching gait cycle: 90 % of the runs are
-//    under 5 s (median 3.2 s), and a model asked for 5 s of running ran for 3 and then glided.
+//  - a short run or walk made longer by repeating its own best-matching gait cycle: 90 % of the
+//    runs are under 5 s (median 3.2 s), and a model asked for 5 s of running ran for 3 and then
+//    glided; the walks described in sentences ("A person is walking straight forward.") are 3 s.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -40,7 +41,8 @@ GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = 0.6);
 // heading carry on (a circle keeps circling). A motion already that long is returned unchanged.
 Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds);
 
-// Contents whose clips looped_gaits() extends: steady gaits the data has mostly in short takes.
+// Contents whose clips looped_gaits() extends: steady gaits (runs, dashes, HDM05's circling jog,
+// walks forwards and sideways).
 bool is_loopable_gait(const std::string& content);
 // For every clip of a loopable gait shorter than `seconds` whose best cycle's seam is under
 // max_seam_m: the clip extended by looped_gait (id + "#loop", same texts, content and split).

@@ -129,6 +129,9 @@ struct TrainParams {
   // Weight of the joint-position term inside them (1 = as written; 0 keeps only the velocity and
   // planted-foot terms: an L1 on positions pulls an uncertain leg toward its median pose).
   double geometric_position_weight = 1.0;
+  // Weight of the planted-foot term inside them (the speed of a foot the real motion has planted;
+  // 0.1 = as the world-velocity term, what models before 2026-12-18 were trained with).
+  double geometric_foot_weight = 0.1;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;

@@ -156,6 +156,8 @@ void train_params_validate(const TrainParams& p) {
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
   if (!(p.geometric_weight >= 0 && p.geometric_weight <= 100))
     throw Error("train: geometric_weight must be in [0, 100], got " + std::to_string(p.geometric_weight));
+  if (!(p.geometric_foot_weight >= 0 && p.geometric_foot_weight <= 100))
+    throw Error("train: geometric_foot_weight must be in [0, 100], got " + std::to_string(p.geometric_foot_weight));
   if (!(p.geometric_position_weight >= 0 && p.geometric_position_weight <= 100))
     throw Error("train: geometric_position_weight must be in [0, 100], got " +
                 std::to_string(p.geometric_position_weight));

@@ -54,7 +54,7 @@ torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g) {
 
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             double position_weight) {
+                             double position_weight, double foot_weight) {
   auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
   const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
   const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
@@ -81,7 +81,7 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto foot_speed = torch::stack(feet, -1);                                   // [B,T-1,4]
   auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
   auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
-  return position + kVelocityScale * (velocity + foot);
+  return position + kVelocityScale * velocity + foot_weight * foot;
 }
 
 }  // namespace detail

@@ -232,7 +232,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   if (resuming)
     log << "{\"type\":\"resume\",\"step\":" << state.global_step << ",\"learning_rate\":" << params.learning_rate
         << "}\n";
-  if (!resuming) log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
+  // Also on resume: a continued run may change its flags (focus, losses, augmentation), and the
+  // log must say which a stretch of steps was trained with.
+  log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
                      << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
                      << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
                      << ",\"crop_from_start\":" << (params.crop_from_start ? "true" : "false")
@@ -243,6 +245,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << ",\"focus_repeat\":" << params.focus_repeat
                      << ",\"geometric_weight\":" << params.geometric_weight
                      << ",\"geometric_position_weight\":" << params.geometric_position_weight
+                     << ",\"geometric_foot_weight\":" << params.geometric_foot_weight
                      << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
                      << ",\"loop_gaits_seconds\":" << params.loop_gaits_seconds
                      << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")

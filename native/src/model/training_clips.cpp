@@ -18,7 +18,7 @@ std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> 
   storage = augment ? locomotion_augmentations(clips, seed) : std::vector<Clip>{};
   if (loop_seconds > 0) {
     std::vector<Clip> looped = looped_gaits(clips, loop_seconds);
-    log_message(SINC_LOG_INFO, "training clips: " + std::to_string(looped.size()) + " short runs looped to " +
+    log_message(SINC_LOG_INFO, "training clips: " + std::to_string(looped.size()) + " short runs and walks looped to " +
                                    std::to_string(loop_seconds) + " s");
     for (Clip& l : looped) storage.push_back(std::move(l));
   }
