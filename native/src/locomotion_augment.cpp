@@ -77,13 +77,11 @@ std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips
 namespace {
 // Per frame: the 22 joints relative to the pelvis and their velocities (scaled by 0.1 s, so a
 // 1 m/s mismatch weighs as 0.1 m), both in the body's heading frame: what must match at a seam.
-std::vector<Vec3> heading_frame_pose(const JointTrack& track, std::vector<double>& heading) {
+std::vector<Vec3> heading_frame_pose(const JointTrack& track) {
   const int T = track.frames, J = kNumBodyJoints;
-  heading.resize(T);
   std::vector<Vec3> out(static_cast<size_t>(T) * 2 * J);
-  for (int t = 0; t < T; ++t) heading[t] = joint_track_heading(track, t);
   for (int t = 0; t < T; ++t) {
-    const Mat3 undo = axis_rotation('z', -heading[t]);
+    const Mat3 undo = axis_rotation('z', -joint_track_heading(track, t));
     const int next = std::min(T - 1, t + 1), prev = next - 1;
     for (int j = 0; j < J; ++j) {
       Vec3 rel = track.at(t, j) - track.at(t, SMPL_PELVIS);
@@ -103,8 +101,7 @@ GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds) {
   const int min_cycle = std::max(2, static_cast<int>(std::lround(min_cycle_seconds * m.fps)));
   check(T >= 2 * min_cycle + 1, "best_gait_cycle: " + std::to_string(T) + " frames are fewer than two cycles of " +
                                     std::to_string(min_cycle) + " frames");
-  std::vector<double> heading;
-  const std::vector<Vec3> pose = heading_frame_pose(track, heading);
+  const std::vector<Vec3> pose = heading_frame_pose(track);
   GaitCycle best;
   best.error = std::numeric_limits<double>::infinity();
   for (int a = 0; a + min_cycle < T - 1; ++a)
