@@ -75,6 +75,12 @@ std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips
 }
 
 namespace {
+int min_cycle_frames(double min_cycle_seconds, double fps) {
+  return std::max(2, static_cast<int>(std::lround(min_cycle_seconds * fps)));
+}
+// Too short to hold two cycles (and the frame after the second): nothing to loop.
+bool holds_two_cycles(int frames, int min_cycle) { return frames >= 2 * min_cycle + 1; }
+
 // Per frame: the 22 joints relative to the pelvis and their velocities (scaled by 0.1 s, so a
 // 1 m/s mismatch weighs as 0.1 m), both in the body's heading frame: what must match at a seam.
 std::vector<Vec3> heading_frame_pose(const JointTrack& track) {
@@ -98,8 +104,8 @@ GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds) {
   m.validate("best_gait_cycle");
   const JointTrack track = joint_track_from_motion(m);
   const int T = track.frames, J = kNumBodyJoints;
-  const int min_cycle = std::max(2, static_cast<int>(std::lround(min_cycle_seconds * m.fps)));
-  check(T >= 2 * min_cycle + 1, "best_gait_cycle: " + std::to_string(T) + " frames are fewer than two cycles of " +
+  const int min_cycle = min_cycle_frames(min_cycle_seconds, m.fps);
+  check(holds_two_cycles(T, min_cycle), "best_gait_cycle: " + std::to_string(T) + " frames are fewer than two cycles of " +
                                     std::to_string(min_cycle) + " frames");
   const std::vector<Vec3> pose = heading_frame_pose(track);
   GaitCycle best;
@@ -161,8 +167,7 @@ std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double sec
   std::vector<Clip> out;
   for (const Clip* c : clips) {
     if (!is_loopable_gait(c->content) || c->motion.seconds() >= seconds) continue;
-    const int min_cycle = static_cast<int>(std::lround(0.6 * c->motion.fps));
-    if (c->motion.frames() < 2 * min_cycle + 1) continue;
+    if (!holds_two_cycles(c->motion.frames(), min_cycle_frames(kMinGaitCycleSeconds, c->motion.fps))) continue;
     const GaitCycle cycle = best_gait_cycle(c->motion);
     if (cycle.error > max_seam_m) continue;
     Clip looped = *c;

@@ -51,7 +51,7 @@ void bind_gait(py::module_& mod) {
     py::gil_scoped_release release;
     const sinc::GaitCycle cycle = sinc::best_gait_cycle(m, min_cycle_seconds);
     return std::make_tuple(sinc::looped_gait(m, cycle, seconds), cycle.a, cycle.b, cycle.error);
-  }, py::arg("motion"), py::arg("seconds"), py::arg("min_cycle_seconds") = 0.6,
+  }, py::arg("motion"), py::arg("seconds"), py::arg("min_cycle_seconds") = sinc::kMinGaitCycleSeconds,
      "(motion, a, b, seam_error_m): the motion extended to `seconds` by repeating frames a..b-1, its\n"
      "best-matching gait cycle (what training's --loop-gaits adds for short runs).");
 }

@@ -351,7 +351,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--augment-locomotion", action="store_true",
                    help="add a walk backwards and a walk in a circle made from every training walk")
     t.add_argument("--loop-gaits", type=float, default=0.0, metavar="SECONDS",
-                   help="also show short runs extended to SECONDS by repeating their own gait cycle")
+                   help="also show short runs and walks extended to SECONDS by repeating their own gait cycle")
     t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")

@@ -78,7 +78,8 @@ def test_looped_gait_extends_a_real_walk_without_a_pop(walk_bvh):
     step = lambda j: np.linalg.norm(np.diff(j, axis=0), axis=2).max()
     assert step(joints) < 1.2 * step(src)  # the seams jump no more than the take moves
     g, g_src, g_take = sinc.gait_figures(looped), sinc.gait_figures(walk), sinc.gait_figures(take)
-    assert abs(g["cadence"] - g_take["cadence"]) < 0.3  # (3 s of it count too few steps to compare) and abs(g["thigh_swing_deg"] - g_src["thigh_swing_deg"]) < 2.0
+    assert abs(g["cadence"] - g_take["cadence"]) < 0.3  # (3 s of it count too few steps to compare)
+    assert abs(g["thigh_swing_deg"] - g_src["thigh_swing_deg"]) < 2.0
     assert g["travel_along_facing_m"] > 2.0 * g_src["travel_along_facing_m"]
     with pytest.raises(sinc.SincError, match="fewer than two cycles"):
         sinc.looped_gait(walk.slice(0, 20), 8.0)

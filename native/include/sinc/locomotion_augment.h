@@ -29,12 +29,13 @@ std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips
 // Where a motion's gait repeats: frames a < b whose poses (joints relative to the pelvis in the
 // body's heading frame, and their velocities) match best, b - a >= min_cycle_seconds. error: the
 // RMS joint mismatch between frames a and b (m), the seam's size when a..b-1 is repeated.
+constexpr double kMinGaitCycleSeconds = 0.6;  // one stride of a slow walk
 struct GaitCycle {
   int a = 0, b = 0;
   double error = 0;
 };
 // Throws sinc::Error when the motion is shorter than two cycles of min_cycle_seconds.
-GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = 0.6);
+GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = kMinGaitCycleSeconds);
 // The motion with its frames a..b-1 repeated after frame b-1 until it is at least `seconds` long,
 // then its frames b.. (so it ends as it ended). Each repetition is moved rigidly (yaw about Z and
 // a ground-plane shift) so that its first frame stands where frame b stood: the path and the

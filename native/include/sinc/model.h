@@ -135,8 +135,8 @@ struct TrainParams {
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;
-  // Runs, dashes and jogs shorter than this are also seen extended to it by repeating their own
-  // best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
+  // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
+  // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.

@@ -47,7 +47,7 @@ class SampleMaker {
 };
 
 // The clips a training draws from: `clips`, plus (augment) the walks backwards / in a circle
-// made from its walks, plus (loop_seconds > 0) its short runs extended to loop_seconds by their
+// made from its walks, plus (loop_seconds > 0) its short runs and walks extended to loop_seconds by their
 // own gait cycle, owned by `storage` (which must outlive the result).
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
                                                         double loop_seconds, uint64_t seed,
