@@ -78,6 +78,23 @@ ComposeResult compose_motions(const Motion& a_in, PartSet parts_a, const Motion&
   return r;
 }
 
+Motion with_parts_of(const Motion& base_in, const Motion& donor_in, PartSet parts) {
+  base_in.validate("with_parts_of: base");
+  donor_in.validate("with_parts_of: donor");
+  check(base_in.num_joints == donor_in.num_joints, "with_parts_of: base and donor have different joint counts");
+  const Motion base = canonicalize(base_in);
+  const Motion donor = canonicalize(donor_in.fps == base_in.fps ? donor_in : resample(donor_in, base_in.fps));
+  const int frames = std::min(base.frames(), donor.frames());
+  check(frames >= 1, "with_parts_of: no common frame");
+  Motion out = base.slice(0, frames);
+  for (int t = 0; t < frames; ++t) {
+    for (int j = 0; j < out.num_joints; ++j)
+      if (parts.has(joint_part(j))) out.set_rotation(t, j, donor.rotation(t, j));  // joint 0 is PART_GLOBAL
+    if (parts.has(PART_GLOBAL)) out.set_translation(t, donor.translation(t));
+  }
+  return out;
+}
+
 int sample_compatible_partner(const std::vector<PartSet>& parts, int i, std::mt19937_64& rng,
                               const std::function<bool(int, int)>& exclude) {
   check(i >= 0 && i < static_cast<int>(parts.size()),

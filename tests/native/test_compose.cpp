@@ -198,6 +198,26 @@ TEST(Compose, BadInputFailsClearly) {
   EXPECT_THROW(compose_motions(broken, kWalk, good, kWaveRight), Error);
 }
 
+TEST(Compose, WithPartsOfTakesExactlyTheNamedPartsFromTheDonor) {
+  const Motion clip = random_motion(40, 30, 5), donor = random_motion(50, 30, 6);
+  // Arms only: the root and path stay the clip's; every right-arm joint is the donor's.
+  const Motion arm = with_parts_of(clip, donor, kWaveRight);
+  ASSERT_EQ(arm.frames(), 40);
+  const Motion c = canonicalize(clip), dn = canonicalize(donor);
+  for (int t = 0; t < arm.frames(); ++t)
+    for (int j = 0; j < 22; ++j) {
+      const Motion& src = kWaveRight.has(joint_part(j)) ? dn : c;
+      ASSERT_LT((arm.rotation(t, j) - src.rotation(t, j)).norm(), 1e-9) << "frame " << t << " joint " << j;
+    }
+  expect_same_root(arm, c);
+  // Legs and global: root rotation and path come with them.
+  const Motion legs = with_parts_of(clip, donor, kWalk);
+  expect_same_root(legs, dn.slice(0, 40));
+  // The donor at another rate is resampled to the clip's frames; mismatched skeletons fail.
+  EXPECT_EQ(with_parts_of(clip, random_motion(100, 60, 7), kWalk).frames(), 40);
+  EXPECT_THROW(with_parts_of(clip, random_motion(40, 30, 8, 24), kWalk), Error);
+}
+
 TEST(Compose, CompatibilityMeansDisjointAndNonEmpty) {
   EXPECT_TRUE(parts_compatible(kWalk, kWaveRight));
   EXPECT_FALSE(parts_compatible(kWalk, parts({PART_LEFT_LEG})));

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "sinc/error.h"
+#include "sinc/compose.h"
 #include "sinc/eval.h"
 #include "sinc/features.h"
 #include "sinc/skeleton.h"
@@ -232,6 +233,10 @@ TEST(Evaluate, ScoresEveryItemWithinRange) {
   EXPECT_EQ(bare.positional.ape_part, r.positional.ape_part);
   EXPECT_EQ(bare.animator.jitter, r.animator.jitter);
   EXPECT_EQ(bare.retrieval.queries, 0);
+  EXPECT_FALSE(bare.part_scored);  // part scores need the evaluator
+  EXPECT_TRUE(r.part_scored);
+  const auto singles = eval_set_build(d, EVAL_SET_SINGLE, sp);
+  EXPECT_FALSE(evaluate(model, &evaluator, {singles.begin(), singles.begin() + 3}, eval_params_default()).part_scored);
   EXPECT_EQ(bare.per_item.size(), 6u);
 }
 
@@ -260,6 +265,17 @@ TEST(Evaluate, ReferencesScoredAsMotionsAreTheCeiling) {
   EXPECT_GT(f.positional.ape_part, f.positional.ape_local);
   EXPECT_NEAR(r.positional.ape_part, 0.0, 1e-9);
   EXPECT_EQ(r.positional.part_sequences, static_cast<int>(items.size()));
+  // Part scores: the composite does A's parts like A and B's like B; A alone does A's parts
+  // like A but keeps A's own arms where B's action is scored, so only B's score drops.
+  EXPECT_TRUE(r.part_scored);
+  EXPECT_NEAR(r.part_score_first, 1.0, 1e-4);
+  EXPECT_NEAR(r.part_score_second, 1.0, 1e-4);
+  EXPECT_NEAR(f.part_score_first, 1.0, 1e-4);
+  EXPECT_LT(f.part_score_second, r.part_score_second - 1e-4);  // (an untrained evaluator: a small drop)
+  for (const auto& it : items) {
+    EXPECT_EQ(it.second_action.frames(), it.reference.frames()) << it.id;
+    EXPECT_TRUE(parts_compatible(it.first_action_parts, it.second_action_parts)) << it.id;
+  }
   refs.pop_back();
   EXPECT_THROW(evaluate_motions(&evaluator, items, refs, eval_params_default(), "x"), Error);
 }

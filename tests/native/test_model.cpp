@@ -432,6 +432,17 @@ TEST_F(ModelTest, InitFromStartsAtTheCheckpointsWeights) {
   auto pa = source.impl().vae->named_parameters(), pb = tuned.impl().vae->named_parameters();
   for (auto& p : pa) EXPECT_LT((p.value() - pb[p.key()]).abs().max().item<float>(), 1e-6) << p.key();
   EXPECT_EQ(source.normalizer().mean, tuned.normalizer().mean);
+  // The text-side positional encoding has no weights: the same checkpoint seeds a model with
+  // it switched on (the ablation rows share one first stage), and the result carries it.
+  sinc::ModelConfig with_pe = tiny_config();
+  with_pe.name = "tiny-text-pe";
+  with_pe.text_positional_encoding = !with_pe.text_positional_encoding;
+  ft.out_dir = temp_dir("init-pe");
+  sinc::Model pe = sinc::train_model(data, with_pe, ft, tiny_vectors());
+  EXPECT_EQ(pe.config().text_positional_encoding, with_pe.text_positional_encoding);
+  EXPECT_EQ(pe.config().name, "tiny-text-pe");
+  EXPECT_EQ(sinc::Model::load(ft.out_dir + "/model.sinc", tiny_vectors()).config().text_positional_encoding,
+            with_pe.text_positional_encoding);
   sinc::ModelConfig other = tiny_config();
   other.name = "tiny-wide";
   other.ff_size = 256;

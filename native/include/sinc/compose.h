@@ -22,6 +22,10 @@ struct ComposeResult {
 // Composes A and B (both resampled to A's fps first if needed).
 ComposeResult compose_motions(const Motion& a, PartSet parts_a, const Motion& b, PartSet parts_b,
                               TrimMode trim = TRIM_FROM_START);
+// `base` with the joints of `parts` taken from `donor` (with PART_GLOBAL also the root's
+// rotation and path), both canonicalised, the donor resampled to the base's fps, on their common
+// frames: one action's parts judged inside its own real clip (eval's part scores).
+Motion with_parts_of(const Motion& base, const Motion& donor, PartSet parts);
 // Training-data compatibility: disjoint, non-empty part sets.
 bool parts_compatible(PartSet a, PartSet b);
 

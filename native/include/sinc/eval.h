@@ -30,6 +30,7 @@
 #include "sinc/dataset.h"
 #include "sinc/metrics.h"
 #include "sinc/model.h"
+#include "sinc/parts.h"
 #include "sinc/text.h"
 
 namespace sinc {
@@ -67,6 +68,8 @@ struct EvalItem {
                                      // that ignores B's action; baseline); single: empty
   std::vector<int> second_action_joints;  // pairs: the body joints of B's ground-truth parts
                                           // (scored as ape_part / ave_part); single: empty
+  Motion second_action;              // pairs: clip B alone on the reference's frames; single: empty
+  PartSet first_action_parts, second_action_parts;  // pairs: A's and B's ground-truth parts
 };
 // Throws sinc::Error when the split has nothing usable (or, for (c), no listed pair can be
 // built; the message lists the pairs and why).
@@ -94,6 +97,9 @@ struct EvalItemResult {
   double temos_score = 0;
   int retrieval_rank = 0;            // 1 = the positive text ranked first
   AnimatorMetrics animator;          // of the generated motion
+  // Pairs with an evaluator: each action judged on its own parts against its own real clip
+  // (part_scores below); 0 otherwise.
+  double part_score_first = 0, part_score_second = 0;
 };
 
 struct EvalResult {
@@ -103,6 +109,12 @@ struct EvalResult {
   PositionalErrors positional;       // set mean (TEMOS weighting)
   bool evaluator_scored = false;     // temos_score and retrieval hold values (an evaluator was given)
   double temos_score = 0;            // mean over items
+  // Pairs (b, c) with an evaluator, a composition test that does not score against a composite:
+  // A's real clip with A's parts taken from the generated motion, its TEMOS score against A's
+  // real clip (part_score_first), and the same for B (part_score_second). "Does the motion do
+  // A's legs like A and B's arm like B", whatever the other parts do. Means over items.
+  bool part_scored = false;
+  double part_score_first = 0, part_score_second = 0;
   RetrievalScores retrieval;
   AnimatorMetrics animator;          // generated motions
   double seconds = 0;                // wall time

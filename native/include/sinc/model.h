@@ -183,6 +183,7 @@ struct PriorTrainParams {
   double min_crop_seconds = 1.5, max_crop_seconds = 5.0;
   bool crop_from_start = true;
   double p_synthetic = 0.5;
+  bool random_compose = false;         // as TrainParams::random_compose (the ablation's prior)
   std::vector<std::pair<std::string, std::string>> exclude_pairs;
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;

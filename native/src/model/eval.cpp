@@ -68,6 +68,11 @@ EvalItem make_pair_item(const Clip& a, const Clip& b, const EvalSetParams& p) {
   it.first_action = center_crop(a.motion.slice(begin, begin + common), frames_for(p.max_seconds, ref.fps));
   for (int j = 1; j < kNumBodyJoints; ++j)
     if (b.parts.has(joint_part(j))) it.second_action_joints.push_back(j);
+  const Motion b_at = at_fps(b.motion, a.motion.fps);
+  const int b_begin = (b_at.frames() - common) / 2;
+  it.second_action = center_crop(b_at.slice(b_begin, b_begin + common), frames_for(p.max_seconds, ref.fps));
+  it.first_action_parts = a.parts;
+  it.second_action_parts = b.parts;
   return it;
 }
 
@@ -364,10 +369,24 @@ EvalResult evaluate_motions(const Model* evaluator, const std::vector<EvalItem>&
       gen_mu.insert(gen_mu.end(), mu.begin(), mu.begin() + d);
       ir.temos_score = temos_score(mu.data(), mu.data() + d, d);
       r.temos_score += ir.temos_score;
+      if (!it.second_action.trans.empty()) {
+        // Each action on its own parts, inside its own real clip (see EvalResult::part_scored).
+        const Motion a_real = at_fps(it.first_action, eval_fps), b_real = at_fps(it.second_action, eval_fps);
+        const Motion g = at_fps(gen, eval_fps);
+        const auto pm = evaluator->encode_motion_mean({with_parts_of(a_real, g, it.first_action_parts), a_real,
+                                                       with_parts_of(b_real, g, it.second_action_parts), b_real});
+        ir.part_score_first = temos_score(pm.data(), pm.data() + d, d);
+        ir.part_score_second = temos_score(pm.data() + 2 * d, pm.data() + 3 * d, d);
+        r.part_score_first += ir.part_score_first;
+        r.part_score_second += ir.part_score_second;
+        r.part_scored = true;
+      }
     }
     r.per_item.push_back(std::move(ir));
   }
   r.temos_score /= n;
+  r.part_score_first /= n;
+  r.part_score_second /= n;
   r.positional = positional_errors_mean(pos);
   r.animator = animator_metrics_mean(anim);
   if (evaluator) score_retrieval(*evaluator, items, gen_mu, p, r);

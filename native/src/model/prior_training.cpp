@@ -102,6 +102,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   settings.min_crop_frames = std::max(2, static_cast<int>(std::lround(p.min_crop_seconds * config.fps)));
   settings.max_crop_frames = std::min(config.max_frames, static_cast<int>(std::lround(p.max_crop_seconds * config.fps)));
   settings.p_synthetic = p.p_synthetic;
+  settings.random_compose = p.random_compose;
   settings.crop_from_start = p.crop_from_start;
   settings.exclude_pairs = p.exclude_pairs;
   Labeler labeler(impl.vectors);
@@ -145,6 +146,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
         << ",\"passes\":" << p.passes << ",\"pool\":" << pool.size() << ",\"val_pool\":" << val_pool.size()
         << ",\"steps\":" << p.steps << ",\"batch_size\":" << p.batch_size << ",\"learning_rate\":" << p.learning_rate
         << ",\"p_unconditional\":" << p.p_unconditional << ",\"p_synthetic\":" << p.p_synthetic
+        << ",\"random_compose\":" << (p.random_compose ? "true" : "false")
         << ",\"crop_from_start\":" << (p.crop_from_start ? "true" : "false") << ",\"seed\":" << p.seed
         << ",\"pool_s\":" << elapsed() << "}\n";
   }

@@ -190,9 +190,18 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     log_message(SINC_LOG_INFO, "train: the latent prior of the starting model is dropped (retrain it with sinc-train-prior)");
     model.drop_latent_prior();
   }
-  if (initialising && model_config_to_text(model.config()) != model_config_to_text(config))
-    throw Error("train: --init-from " + params.init_from + " has config '" + model.config().name +
-                "', which differs from the config asked for ('" + config.name + "')");
+  if (initialising) {
+    // The text-side positional encoding has no weights (and the name is a label), so one
+    // checkpoint seeds either setting (the ablation rows share a text-free first stage).
+    ModelConfig seeded = model.config();
+    seeded.name = config.name;
+    seeded.text_positional_encoding = config.text_positional_encoding;
+    if (model_config_to_text(seeded) != model_config_to_text(config))
+      throw Error("train: --init-from " + params.init_from + " has config '" + model.config().name +
+                  "', which differs from the config asked for ('" + config.name + "')");
+    model.impl().config = seeded;
+    model.impl().vae->text_encoder->positional_encoding = seeded.text_positional_encoding;
+  }
   // A new model fits the normaliser; a resumed or initialised one keeps the statistics its
   // weights were trained with.
   if (!resuming && !initialising) model.set_normalizer(

@@ -116,7 +116,10 @@ std::string evaluator_json(const sinc::EvalResult& r) {
   return "\"temos_score\": " + fmt(r.temos_score, 5) + ",\n  \"retrieval\": {\"r1\": " + fmt(q.r1, 4) +
          ", \"r2\": " + fmt(q.r2, 4) + ", \"r3\": " + fmt(q.r3, 4) + ", \"r5\": " + fmt(q.r5, 4) + ", \"r10\": " +
          fmt(q.r10, 4) + ", \"median_rank\": " + fmt(q.median_rank, 1) + ", \"candidates\": " +
-         std::to_string(q.candidates) + "}";
+         std::to_string(q.candidates) + "}" +
+         (r.part_scored ? ",\n  \"part_scores\": {\"first\": " + fmt(r.part_score_first, 5) + ", \"second\": " +
+                              fmt(r.part_score_second, 5) + "}"
+                        : std::string(",\n  \"part_scores\": null"));
 }
 
 std::string safe_name(std::string s) {
@@ -283,6 +286,9 @@ int main(int argc, char** argv) {
                         ", \"frames\": " + std::to_string(it.frames) + ", \"temos_score\": " +
                         (r.evaluator_scored ? fmt(it.temos_score, 5) : "null") + ", \"retrieval_rank\": " +
                         (r.evaluator_scored ? std::to_string(it.retrieval_rank) : "null") +
+                        (r.part_scored ? ", \"part_scores\": [" + fmt(it.part_score_first, 5) + ", " +
+                                             fmt(it.part_score_second, 5) + "]"
+                                       : std::string()) +
                         ", \"positional\": " + positional_json(it.positional) + "}";
         json_sets.push_back(
             "{\"set\": " + json_string(r.set_name) + ", \"evaluator\": " +
