@@ -48,6 +48,35 @@ Motion bent_onto_circle(const Motion& m, double degrees_per_second) {
   return out;
 }
 
+Motion straightened(const Motion& m) {
+  m.validate("straightened");
+  const int T = m.frames();
+  if (T < 2) return m;
+  const JointTrack track = joint_track_from_motion(m);
+  double turn = 0, last = joint_track_heading(track, 0);
+  for (int t = 1; t < T; ++t) {  // unwrapped: a jog may turn past 180 degrees
+    const double h = joint_track_heading(track, t);
+    turn += std::remainder(h - last, 2 * M_PI);
+    last = h;
+  }
+  const double degrees_per_second = turn * 180.0 / M_PI / ((T - 1) / m.fps);
+  return bent_onto_circle(m, -degrees_per_second);
+}
+
+std::vector<Clip> straightened_jogs(const std::vector<const Clip*>& clips) {
+  std::vector<Clip> out;
+  for (const Clip* c : clips) {
+    if (c->content != "jogLeftCircle4StepsRstart") continue;
+    Clip jog = *c;
+    jog.id += "#straight";
+    jog.content = "jog";
+    jog.texts = {"jog", "jog straight ahead", "jog in a straight line"};
+    jog.motion = straightened(c->motion);
+    out.push_back(std::move(jog));
+  }
+  return out;
+}
+
 std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips, uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x10c0a06e17ULL);
   std::uniform_real_distribution<double> rate(60.0, 90.0);
@@ -159,7 +188,8 @@ Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds) {
 
 bool is_loopable_gait(const std::string& content) {
   // (a turn is not a cycle: looped, it would spiral)
-  return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart" || content == "walk" ||
+  return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart" || content == "jog" ||
+         content == "walk" ||
          content == "walk-left" || content == "walk-right";
 }
 

@@ -47,6 +47,12 @@ void bind_gait(py::module_& mod) {
   }, py::arg("motion"), py::arg("degrees_per_second"),
      "The motion turned progressively about Z (positive = left), pivoting on the lower ankle: the walks\n"
      "in a circle that training's --augment-locomotion makes from walks.");
+  mod.def("straightened", [](const sinc::Motion& m) {
+    py::gil_scoped_release release;
+    return sinc::straightened(m);
+  }, py::arg("motion"),
+     "The motion bent back by its own mean turn rate, pivoting on the lower ankle: the straight jogs\n"
+     "that training's --straight-jogs makes from the data's jogs in a circle.");
   mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
     py::gil_scoped_release release;
     const sinc::GaitCycle cycle = sinc::best_gait_cycle(m, min_cycle_seconds);

@@ -149,7 +149,8 @@ void bind_model(py::module_& mod) {
                       bool crop_from_start, const std::string& init_from, const std::string& text_recon,
                       const std::string& motion_latent, const std::vector<std::string>& contents,
                       const std::vector<std::string>& focus, int focus_repeat, int health_every,
-                      double geometric_weight, bool augment_locomotion, double loop_gaits_seconds) {
+                      double geometric_weight, bool augment_locomotion, double loop_gaits_seconds,
+                      bool straight_jogs) {
     if (out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::TrainParams p = sinc::train_params_default();
     p.out_dir = out_dir;
@@ -170,6 +171,7 @@ void bind_model(py::module_& mod) {
     p.geometric_weight = geometric_weight;
     p.augment_locomotion = augment_locomotion;
     p.loop_gaits_seconds = loop_gaits_seconds;
+    p.straight_jogs = straight_jogs;
     sinc::train_params_validate(p);
     p.seed = seed;
     p.resume = resume;
@@ -214,6 +216,7 @@ void bind_model(py::module_& mod) {
      py::arg("motion_latent") = "sample", py::arg("contents") = std::vector<std::string>(),
      py::arg("focus") = std::vector<std::string>(), py::arg("focus_repeat") = 1, py::arg("health_every") = -1,
      py::arg("geometric_weight") = 0.0, py::arg("augment_locomotion") = false, py::arg("loop_gaits_seconds") = 0.0,
+     py::arg("straight_jogs") = false,
      "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
      "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
 }

@@ -242,7 +242,7 @@ def cmd_train(args) -> int:
                        contents=_split_commas(args.contents), focus=_split_commas(args.focus),
                        focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every,
                        geometric_weight=args.geometric_weight, augment_locomotion=args.augment_locomotion,
-                       loop_gaits_seconds=args.loop_gaits)
+                       loop_gaits_seconds=args.loop_gaits, straight_jogs=args.straight_jogs)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -352,6 +352,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="add a walk backwards and a walk in a circle made from every training walk")
     t.add_argument("--loop-gaits", type=float, default=0.0, metavar="SECONDS",
                    help="also show short runs and walks extended to SECONDS by repeating their own gait cycle")
+    t.add_argument("--straight-jogs", action="store_true",
+                   help="add the data's jogs in a circle straightened (content 'jog')")
     t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
     t.add_argument("--seed", type=int, default=0)
     t.add_argument("--resume", action="store_true")

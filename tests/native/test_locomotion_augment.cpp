@@ -85,6 +85,36 @@ TEST(LocomotionAugment, BentWalkTurnsAtItsRateAndKeepsTheFeetPlanted) {
   }
 }
 
+TEST(LocomotionAugment, StraightenedCircleGoesStraightWithTheSameGait) {
+  const Motion walk = real_walk();
+  if (walk.frames() == 0) GTEST_SKIP() << "Bandai-Namco set 2 not unpacked";
+  const GaitFigures fwd = figures(walk);
+  for (double rate : {45.0, -70.0}) {
+    const Motion circle = bent_onto_circle(walk, rate);
+    const GaitFigures c = figures(circle), s = figures(straightened(circle));
+    ASSERT_GT(std::abs(c.turn_deg), 100.0) << rate;
+    EXPECT_LT(std::abs(s.turn_deg), 1.0) << rate;  // its own mean rate removed, the walk's small drift too
+    EXPECT_NEAR(s.thigh_swing_deg, fwd.thigh_swing_deg, 1.0) << rate;
+    EXPECT_LT(s.stance_slip, fwd.stance_slip + 0.05) << rate;  // still pivoting on the stance ankle
+    EXPECT_NEAR(s.pelvis_speed, fwd.pelvis_speed, 0.1 * fwd.pelvis_speed) << rate;
+  }
+  // Only the circling jog is straightened, into content "jog", without the test wording.
+  Clip jog, run;
+  jog.id = "j";
+  jog.content = "jogLeftCircle4StepsRstart";
+  jog.texts = {"jog in a left circle"};
+  jog.motion = bent_onto_circle(walk, 45.0);
+  run = jog;
+  run.content = "run";
+  const std::vector<Clip> made = straightened_jogs({&jog, &run});
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].content, "jog");
+  EXPECT_EQ(made[0].id, "j#straight");
+  EXPECT_EQ(std::count(made[0].texts.begin(), made[0].texts.end(), "jog forward"), 0);
+  EXPECT_TRUE(is_loopable_gait("jog"));
+  EXPECT_EQ(straightened(Motion(1, 20.0)).frames(), 1);
+}
+
 TEST(LocomotionAugment, OnlyWalksAreAugmentedDeterministically) {
   Clip walk, wave;
   walk.id = "w";

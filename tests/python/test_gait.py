@@ -1,6 +1,7 @@
 """Gait figures, foot-contact labels and foot lock through the package, on real walks and on
 the shipped model's output (issue "Motion that steps")."""
 import math
+import os
 
 import numpy as np
 import pytest
@@ -83,3 +84,18 @@ def test_looped_gait_extends_a_real_walk_without_a_pop(walk_bvh):
     assert g["travel_along_facing_m"] > 2.0 * g_src["travel_along_facing_m"]
     with pytest.raises(sinc.SincError, match="fewer than two cycles"):
         sinc.looped_gait(walk.slice(0, 20), 8.0)
+
+
+def test_straightened_real_jogs_go_straight_and_keep_their_gait():
+    """The data's only jogs (HDM05) circle left; --straight-jogs trains on them straightened."""
+    data = os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"), "dataset-20fps.bin")
+    if not os.path.exists(data):
+        pytest.skip("no built dataset")
+    clips = sinc.dataset_clips(data, split="train", contents=["jogLeftCircle4StepsRstart"])
+    assert clips, "the dataset should hold HDM05's jogs"
+    for c in clips[:4]:
+        before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(sinc.straightened(c["motion"]))
+        assert abs(before["turn_deg"]) > 45.0, before
+        assert abs(after["turn_deg"]) < 5.0, after
+        assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.5, (before, after)
+        assert after["stance_slip"] < before["stance_slip"] + 0.08, (before, after)

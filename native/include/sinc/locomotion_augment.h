@@ -5,7 +5,9 @@
 //    ankle (so the planted foot stays planted), as no walk in the data turns in a circle;
 //  - a short run or walk made longer by repeating its own best-matching gait cycle: 90 % of the
 //    runs are under 5 s (median 3.2 s), and a model asked for 5 s of running ran for 3 and then
-//    glided; the walks described in sentences ("A person is walking straight forward.") are 3 s.
+//    glided; the walks described in sentences ("A person is walking straight forward.") are 3 s;
+//  - a circling jog straightened: the data's only jogs are HDM05's 2 s jogs in a left circle, and
+//    "jog forward" slid (slip 0.61 against 0.21-0.24 for those real jogs).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,6 +21,14 @@ Motion time_reversed(const Motion& m);
 // The motion turned progressively about Z at `degrees_per_second` (positive = to the left,
 // counter-clockwise seen from above), each frame's increment pivoting on the lower ankle.
 Motion bent_onto_circle(const Motion& m, double degrees_per_second);
+
+// The motion bent back by its own mean turn rate (first to last frame's heading, unwrapped), so
+// a gait in a circle walks or jogs straight; the stance ankle stays the pivot (bent_onto_circle).
+Motion straightened(const Motion& m);
+// For every clip of HDM05's circling jog (content "jogLeftCircle4StepsRstart"): the jog
+// straightened, content "jog", id + "#straight", texts "jog", "jog straight ahead", "jog in a
+// straight line" (not "jog forward": that wording stays one the data never uses).
+std::vector<Clip> straightened_jogs(const std::vector<const Clip*>& clips);
 
 // For every clip whose content is "walk": one walk backwards (content "walk-back") and one walk
 // in a circle (content "walk-circle", 60-90 degrees per second, left or right at random), with
@@ -42,8 +52,8 @@ GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = kMinGaitCy
 // heading carry on (a circle keeps circling). A motion already that long is returned unchanged.
 Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds);
 
-// Contents whose clips looped_gaits() extends: steady gaits (runs, dashes, HDM05's circling jog,
-// walks forwards and sideways).
+// Contents whose clips looped_gaits() extends: steady gaits (runs, dashes, HDM05's circling jog
+// and its straightened copy "jog", walks forwards and sideways).
 bool is_loopable_gait(const std::string& content);
 // For every clip of a loopable gait shorter than `seconds` whose best cycle's seam is under
 // max_seam_m: the clip extended by looped_gait (id + "#loop", same texts, content and split).

@@ -138,6 +138,9 @@ struct TrainParams {
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
   // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;
+  // Adds HDM05's jogs in a circle straightened (content "jog"; straightened_jogs): the data's
+  // only jogs circle, and a straight "jog forward" slid.
+  bool straight_jogs = false;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
 void train_params_validate(const TrainParams& p);
@@ -189,6 +192,7 @@ struct PriorTrainParams {
   int focus_repeat = 1;
   bool augment_locomotion = false;
   double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
+  bool straight_jogs = false;          // as TrainParams::straight_jogs
   uint64_t seed = 0;
 };
 // Trains a new prior into `model` (replacing any) and sets its sample_temperature to 1.

@@ -111,7 +111,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   check(!train_clips.empty(), "train_latent_prior: dataset has no 'train' clips");
   std::vector<Clip> augmented;
   train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.loop_gaits_seconds,
-                                                          p.seed, augmented);
+                                                          p.straight_jogs, p.seed, augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat);
   const auto t0 = Clock::now();
@@ -147,6 +147,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
         << ",\"steps\":" << p.steps << ",\"batch_size\":" << p.batch_size << ",\"learning_rate\":" << p.learning_rate
         << ",\"p_unconditional\":" << p.p_unconditional << ",\"p_synthetic\":" << p.p_synthetic
         << ",\"random_compose\":" << (p.random_compose ? "true" : "false")
+        << ",\"straight_jogs\":" << (p.straight_jogs ? "true" : "false")
         << ",\"crop_from_start\":" << (p.crop_from_start ? "true" : "false") << ",\"seed\":" << p.seed
         << ",\"pool_s\":" << elapsed() << "}\n";
   }

@@ -171,7 +171,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   }
   std::vector<Clip> augmented;
   train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion,
-                                                          params.loop_gaits_seconds, params.seed, augmented);
+                                                          params.loop_gaits_seconds, params.straight_jogs, params.seed,
+                                                          augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -257,6 +258,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << ",\"geometric_foot_weight\":" << params.geometric_foot_weight
                      << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
                      << ",\"loop_gaits_seconds\":" << params.loop_gaits_seconds
+                     << ",\"straight_jogs\":" << (params.straight_jogs ? "true" : "false")
                      << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
                      << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
 

@@ -13,15 +13,19 @@ namespace sinc {
 namespace detail {
 
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
-                                                        double loop_seconds, uint64_t seed,
+                                                        double loop_seconds, bool straight_jogs, uint64_t seed,
                                                         std::vector<Clip>& storage) {
   storage = augment ? locomotion_augmentations(clips, seed) : std::vector<Clip>{};
+  std::vector<Clip> jogs = straight_jogs ? straightened_jogs(clips) : std::vector<Clip>{};
   if (loop_seconds > 0) {
-    std::vector<Clip> looped = looped_gaits(clips, loop_seconds);
+    std::vector<const Clip*> loopable = clips;  // the straightened jogs are looped too
+    for (const Clip& j : jogs) loopable.push_back(&j);
+    std::vector<Clip> looped = looped_gaits(loopable, loop_seconds);
     log_message(SINC_LOG_INFO, "training clips: " + std::to_string(looped.size()) + " short runs and walks looped to " +
                                    std::to_string(loop_seconds) + " s");
     for (Clip& l : looped) storage.push_back(std::move(l));
   }
+  for (Clip& j : jogs) storage.push_back(std::move(j));
   for (const Clip& c : storage) clips.push_back(&c);
   return clips;
 }

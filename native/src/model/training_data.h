@@ -48,9 +48,10 @@ class SampleMaker {
 
 // The clips a training draws from: `clips`, plus (augment) the walks backwards / in a circle
 // made from its walks, plus (loop_seconds > 0) its short runs and walks extended to loop_seconds by their
-// own gait cycle, owned by `storage` (which must outlive the result).
+// own gait cycle, plus (straight_jogs) its circling jogs straightened (and looped too), owned
+// by `storage` (which must outlive the result).
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
-                                                        double loop_seconds, uint64_t seed,
+                                                        double loop_seconds, bool straight_jogs, uint64_t seed,
                                                         std::vector<Clip>& storage);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K

@@ -5,7 +5,7 @@
 //                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
 //                    [--max-crop-seconds 5] [--random-crops] [--p-synthetic 0.5]
 //                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]
-//                    [--augment-locomotion] [--loop-gaits SECONDS] [--max-minutes M] [--seed S]
+//                    [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs] [--max-minutes M] [--seed S]
 #include <ATen/Parallel.h>
 
 #include <cstdio>
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
       else if (a == "--focus-repeat") p.focus_repeat = static_cast<int>(args.number());
       else if (a == "--augment-locomotion") p.augment_locomotion = true;
       else if (a == "--loop-gaits") p.loop_gaits_seconds = args.number();
+      else if (a == "--straight-jogs") p.straight_jogs = true;
       else if (a == "--max-minutes") p.max_minutes = args.number();
       else if (a == "--seed") p.seed = static_cast<uint64_t>(args.number());
       else if (a == "-h" || a == "--help") {

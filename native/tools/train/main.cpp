@@ -8,6 +8,7 @@
 //              [--focus LABEL[:K],... --focus-repeat K]   (oversample these labels K times per epoch)
 //              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
 //              [--loop-gaits SECONDS]   (+ short runs extended to SECONDS by their own gait cycle)
+//              [--straight-jogs]        (+ HDM05's circling jogs straightened, content "jog")
 //              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
@@ -40,7 +41,7 @@ void usage() {
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
                "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F]]\n"
-               "         [--augment-locomotion] [--loop-gaits SECONDS]\n"
+               "         [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
 }
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
       else if (a == "--geometric-foot-weight") params.geometric_foot_weight = args.number();
       else if (a == "--augment-locomotion") params.augment_locomotion = true;
       else if (a == "--loop-gaits") params.loop_gaits_seconds = args.number();
+      else if (a == "--straight-jogs") params.straight_jogs = true;
       else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
       else if (a == "--init-from") params.init_from = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();
