@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Scores every row of the paper's Tables 2 and 3 (models trained by scripts/train-ablations.sh)
 # with the committed evaluator on the fixed test sets, plus the gait figures of each row.
-#   scripts/eval-ablations.sh [ROW ...]   -> RESULTS/<row>-<template>.json, RESULTS/<row>-gait.json
+#   scripts/eval-ablations.sh [ROW ...]   -> RESULTS/<row>-<template>.json, RESULTS/<row>-gait.json,
+#                                            RESULTS/strips/<row>/ (worst and best item per set)
 # Rows: real single-action single-action+compositing sinc-p0.5 sinc-p1.0 random-composition
 # sinc-p0.5-text-pe (default: all whose model exists). Then scripts/results-table.py rewrites
 # the tables of docs/RESULTS.md from those files.
@@ -42,8 +43,9 @@ while read -r row model method; do
   fi
   [ -f "$MODELS/$model/model.sinc" ] || { echo "== $row: no $MODELS/$model/model.sinc (scripts/train-ablations.sh $model)"; continue; }
   echo "== $row"
+  # (+ the worst and best item of each set as PNG strips, generated beside reference)
   "$BUILD/sinc-eval" --model "$MODELS/$model/model.sinc" --method "$method" --template "$TEMPLATE" "${common[@]}" \
-    --json "$RESULTS/$row-$TEMPLATE.json"
+    --json "$RESULTS/$row-$TEMPLATE.json" --strips "$RESULTS/strips/$row" --strips-count 1
   # The gait of each trained model once (the compositing row's legs are the single-action row's).
   if [ "$GAIT_SAMPLES" -gt 0 ] && [ "$method" != compose ]; then
     PYTHONPATH=python /usr/bin/python3 scripts/gait.py --model "$MODELS/$model/model.sinc" \

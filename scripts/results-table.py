@@ -106,7 +106,8 @@ def training_budget(folder):
             "prior_steps": prior_steps}
 
 
-def generated_block(results, models):
+def generated_block(results, models, doc_dir):
+    """The marked block's text; image links are relative to doc_dir (the page's folder)."""
     out = [BEGIN, "", "## Tables 2 and 3 with the training that steps (generated from committed JSONs)", ""]
     out += ["Trained by `scripts/train-ablations.sh` (stage 1: a locomotion autoencoder shared by every row; then "
             "each row's VAE from it with the shipped default's objective and the same epoch budget, then its "
@@ -167,6 +168,17 @@ def generated_block(results, models):
                 cell += f" / {r['travel_along_facing_m']:.1f} m"
             cells.append(cell)
         out.append(f"| {label} | " + " | ".join(cells) + " |")
+    out += ["", "**Failure strips** (each row's worst pair by TEMOS score, generated; the reference beside "
+            "it in the same folder, `*-reference.png`; best items as `*-best1-*`):", ""]
+    for label, stem, _, _ in ROWS[1:]:
+        folder = os.path.join(results, "strips", stem)
+        worst = sorted(n for n in (os.listdir(folder) if os.path.isdir(folder) else [])
+                       if n.startswith("pairs-") and "-worst1-" in n and n.endswith("-generated.png"))
+        if worst:
+            rel = os.path.relpath(os.path.join(os.path.abspath(folder), worst[0]), doc_dir)
+            out.append(f"- {label}: ![]({rel})")
+        else:
+            out.append(f"- {label}: not scored yet")
     out += ["", END]
     return "\n".join(out)
 
@@ -174,7 +186,7 @@ def generated_block(results, models):
 def write(doc, results, models):
     with open(doc) as fh:
         text = fh.read()
-    block = generated_block(results, models)
+    block = generated_block(results, models, os.path.dirname(os.path.abspath(doc)))
     if BEGIN in text and END in text:
         head, rest = text.split(BEGIN, 1)
         text = head + block + rest.split(END, 1)[1]
