@@ -120,6 +120,8 @@ def generated_block(results, models, doc_dir):
         b = training_budget(os.path.join(models, folder)) if folder else None
         budget = "-" if folder is None else ("not trained yet" if b is None else
                                              f"{b['epochs']} / {b['steps']:,} / {b['clips']:,} / {b['minutes']:.0f}")
+        if b is not None and not os.path.exists(os.path.join(models, folder, "model.sinc")):
+            budget = "still training, so far " + budget  # no VAE + prior yet
         prior = "-" if b is None or b["prior_steps"] is None else f"{b['prior_steps']:,}"
         out.append(f"| {label} | {how} | {budget} | {prior} | `{stem}{'' if stem == 'real' else '-and'}.json` |")
     out.append("")
