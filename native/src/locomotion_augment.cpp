@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sinc/error.h"
+#include "sinc/gait.h"
 #include "sinc/kinematics.h"
 #include "sinc/metrics.h"
 #include "sinc/rotations.h"
@@ -52,28 +53,30 @@ Motion straightened(const Motion& m) {
   m.validate("straightened");
   const int T = m.frames();
   if (T < 2) return m;
-  const JointTrack track = joint_track_from_motion(m);
-  double turn = 0, last = joint_track_heading(track, 0);
-  for (int t = 1; t < T; ++t) {  // unwrapped: a jog may turn past 180 degrees
-    const double h = joint_track_heading(track, t);
-    turn += std::remainder(h - last, 2 * M_PI);
-    last = h;
-  }
-  const double degrees_per_second = turn * 180.0 / M_PI / ((T - 1) / m.fps);
-  return bent_onto_circle(m, -degrees_per_second);
+  // The heading's unwrapped turn, as the gait figures measure it.
+  const double turn_deg = gait_figures(joint_track_from_motion(m)).turn_deg;
+  return bent_onto_circle(m, -turn_deg / ((T - 1) / m.fps));
 }
+
+namespace {
+// A made clip: the source's split, style and parts, a new id suffix, content, texts and motion.
+Clip derived_clip(const Clip& source, const std::string& id_suffix, const std::string& content,
+                  std::vector<std::string> texts, Motion motion) {
+  Clip c = source;
+  c.id += id_suffix;
+  c.content = content;
+  c.texts = std::move(texts);
+  c.motion = std::move(motion);
+  return c;
+}
+}  // namespace
 
 std::vector<Clip> straightened_jogs(const std::vector<const Clip*>& clips) {
   std::vector<Clip> out;
-  for (const Clip* c : clips) {
-    if (c->content != "jogLeftCircle4StepsRstart") continue;
-    Clip jog = *c;
-    jog.id += "#straight";
-    jog.content = "jog";
-    jog.texts = {"jog", "jog straight ahead", "jog in a straight line"};
-    jog.motion = straightened(c->motion);
-    out.push_back(std::move(jog));
-  }
+  for (const Clip* c : clips)
+    if (c->content == "jogLeftCircle4StepsRstart")
+      out.push_back(derived_clip(*c, "#straight", "jog", {"jog", "jog straight ahead", "jog in a straight line"},
+                                 straightened(c->motion)));
   return out;
 }
 
@@ -83,22 +86,14 @@ std::vector<Clip> locomotion_augmentations(const std::vector<const Clip*>& clips
   std::vector<Clip> out;
   for (const Clip* c : clips) {
     if (c->content != "walk") continue;
-    Clip back = *c;
-    back.id += "#back";
-    back.content = "walk-back";
-    back.texts = {"walk backwards", "walk backward", "step backwards"};
-    back.motion = time_reversed(c->motion);
-    out.push_back(std::move(back));
-
+    out.push_back(derived_clip(*c, "#back", "walk-back", {"walk backwards", "walk backward", "step backwards"},
+                               time_reversed(c->motion)));
     const bool left = rng() & 1;
     const double degrees = rate(rng);
-    Clip circle = *c;
-    circle.id += "#circle";
-    circle.content = "walk-circle";
-    const char* side = left ? "left" : "right";
-    circle.texts = {"walk in a circle", "walk around in a circle", std::string("walk in a circle to the ") + side};
-    circle.motion = bent_onto_circle(c->motion, left ? degrees : -degrees);
-    out.push_back(std::move(circle));
+    const std::string side = left ? "left" : "right";
+    out.push_back(derived_clip(*c, "#circle", "walk-circle",
+                               {"walk in a circle", "walk around in a circle", "walk in a circle to the " + side},
+                               bent_onto_circle(c->motion, left ? degrees : -degrees)));
   }
   return out;
 }
@@ -200,10 +195,7 @@ std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double sec
     if (!holds_two_cycles(c->motion.frames(), min_cycle_frames(kMinGaitCycleSeconds, c->motion.fps))) continue;
     const GaitCycle cycle = best_gait_cycle(c->motion);
     if (cycle.error > max_seam_m) continue;
-    Clip looped = *c;
-    looped.id += "#loop";
-    looped.motion = looped_gait(c->motion, cycle, seconds);
-    out.push_back(std::move(looped));
+    out.push_back(derived_clip(*c, "#loop", c->content, c->texts, looped_gait(c->motion, cycle, seconds)));
   }
   return out;
 }
