@@ -45,22 +45,40 @@ struct Pin {
 };
 
 // Per frame, the strongest pin of one ankle (weight 0 = free).
-std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, int joint, const std::vector<float>& contacts,
-                            int column, const FootLockParams& p) {
+std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, double fps, int joint, double floor_z,
+                            const std::vector<float>& contacts, int column, const FootLockParams& p) {
   std::vector<Pin> pins(frames);
+  auto ground_speed = [&](int k) {
+    const int a = std::max(0, k - 1), b = std::min(frames - 1, std::max(k, 1));
+    const Vec3 d = pos[static_cast<size_t>(b) * 22 + joint] - pos[static_cast<size_t>(a) * 22 + joint];
+    return std::hypot(d.x(), d.y()) * fps;
+  };
   int f = 0;
   while (f < frames) {
     if (contacts[static_cast<size_t>(f) * kNumContacts + column] <= p.threshold) { ++f; continue; }
     int e = f;
     while (e + 1 < frames && contacts[static_cast<size_t>(e + 1) * kNumContacts + column] > p.threshold) ++e;
+    const int next = e + 1;
+    // A contact that starts or ends while the ankle still swings (a timeline fading a walk into
+    // a squat fires the squat's contacts mid-step) is pinned only from/to where the ankle is slow.
+    while (f <= e && ground_speed(f) > p.max_pin_speed) ++f;
+    while (e >= f && ground_speed(e) > p.max_pin_speed) --e;
     if (e - f + 1 >= p.min_frames) {
       Vec3 mean = Vec3::Zero();
       for (int k = f; k <= e; ++k) mean += pos[static_cast<size_t>(k) * 22 + joint];
       mean /= (e - f + 1);
       // One strength per run (a per-frame fade would itself pop): runs whose ankle strays far
-      // from the pin, i.e. a gliding body, are pinned less or not at all.
+      // over the ground from the pin, i.e. a gliding body, are pinned less or not at all.
       double stray = 0;
-      for (int k = f; k <= e; ++k) stray = std::max(stray, (pos[static_cast<size_t>(k) * 22 + joint] - mean).norm());
+      for (int k = f; k <= e; ++k) {
+        const Vec3 d = pos[static_cast<size_t>(k) * 22 + joint] - mean;
+        stray = std::max(stray, std::hypot(d.x(), d.y()));
+      }
+      // A foot in contact is on the floor: a run whose ankle floats above the motion's floor
+      // height (generated squats lift both feet 0.2-0.35 m while the pelvis drops) is pinned down
+      // to it; within floor_tolerance the run's own height is kept (a lower pin needs a longer
+      // leg, which gives way: stance slip +0.05 on "stroll" without the tolerance, measured).
+      mean.z() = std::min(mean.z(), floor_z + p.floor_tolerance);
       const double reach = std::clamp(2.0 - stray / p.max_offset, 0.0, 1.0);
       for (int k = std::max(0, f - p.blend_frames); k <= std::min(frames - 1, e + p.blend_frames); ++k) {
         double w = 1.0;
@@ -70,19 +88,38 @@ std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, int joint,
         if (w > pins[k].weight) pins[k] = {w, mean};
       }
     }
-    f = e + 1;
+    f = next;
   }
   return pins;
 }
 
+// A pin beyond the leg's full reach gives way: the target moves back toward the model's own
+// ankle, along the segment between them, until it is `reach` from the hip (or to the ankle
+// itself when that is already farther). Pulling it toward the hip instead straightens the knee
+// while the pin holds and snaps it bent at release.
+Vec3 within_reach(const Vec3& hip, const Vec3& ankle, const Vec3& target, double reach) {
+  const Vec3 a = ankle - hip, d = target - ankle;
+  if ((target - hip).norm() <= reach) return target;
+  if (a.norm() >= reach) return ankle;
+  // |a + s d| = reach for s in (0, 1): the larger root of |d|^2 s^2 + 2 a.d s + |a|^2 - reach^2 = 0.
+  const double A = d.squaredNorm(), B = 2 * a.dot(d), C = a.squaredNorm() - reach * reach;
+  const double s = (-B + std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);
+  return ankle + std::clamp(s, 0.0, 1.0) * d;
+}
+
 // Knee position for an ankle at `target` with the hip fixed: in the plane of hip, target and the
-// original knee (the pole), at the thigh's and shin's lengths (reach clamped).
-Vec3 solve_knee(const Vec3& hip, const Vec3& knee, const Vec3& ankle, Vec3& target) {
+// original knee (the pole), at the thigh's and shin's lengths (reach clamped). Soft IK: the
+// last `soft` fraction of the leg's reach is approached exponentially (identity below it), so a
+// pin the leg can barely reach bends the knee smoothly instead of locking it straight and
+// snapping it bent at release (docs/GAIT.md section 8: knee accelerations).
+Vec3 solve_knee(const Vec3& hip, const Vec3& knee, const Vec3& ankle, Vec3& target, double soft) {
   const double l1 = (knee - hip).norm(), l2 = (ankle - knee).norm();
   Vec3 to = target - hip;
   double d = to.norm();
   const double lo = std::abs(l1 - l2) + 1e-4, hi = (l1 + l2) * 0.9999;
   const Vec3 u = d > 1e-9 ? Vec3(to / d) : Vec3((ankle - hip).normalized());
+  const double ease = soft * (l1 + l2), eased_from = (l1 + l2) - ease;
+  if (ease > 0 && d > eased_from) d = eased_from + ease * (1 - std::exp(-(d - eased_from) / ease));
   d = std::clamp(d, lo, hi);
   target = hip + u * d;
   Vec3 pole = (knee - hip) - (knee - hip).dot(u) * u;
@@ -103,20 +140,36 @@ Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const Foot
             std::to_string(static_cast<size_t>(T) * kNumContacts));
   for (float c : contacts) check(std::isfinite(c), "foot_lock: contact value is not finite");
   check(p.blend_frames >= 0 && p.min_frames >= 1, "foot_lock: blend_frames must be >= 0 and min_frames >= 1");
+  check(p.soft_reach >= 0 && p.soft_reach < 0.5, "foot_lock: soft_reach must be in [0, 0.5)");
+  check(p.max_pin_speed > 0, "foot_lock: max_pin_speed must be positive");
+  check(p.floor_tolerance >= 0, "foot_lock: floor_tolerance must be >= 0");
   const std::vector<Vec3> pos = forward_kinematics(m, 22);
   const std::vector<Mat3> rot = global_rotations(m, -1, 22);
   Motion out = m;
   const int hips[2] = {SMPL_LEFT_HIP, SMPL_RIGHT_HIP}, knees[2] = {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE};
   const int ankles[2] = {SMPL_LEFT_ANKLE, SMPL_RIGHT_ANKLE};
+  // The floor, as an ankle height: the 10th percentile of the lower ankle's height (the stance
+  // ankle of a walk, the standing frames of a squat).
+  std::vector<double> lower(T);
+  for (int t = 0; t < T; ++t)
+    lower[t] = std::min(pos[static_cast<size_t>(t) * 22 + SMPL_LEFT_ANKLE].z(), pos[static_cast<size_t>(t) * 22 + SMPL_RIGHT_ANKLE].z());
+  std::nth_element(lower.begin(), lower.begin() + T / 10, lower.end());
+  const double floor_z = lower[T / 10];
+  double leg_length[2];
+  for (int side = 0; side < 2; ++side)
+    leg_length[side] = (pos[knees[side]] - pos[hips[side]]).norm() + (pos[ankles[side]] - pos[knees[side]]).norm();
   for (int side = 0; side < 2; ++side) {
-    const auto pins = ankle_pins(pos, T, ankles[side], contacts, side, p);
+    const auto pins = ankle_pins(pos, T, m.fps, ankles[side], floor_z, contacts, side, p);
     for (int t = 0; t < T; ++t) {
-      if (pins[t].weight <= 0) continue;
+      // With soft IK every frame is solved, pinned or not: softening only pinned frames would
+      // bend a nearly straight free leg in one frame where a pin starts.
+      if (pins[t].weight <= 0 && p.soft_reach <= 0) continue;
       auto P = [&](int j) { return pos[static_cast<size_t>(t) * 22 + j]; };
       auto G = [&](int j) { return rot[static_cast<size_t>(t) * 22 + j]; };
       const Vec3 hip = P(hips[side]), knee = P(knees[side]), ankle = P(ankles[side]);
       Vec3 target = ankle + pins[t].weight * (pins[t].at - ankle);
-      const Vec3 new_knee = solve_knee(hip, knee, ankle, target);
+      target = within_reach(hip, ankle, target, leg_length[side]);
+      const Vec3 new_knee = solve_knee(hip, knee, ankle, target, p.soft_reach);
       const Mat3 turn_thigh = rotation_between(knee - hip, new_knee - hip);
       const Mat3 turn_shin = rotation_between(turn_thigh * (ankle - knee), target - new_knee);
       const Mat3 g_hip = turn_thigh * G(hips[side]);

@@ -1,7 +1,9 @@
 // Gait figures, foot-contact labels and foot lock on synthetic walks whose answers are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
@@ -81,15 +83,18 @@ TEST(FootContact, LabelsNeedLowAndSlowFeet) {
 TEST(FootLock, PinsTheAnkleAndKeepsTheFootOrientation) {
   const int T = 40;
   Motion m = stepping(T, 0.6, 0.0);  // glides 1.2 m: the pinned ankle needs the knee to bend/stretch
-  for (int t = 0; t < T; ++t) m.set_axis_angle(t, SMPL_LEFT_KNEE, Vec3(0.3, 0, 0));  // reach to spare
+  for (int t = 0; t < T; ++t)  // reach to spare
+    for (int knee : {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE}) m.set_axis_angle(t, knee, Vec3(0.3, 0, 0));
   std::vector<float> contacts(T * kNumContacts, 0.f);
   for (int t = 10; t < 14; ++t) contacts[t * kNumContacts + 0] = 1.f;  // left ankle, 4 frames
   FootLockParams p;
+  p.soft_reach = 0;  // a hard reach: the pin is met exactly and unpinned frames are untouched
   const Motion locked = foot_lock(m, contacts, p);
   const auto before = forward_kinematics(m), after = forward_kinematics(locked);
   const auto rot_before = global_rotations(m, -1), rot_after = global_rotations(locked, -1);
   auto at = [](const std::vector<Vec3>& v, int t, int j) { return v[t * 22 + j]; };
-  // Inside the run the ankle stays at one place (the run's mean).
+  // Inside the run the ankle stays at one place (the run's mean; both knees bend alike, so it
+  // is at the floor's height: floating pins are tested below).
   Vec3 mean = Vec3::Zero();
   for (int t = 10; t < 14; ++t) mean += at(before, t, SMPL_LEFT_ANKLE) / 4.0;
   for (int t = 10; t < 14; ++t) {
@@ -111,6 +116,68 @@ TEST(FootLock, PinsTheAnkleAndKeepsTheFootOrientation) {
   for (int t = 0; t < T; ++t)
     EXPECT_NEAR((at(after, t, SMPL_LEFT_ANKLE) - at(after, t, SMPL_LEFT_KNEE)).norm(),
                 (at(before, t, SMPL_LEFT_ANKLE) - at(before, t, SMPL_LEFT_KNEE)).norm(), 1e-9);
+}
+
+TEST(FootLock, SoftReachKeepsTheKneeOffStraightAndTheLegContinuous) {
+  // Straight legs gliding 0.6 m/s with a 10-frame pin that ends beyond the leg's reach.
+  const int T = 30;
+  Motion m = stepping(T, 0.6, 0.0);
+  std::vector<float> contacts(T * kNumContacts, 0.f);
+  for (int t = 8; t < 18; ++t) contacts[t * kNumContacts + 0] = 1.f;
+  FootLockParams hard, soft;
+  hard.soft_reach = 0;
+  ASSERT_GT(soft.soft_reach, 0);
+  const Motion h = foot_lock(m, contacts, hard), s = foot_lock(m, contacts, soft);
+  const auto ph = forward_kinematics(h), ps = forward_kinematics(s);
+  auto leg_extension = [](const std::vector<Vec3>& p, int t) {  // hip-ankle distance / (thigh + shin)
+    const Vec3 hip = p[t * 22 + SMPL_LEFT_HIP], knee = p[t * 22 + SMPL_LEFT_KNEE], ankle = p[t * 22 + SMPL_LEFT_ANKLE];
+    return (ankle - hip).norm() / ((knee - hip).norm() + (ankle - knee).norm());
+  };
+  double hard_max = 0, soft_max = 0;
+  for (int t = 0; t < T; ++t) {
+    hard_max = std::max(hard_max, leg_extension(ph, t));
+    soft_max = std::max(soft_max, leg_extension(ps, t));
+  }
+  EXPECT_GT(hard_max, 0.999);  // the hard clamp locks the knee straight
+  EXPECT_LT(soft_max, 1.0 - 0.25 * soft.soft_reach);  // the soft one never does
+  // Every frame is solved, pinned or not: a straight leg standing still is bent once, at the
+  // start, and never jumps where a pin begins (softening pinned frames only would move the
+  // knee ~8 cm there).
+  const Motion still = stepping(T, 0.0, 0.0), still_locked = foot_lock(still, contacts, soft);
+  const auto pst = forward_kinematics(still_locked);
+  for (int t = 1; t < T; ++t)
+    EXPECT_LT((pst[t * 22 + SMPL_LEFT_KNEE] - pst[(t - 1) * 22 + SMPL_LEFT_KNEE]).norm(), 1e-3) << "frame " << t;
+  // In the middle of the run the soft leg still holds the foot near its pin (within 2 cm).
+  const auto before = forward_kinematics(m);
+  Vec3 mean = Vec3::Zero();
+  for (int t = 8; t < 18; ++t) mean += before[t * 22 + SMPL_LEFT_ANKLE] / 10.0;
+  for (int t = 11; t < 15; ++t) EXPECT_LT((ps[t * 22 + SMPL_LEFT_ANKLE] - mean).norm(), 0.02) << "frame " << t;
+  FootLockParams bad;
+  bad.soft_reach = 0.7;
+  EXPECT_THROW(foot_lock(m, contacts, bad), Error);
+}
+
+TEST(FootLock, AFloatingContactIsPinnedToTheFloor) {
+  // Standing with slightly bent knees; from frame 10 hips and knees flex (knee twice the hip, so
+  // the ankle stays under the hip) while the pelvis stays: both feet rise off the floor, as
+  // generated squats lift their feet while the pelvis drops; the contacts stay on.
+  const int T = 30;
+  Motion m = stepping(T, 0.0, 0.0);
+  for (int t = 0; t < T; ++t) {
+    const double s = std::clamp((t - 10) / 5.0, 0.0, 1.0);
+    for (int knee : {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE}) m.set_axis_angle(t, knee, Vec3(0.3 + 1.2 * s, 0, 0));
+    for (int hip : {SMPL_LEFT_HIP, SMPL_RIGHT_HIP}) m.set_axis_angle(t, hip, Vec3(-0.15 - 0.6 * s, 0, 0));
+  }
+  const auto before = forward_kinematics(m);
+  ASSERT_GT(before[25 * 22 + SMPL_LEFT_ANKLE].z(), before[0 * 22 + SMPL_LEFT_ANKLE].z() + 0.1) << "the feet float";
+  const Vec3 drift = before[25 * 22 + SMPL_LEFT_ANKLE] - before[0 * 22 + SMPL_LEFT_ANKLE];
+  ASSERT_LT(std::hypot(drift.x(), drift.y()), 0.05) << "and rise straight up";
+  std::vector<float> contacts(T * kNumContacts, 1.f);
+  const FootLockParams p;
+  const auto after = forward_kinematics(foot_lock(m, contacts, p));
+  for (int t = 0; t < T; ++t)
+    for (int ankle : {SMPL_LEFT_ANKLE, SMPL_RIGHT_ANKLE})
+      EXPECT_NEAR(after[t * 22 + ankle].z(), before[0 * 22 + ankle].z(), p.floor_tolerance + 0.01) << "frame " << t;
 }
 
 TEST(FootLock, AFarPinFadesOutInsteadOfStretchingTheLeg) {

@@ -48,6 +48,18 @@ struct FootLockParams {
   // slide instead of stretching the leg and snapping it back at release (measured: 7.8 m/s
   // foot pops at 0.15 s releases).
   double max_offset = 0.15;  // m
+  // Soft IK: the last this fraction of thigh + shin is reached exponentially (never quite
+  // straight), on every frame, so nearly straight free legs bend by a few mm too; 0 = a hard
+  // clamp and unpinned frames untouched. 0.04: knee acceleration p99 -15 to -35 % for a stance
+  // slip +0.01-0.05 (measured, docs/GAIT.md section 8).
+  double soft_reach = 0.04;
+  // A contact run's first and last frames where the ankle moves faster than this over the
+  // ground (m/s: mid-swing) are not pinned. Walking stance ankles of generated motion move
+  // 0.2-0.5 m/s, swinging ones 2-4.
+  double max_pin_speed = 1.5;
+  // A pinned ankle is held no higher than the floor (the lower ankle's 10th percentile over the
+  // motion) plus this, m.
+  double floor_tolerance = 0.02;
 };
 
 // contacts: frames * 4 probabilities in [0, 1] (only the two ankle columns are used). Returns a
