@@ -7,10 +7,15 @@ Prints, for real test-split walks and runs and for generated prompts, the three 
                 ~0 planted feet, 1 a gliding body
   cadence       switches of the lower ankle per second (2 cm hysteresis)
   thigh swing   std of the thigh's sagittal angle in the body's facing frame, degrees
-plus travel along the frame-0 facing (negative = backwards) and the heading's turn, averaged as
+plus the knees' 99th-percentile acceleration (foot lock's leg IK must not snap them), travel along the frame-0 facing (negative = backwards) and the heading's turn, averaged as
 |turn| (a prompt that names no side, "walk in a circle", may circle either way: a signed mean
 would count a left and a right circle as no turn).
 Generated rows are measured with foot lock OFF and ON (foot lock must not hide gliding legs).
+A second table checks that squats still drop, and no faster than people do: the pelvis' drop
+below its first-0.25-s height, its fastest descent and how far the lower ankle rises (both feet
+off the floor: a hop), real test-split squats against "squat" (3 s, foot lock off and on; a
+descent faster than any real squat is what made a timeline's walk -> squat boundary fail its
+continuity test, docs/GAIT.md).
 
     PYTHONPATH=python /usr/bin/python3 scripts/gait.py [--model M.sinc] [--samples 3]
         [--seconds 5] [--json out.json] [--data build/data-cache/dataset-20fps.bin]
@@ -39,7 +44,17 @@ PROMPTS = [
 ]
 REAL_CONTENTS = {"walk": "walk (real, test split)", "run": "run (real, test split)",
                  "walk-back": "walk backwards (real, test split)"}
-COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m", "turn_deg"]
+COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m", "turn_deg", "knee_accel_p99"]
+KNEES = [4, 5]  # SMPL left / right knee
+
+
+def figures_of(motion):
+    """sinc.gait_figures plus the knees' 99th-percentile acceleration (m/s^2): foot lock's IK
+    must not snap the knees (real test walks 20, runs 33)."""
+    f = dict(sinc.gait_figures(motion))
+    p = sinc.forward_kinematics(motion)[:, KNEES]
+    f["knee_accel_p99"] = float(np.percentile(np.linalg.norm(np.diff(p, 2, axis=0), axis=2) * motion.fps ** 2, 99))
+    return f
 
 
 def mean_of(rows):
@@ -60,9 +75,39 @@ def real_rows(data_path, fps, limit):
     rows = {}
     for content, name in REAL_CONTENTS.items():
         clips = sinc.dataset_clips(data_path, split="test", contents=[content])[:limit]
-        figures = [sinc.gait_figures(sinc.resample(c["motion"], fps)) for c in clips]
+        figures = [figures_of(sinc.resample(c["motion"], fps)) for c in clips]
         if figures:
             rows[name] = mean_of(figures)
+    return rows
+
+
+def squat_figures(motion):
+    z = np.asarray(motion.trans)[:, 2]
+    start = z[:max(1, int(round(0.25 * motion.fps)))].mean()
+    p = sinc.forward_kinematics(motion)
+    lower_ankle = np.minimum(p[:, 7, 2], p[:, 8, 2])  # both feet off the floor = a hop
+    return {"drop_m": float(start - z.min()), "fastest_descent_m_s": float(-(np.diff(z) * motion.fps).min()),
+            "feet_lift_m": float(lower_ankle.max() - lower_ankle.min())}
+
+
+def squat_rows(model, data_path, samples, seed, temperature):
+    """Median squat figures (and the fastest descent's maximum) of real and generated squats."""
+    def summary(figures):
+        return {"drop_m": float(np.median([f["drop_m"] for f in figures])),
+                "fastest_descent_m_s": float(np.median([f["fastest_descent_m_s"] for f in figures])),
+                "fastest_descent_max_m_s": float(np.max([f["fastest_descent_m_s"] for f in figures])),
+                "feet_lift_m": float(np.median([f["feet_lift_m"] for f in figures])),
+                "n": len(figures)}
+    rows = {}
+    if os.path.exists(data_path):
+        clips = sinc.dataset_clips(data_path, split="test", contents=["squat1Reps"])
+        if clips:
+            rows["squat (real, test split)"] = summary([squat_figures(sinc.resample(c["motion"], model.fps))
+                                                        for c in clips])
+    for lock in (False, True):
+        motions = sinc.generate("squat", seconds=3.0, samples=max(samples, 8), seed=seed, model=model,
+                                foot_lock=lock, temperature=temperature)
+        rows["squat" + (" [foot lock]" if lock else "")] = summary([squat_figures(m) for m in motions])
     return rows
 
 
@@ -97,16 +142,22 @@ def main() -> int:
             motions = sinc.generate(actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
                                     model=model, foot_lock=lock, temperature=args.temperature)
             name = " + ".join(actions) + (" [foot lock]" if lock else "")
-            results[name] = mean_of([sinc.gait_figures(m) for m in motions])
-    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | abs turn ° |")
-    print("|---|---|---|---|---|---|")
+            results[name] = mean_of([figures_of(m) for m in motions])
+    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | abs turn ° | knee accel p99 m/s² |")
+    print("|---|---|---|---|---|---|---|")
     for name, r in results.items():
         print(f"| {name} | " + " | ".join(f"{r[c]:.2f}" for c in COLUMNS) + " |")
+    squats = squat_rows(model, args.data, args.samples, args.seed, args.temperature)
+    print("\n| squat | pelvis drop m (median) | fastest descent m/s (median / max) | lower ankle's rise m (median) | n |")
+    print("|---|---|---|---|---|")
+    for name, r in squats.items():
+        print(f"| {name} | {r['drop_m']:.2f} | {r['fastest_descent_m_s']:.2f} / {r['fastest_descent_max_m_s']:.2f} "
+              f"| {r['feet_lift_m']:.2f} | {r['n']} |")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
                        "seed": args.seed, "temperature": args.temperature, "guidance": args.guidance,
-                       "prior_steps": args.prior_steps, "rows": results}, f, indent=2)
+                       "prior_steps": args.prior_steps, "rows": results, "squats": squats}, f, indent=2)
     return 0
 
 

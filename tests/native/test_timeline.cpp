@@ -2,11 +2,17 @@
 // when, continuity at every boundary, windows, and errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 
 #include "sinc/error.h"
+#include "sinc/features.h"
 #include "sinc/gait.h"
 #include "sinc/kinematics.h"
+#include "sinc/load.h"
+#include "sinc/resample.h"
 #include "sinc/metrics.h"
 #include "sinc/rotations.h"
 #include "sinc/skeleton.h"
@@ -127,6 +133,62 @@ TEST(Timeline, NoJumpsAtBoundariesOrWindowSeams) {
   }
   EXPECT_LT(worst_step, 1.2 / kFps * 1.05);  // never faster than the walk itself: the root never jumps
   EXPECT_LT(worst_joint_speed, 6.0);         // m/s; a pop to a new window would be tens of m/s
+}
+
+// Joint accelerations (m/s^2) per frame t in [1, T-1) and joint, as the pytest continuity test
+// measures them: |p(t+1) - 2 p(t) + p(t-1)| * fps^2.
+std::vector<double> joint_accelerations(const Motion& m) {
+  const auto p = forward_kinematics(m, 22);
+  std::vector<double> a;
+  for (int t = 1; t + 1 < m.frames(); ++t)
+    for (int j = 0; j < 22; ++j)
+      a.push_back((p[(t + 1) * 22 + j] - 2 * p[t * 22 + j] + p[(t - 1) * 22 + j]).norm() * m.fps * m.fps);
+  return a;
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[static_cast<size_t>(std::min<double>(v.size() - 1, q / 100.0 * (v.size() - 1)))];
+}
+
+// The cross-fade judged on real mocap: a real Bandai-Namco walk (each window from another
+// offset, as the model's windows come in other phases) into a real HDM05 squat. This is the
+// walk -> squat boundary of tests/python/test_timeline.py with real motion as the generator, so
+// whatever that test finds at the boundary beyond this is the generated motion's, not the fade's.
+TEST(Timeline, RealWalkIntoRealSquatAddsNoAccelerationAtTheBoundary) {
+  const char* env = std::getenv("SINC_DATA_CACHE");
+  const std::string cache = env && *env ? env : std::string(SINC_SOURCE_DIR) + "/build/data-cache";
+  const std::string walk_path = cache + "/bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh";
+  const std::string squat_path = cache + "/hdm05-subset/hdm05/test/10/HDM_mm_squat1Reps_040_120.amc";
+  if (!std::ifstream(walk_path) || !std::ifstream(squat_path)) GTEST_SKIP() << "real data not unpacked under " << cache;
+  const Motion walk = load_bvh_smpl(walk_path, kFps);
+  const Motion squat = resample(load_motion_file(squat_path), kFps);
+  ASSERT_GE(walk.frames(), 120);
+  auto real = [&](const std::string& text, int frames, uint64_t seed) -> GeneratedMotion {
+    Motion m(frames, kFps);
+    const Motion& src = text == "walk forward" ? walk : squat;
+    const int offset = text == "walk forward" ? static_cast<int>(seed % 17) : 0;
+    for (int t = 0; t < frames; ++t) {
+      const int k = text == "walk forward" ? std::min(walk.frames() - 1, offset + t)
+                    : text == "squat"      ? std::min(squat.frames() - 1, t)
+                                           : 0;  // the background stands in the squat's first pose
+      m.set_translation(t, src.translation(k));
+      for (int j = 0; j < 22; ++j) m.set_rotation(t, j, src.rotation(k, j));
+    }
+    return {canonicalize(m), {}};
+  };
+  const std::vector<TimelineEntry> shot = {{"walk forward", 0, 6, 0}, {"squat", 6, 8, 0}};
+  const Motion m = compose_timeline(shot, params(), real, parts_of).motion;
+  const std::vector<double> a = joint_accelerations(m);  // row t-1 = frame t
+  const int boundary = static_cast<int>(6 * kFps);
+  std::vector<double> in_window, away;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const int t = static_cast<int>(i / 22) + 1;
+    (std::abs(t - boundary) <= 6 ? in_window : away).push_back(a[i]);
+  }
+  const double squat_own95 = percentile(joint_accelerations(squat), 95);
+  EXPECT_LE(percentile(in_window, 95), percentile(away, 99))
+      << "the walk -> squat fade adds acceleration beyond the motion's own; the squat alone: " << squat_own95;
 }
 
 TEST(Timeline, ErrorsNameTheEntry) {

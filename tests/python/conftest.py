@@ -35,5 +35,7 @@ def hdm05_amc():
 
 @pytest.fixture
 def model():
+    """The shipped default (missing it is a failure, not a skip), or SINC_CANDIDATE_MODEL: a
+    checkpoint to try the model-dependent tests on before shipping it."""
     import sinc
-    return sinc.load_model()  # the shipped default: missing it is a failure, not a skip
+    return sinc.load_model(os.environ.get("SINC_CANDIDATE_MODEL") or None)

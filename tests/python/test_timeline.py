@@ -27,9 +27,9 @@ def _speed_accel(motion):
     return v, a
 
 
-@pytest.fixture(scope="module")
-def shot():
-    return sinc.generate_timeline(SHOT, seed=0, model=sinc.load_model())[0]
+@pytest.fixture
+def shot(model):
+    return sinc.generate_timeline(SHOT, seed=0, model=model)[0]
 
 
 def test_timeline_spans_the_entries_and_reports_intervals(shot, model):
