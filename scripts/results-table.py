@@ -6,7 +6,8 @@
         markers: the paper's Tables 2 and 3 with the training that steps, every row's part
         scores, gait figures and training budget, from RESULTS/<row>-and.json,
         RESULTS/<row>-gait.json and models/ablations/<row>/ (scripts/eval-ablations.sh and
-        scripts/train-ablations.sh write them). Rows not trained yet are listed as such.
+        scripts/train-ablations.sh write them). Rows not trained yet are listed as such. Rows
+        also trained with another seed (--seed-results, default RESULTS-seed1) get a seed table.
     scripts/results-table.py SET "LABEL=results.json[:EVALUATOR_SUBSTRING]" ...
         prints table rows of one set (single, pairs or unseen) for any files; the optional
         substring picks one evaluator's rows when a file holds several.
@@ -106,7 +107,45 @@ def training_budget(folder):
             "prior_steps": prior_steps}
 
 
-def generated_block(results, models, doc_dir):
+def scores_of(data):
+    """TEMOS score per set and the part scores of sets b and c, or None for a missing file."""
+    if data is None:
+        return None
+    out = {}
+    for s in data.get("sets", []):
+        out[s["set"]] = s.get("temos_score")
+        if s.get("part_scores"):
+            out[s["set"] + "-parts"] = (s["part_scores"]["first"], s["part_scores"]["second"])
+    return out
+
+
+def seed_table(loaded, seed_results):
+    """Rows scored again after training from scratch with another seed: seed 0 / seed 1 cells."""
+    replicated = [(label, stem) for label, stem, folder, _ in ROWS
+                  if folder and os.path.exists(os.path.join(seed_results, stem + "-and.json"))]
+    if not replicated:
+        return []
+    out = ["", f"**Seed spread**: rows trained again from scratch with seed 1 (stage 1, VAE, prior: `SEED=1 "
+           f"OUT=models/ablations-seed1 scripts/train-ablations.sh single-only p05`), scored the same way "
+           f"(`MODELS=models/ablations-seed1 RESULTS={seed_results} scripts/eval-ablations.sh ...`). Each cell "
+           "seed 0 / seed 1; a difference between rows smaller than a row's own seed-to-seed change is noise.",
+           "", "| row | (a) TEMOS | (b) TEMOS | (c) TEMOS | (b) legs like A | (b) arm like B | (c) legs like A "
+           "| (c) arm like B |", "|---|---|---|---|---|---|---|---|"]
+    for label, stem in replicated:
+        a, b = scores_of(loaded[stem]), scores_of(load(os.path.join(seed_results, stem + "-and.json")))
+        cells = []
+        for key in ("single", "pairs", "unseen"):
+            va, vb = (a or {}).get(key), (b or {}).get(key)
+            cells.append(f"{f(va) if va is not None else '-'} / {f(vb) if vb is not None else '-'}")
+        for key in ("pairs-parts", "unseen-parts"):
+            for i in (0, 1):
+                va, vb = (a or {}).get(key), (b or {}).get(key)
+                cells.append(f"{f(va[i]) if va else '-'} / {f(vb[i]) if vb else '-'}")
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    return out
+
+
+def generated_block(results, models, doc_dir, seed_results=None):
     """The marked block's text; image links are relative to doc_dir (the page's folder)."""
     out = [BEGIN, "", "## Tables 2 and 3 with the training that steps (generated from committed JSONs)", ""]
     out += ["Trained by `scripts/train-ablations.sh` (stage 1: a locomotion autoencoder shared by every row; then "
@@ -129,6 +168,7 @@ def generated_block(results, models, doc_dir):
               "composite of two held-out clips)", "unseen": "Table 3: (c) unseen pairs (never paired in training)"}
     loaded = {stem: load(os.path.join(results, stem + ("" if stem == "real" else "-and") + ".json"))
               for _, stem, _, _ in ROWS}
+    seed_results = seed_results or results.rstrip("/") + "-seed1"
     for set_name, title in titles.items():
         out += [f"**{title}**", "", HEADER, "|" + "---|" * 24]
         for label, stem, _, _ in ROWS:
@@ -150,6 +190,7 @@ def generated_block(results, models, doc_dir):
             ps = sets[0].get("part_scores") if sets else None
             cells += [f(ps["first"]), f(ps["second"])] if ps else ["-", "-"]
         out.append(f"| {label} | " + " | ".join(cells) + " |")
+    out += seed_table(loaded, seed_results)
     out += ["", "**Gait of each row** (`scripts/gait.py --samples 8`, 5 s, foot lock off; thigh swing ° / "
             "cadence steps/s / stance slip; circle: |turn| °; backwards: travel along the facing, m):", ""]
     out += ["| row | " + " | ".join(GAIT_PROMPTS) + " |", "|---|" + "---|" * len(GAIT_PROMPTS)]
@@ -185,10 +226,10 @@ def generated_block(results, models, doc_dir):
     return "\n".join(out)
 
 
-def write(doc, results, models):
+def write(doc, results, models, seed_results=None):
     with open(doc) as fh:
         text = fh.read()
-    block = generated_block(results, models, os.path.dirname(os.path.abspath(doc)))
+    block = generated_block(results, models, os.path.dirname(os.path.abspath(doc)), seed_results)
     if BEGIN in text and END in text:
         head, rest = text.split(BEGIN, 1)
         text = head + block + rest.split(END, 1)[1]
@@ -204,8 +245,9 @@ def main():
         ap.add_argument("--write", required=True)
         ap.add_argument("--results", default="docs/results/ablations")
         ap.add_argument("--models", default="models/ablations")
+        ap.add_argument("--seed-results", default=None, help="default: RESULTS-seed1")
         a = ap.parse_args()
-        write(a.write, a.results, a.models)
+        write(a.write, a.results, a.models, a.seed_results)
         return 0
     if len(sys.argv) < 3:
         sys.exit(__doc__)

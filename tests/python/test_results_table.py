@@ -56,8 +56,23 @@ def test_write_fills_the_marked_block_from_the_files(tmp_path):
     assert "13.4 / 1.75 / 0.21" in text                                   # gait from gait.py's JSON
     assert "| 4 SINC p = 1.0 | not scored yet |" in text                  # rows still to train say so
     assert "| 4 SINC p = 1.0 | `--p-synthetic 1.0` | not trained yet |" in text
+    assert "Seed spread" not in text  # no replicate scored: no seed table
+    # A row trained again with seed 1 gets seed 0 / seed 1 cells.
+    seed1 = tmp_path / "results-seed1"
+    seed1.mkdir()
+    with open(seed1 / "sinc-p0.5-and.json", "w") as f:
+        json.dump({"sets": [eval_set("single", 0.9001, None),
+                            eval_set("pairs", 0.8002, {"first": 0.7003, "second": 0.6004}),
+                            eval_set("unseen", 0.8005, {"first": 0.7006, "second": 0.6007})]}, f)
+    r = run("--write", str(doc), "--results", str(results), "--models", str(models), "--seed-results", str(seed1),
+            cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    text = doc.read_text()
+    assert ("| 3 SINC p = 0.5 | 0.912 / 0.900 | 0.811 / 0.800 | 0.822 / 0.800 | 0.778 / 0.700 | 0.667 / 0.600 "
+            "| 0.756 / 0.701 | 0.644 / 0.601 |") in text
     # Idempotent: a second run gives the same page.
-    assert run("--write", str(doc), "--results", str(results), "--models", str(models), cwd=tmp_path).returncode == 0
+    assert run("--write", str(doc), "--results", str(results), "--models", str(models), "--seed-results", str(seed1),
+               cwd=tmp_path).returncode == 0
     assert doc.read_text() == text
 
 
