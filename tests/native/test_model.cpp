@@ -703,16 +703,30 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   // planted feet): smaller, not zero; the position term scales linearly with its weight.
   contacts.fill_(1.0f);
   const float with_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>();
-  const float no_position = sinc::detail::geometric_loss(off, features, contacts, valid, g, 0.0).item<float>();
+  auto weights = [](double position, double foot, double height = 0.0) {
+    return sinc::detail::GeometricWeights{position, foot, height};
+  };
+  const float no_position = sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(0.0, 0.1)).item<float>();
   EXPECT_GT(no_position, 0.f);
   EXPECT_LT(no_position, with_feet);
-  EXPECT_NEAR(sinc::detail::geometric_loss(off, features, contacts, valid, g, 2.0).item<float>() - with_feet,
+  EXPECT_NEAR(sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(2.0, 0.1)).item<float>() - with_feet,
               with_feet - no_position, 1e-4);
   // So does the planted-foot term with its own weight (0.1 by default).
-  const float no_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g, 1.0, 0.0).item<float>();
-  const float feet_x10 = sinc::detail::geometric_loss(off, features, contacts, valid, g, 1.0, 1.0).item<float>();
+  const float no_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(1.0, 0.0)).item<float>();
+  const float feet_x10 = sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(1.0, 1.0)).item<float>();
   EXPECT_LT(no_feet, with_feet);
   EXPECT_NEAR(feet_x10 - no_feet, 10.0 * (with_feet - no_feet), 1e-3);
+  // A pelvis held 0.2 m too high over the whole clip (a squat that bends its knees but leaves its
+  // feet in the air) costs nothing root-relative; the height term charges every joint 0.2 m.
+  auto high = features.clone();
+  high.narrow(-1, 0, 1).add_(0.2);
+  contacts.fill_(0.0f);
+  EXPECT_NEAR(sinc::detail::geometric_loss(high, features, contacts, valid, g).item<float>(), 0.f, 1e-5);
+  EXPECT_NEAR(sinc::detail::geometric_loss(high, features, contacts, valid, g, weights(1.0, 0.1, 1.0)).item<float>(), 0.2f,
+              1e-4);
+  // The bent knee lowers the foot in the root's frame: the height term sees that too, as the
+  // position term does, so off's cost rises with it.
+  EXPECT_GT(sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(1.0, 0.1, 1.0)).item<float>(), all);
 }
 
 // --- latent diffusion prior ---

@@ -132,6 +132,11 @@ struct TrainParams {
   // Weight of the planted-foot term inside them (the speed of a foot the real motion has planted;
   // 0.1 = as the world-velocity term, what models before 2026-12-18 were trained with).
   double geometric_foot_weight = 0.1;
+  // Weight of a term on every joint's height above the floor (root height + the joint's
+  // root-relative z) inside them: the position term is root-relative, so without it a squat
+  // can bend its knees like the data while the pelvis stays high and the feet leave the floor.
+  // 0 = off (models before 2026-12-20).
+  double geometric_height_weight = 0.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;

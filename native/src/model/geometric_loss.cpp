@@ -54,13 +54,19 @@ torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g) {
 
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             double position_weight, double foot_weight) {
+                             const GeometricWeights& weights) {
   auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
   const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
   const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
   auto w = valid.to(pred.dtype());                                             // [B,T]
   const auto frames = w.sum().clamp_min(1.0);
-  auto position = position_weight * ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
+  auto position = weights.position * ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
+  if (weights.height > 0) {
+    // Heights above the floor: the root's own height (channel 0) lifts every root-relative joint.
+    auto height = [](const torch::Tensor& f, const torch::Tensor& p) { return p.select(-1, 2) + f.narrow(-1, 0, 1); };
+    position = position +
+               weights.height * ((height(pred, p_pred) - height(target, p_true)).abs().mean(-1) * w).sum() / frames;
+  }
   // World velocities: joints relative to the root, plus the root's own ground velocity and height change.
   auto world_velocity = [&](const torch::Tensor& f, const torch::Tensor& p) {
     const int64_t T = p.size(1);
@@ -81,7 +87,7 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto foot_speed = torch::stack(feet, -1);                                   // [B,T-1,4]
   auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
   auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
-  return position + kVelocityScale * velocity + foot_weight * foot;
+  return position + kVelocityScale * velocity + weights.foot * foot;
 }
 
 }  // namespace detail

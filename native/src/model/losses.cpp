@@ -57,8 +57,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
                                              : TextRecon::Full;
   s.motion_mean = p.motion_latent == "mean";
   s.geometric_weight = p.geometric_weight;
-  s.geometric_position_weight = p.geometric_position_weight;
-  s.geometric_foot_weight = p.geometric_foot_weight;
+  s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight};
   return s;
 }
 
@@ -95,7 +94,7 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
     rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
     contacts = masked_contact_bce(out_text, batch.contacts, batch.valid);
     if (with_geometry) geometric = geometric_loss(out_text, batch.features, batch.contacts, batch.valid, *settings.geometry,
-                                                settings.geometric_position_weight, settings.geometric_foot_weight);
+                                                settings.geometric_terms);
     kl_t = kl_standard(text).mean();
     kl_tm = kl_normal(text, motion).mean();
     kl_mt = kl_normal(motion, text).mean();
@@ -114,7 +113,7 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
   if (with_geometry)
     geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry,
-                                          settings.geometric_position_weight, settings.geometric_foot_weight);
+                                          settings.geometric_terms);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +

@@ -228,12 +228,17 @@ struct Geometry {
 Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device);
 // Root-relative joint positions [B,T,22,3] of un-normalised features [B,T,>=135].
 torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g);
-// position_weight x L1 of root-relative joint positions (m) + 0.1 x L1 of world joint velocities
-// (m/s) + foot_weight x speed of the foot joints where the real motion is in contact, masked
-// means over valid frames.
+// The terms' weights inside geometric_loss (TrainParams::geometric_*_weight).
+struct GeometricWeights {
+  double position = 1.0;  // L1 of root-relative joint positions (m)
+  double foot = 0.1;      // speed of the foot joints where the real motion is in contact (m/s)
+  double height = 0.0;    // L1 of every joint's height above the floor: root height + its own z (m)
+};
+// weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
+// feet + weights.height x joint heights, masked means over valid frames.
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             double position_weight = 1.0, double foot_weight = 0.1);
+                             const GeometricWeights& weights = {});
 
 // Which terms reach which module (TrainParams::text_recon / motion_latent / geometric_weight).
 enum class TextRecon { Full, EncoderOnly, Off, Latent };
@@ -241,8 +246,7 @@ struct LossSettings {
   TextRecon text_recon = TextRecon::Full;
   bool motion_mean = false;        // the motion branch decodes mu instead of a sample
   double geometric_weight = 0.0;   // > 0 needs `geometry`
-  double geometric_position_weight = 1.0;
-  double geometric_foot_weight = 0.1;
+  GeometricWeights geometric_terms;
   const Geometry* geometry = nullptr;
 };
 LossSettings loss_settings_from(const TrainParams& p);
