@@ -13,7 +13,8 @@ would count a left and a right circle as no turn).
 Generated rows are measured with foot lock OFF and ON (foot lock must not hide gliding legs).
 A second table checks that squats still drop, and no faster than people do: the pelvis' drop
 below its first-0.25-s height, its fastest descent and how far the lower ankle rises (both feet
-off the floor: a hop), real test-split squats against "squat" (3 s, foot lock off and on; a
+off the floor: a hop), real test-split squats (as they are and through the model's autoencoder)
+against "squat" (3 s, foot lock off and on; a
 descent faster than any real squat is what made a timeline's walk -> squat boundary fail its
 continuity test, docs/GAIT.md).
 
@@ -102,8 +103,11 @@ def squat_rows(model, data_path, samples, seed, temperature):
     if os.path.exists(data_path):
         clips = sinc.dataset_clips(data_path, split="test", contents=["squat1Reps"])
         if clips:
-            rows["squat (real, test split)"] = summary([squat_figures(sinc.resample(c["motion"], model.fps))
-                                                        for c in clips])
+            real = [sinc.resample(c["motion"], model.fps) for c in clips]
+            rows["squat (real, test split)"] = summary([squat_figures(m) for m in real])
+            # What the autoencoder can represent of them: a squat that already falls or lifts its
+            # feet here is the VAE's fault, not the prior's.
+            rows["squat (real, reconstructed)"] = summary([squat_figures(sinc.reconstruct(m, model)) for m in real])
     for lock in (False, True):
         motions = sinc.generate("squat", seconds=3.0, samples=max(samples, 8), seed=seed, model=model,
                                 foot_lock=lock, temperature=temperature)
