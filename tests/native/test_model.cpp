@@ -703,8 +703,8 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   // planted feet): smaller, not zero; the position term scales linearly with its weight.
   contacts.fill_(1.0f);
   const float with_feet = sinc::detail::geometric_loss(off, features, contacts, valid, g).item<float>();
-  auto weights = [](double position, double foot, double height = 0.0) {
-    return sinc::detail::GeometricWeights{position, foot, height};
+  auto weights = [](double position, double foot, double height = 0.0, double root_acceleration = 0.0) {
+    return sinc::detail::GeometricWeights{position, foot, height, root_acceleration};
   };
   const float no_position = sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(0.0, 0.1)).item<float>();
   EXPECT_GT(no_position, 0.f);
@@ -727,6 +727,19 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   // The bent knee lowers the foot in the root's frame: the height term sees that too, as the
   // position term does, so off's cost rises with it.
   EXPECT_GT(sinc::detail::geometric_loss(off, features, contacts, valid, g, weights(1.0, 0.1, 1.0)).item<float>(), all);
+  // The root-acceleration term: the pelvis that drops 0.1 m in one frame (mid-clip) and stays
+  // there has a 2 m/s one-frame velocity spike, +-40 m/s^2 on two frames (and 0 elsewhere); a
+  // constant 0.2 m offset accelerates as the real one does and costs nothing.
+  const int64_t T = features.size(1);
+  auto lurch = features.clone();
+  lurch.narrow(1, T / 2, T - T / 2).narrow(-1, 0, 1).sub_(0.1);
+  auto accel_cost = [&](const torch::Tensor& x) {
+    return sinc::detail::geometric_loss(x, features, contacts, valid, g, weights(1.0, 0.1, 0.0, 1.0)).item<float>() -
+           sinc::detail::geometric_loss(x, features, contacts, valid, g, weights(1.0, 0.1)).item<float>();
+  };
+  EXPECT_NEAR(accel_cost(high), 0.f, 1e-5);
+  // Per-frame L1 over x, y, z (mean of 3) of 40 m/s^2 on 2 of T - 2 frames, at 0.01 per m/s^2.
+  EXPECT_NEAR(accel_cost(lurch), 0.01f * (2.0f * 40.0f / 3.0f) / static_cast<float>(T - 2), 1e-4);
 }
 
 // --- latent diffusion prior ---

@@ -164,6 +164,9 @@ void train_params_validate(const TrainParams& p) {
   if (!(p.geometric_height_weight >= 0 && p.geometric_height_weight <= 100))
     throw Error("train: geometric_height_weight must be in [0, 100], got " +
                 std::to_string(p.geometric_height_weight));
+  if (!(p.geometric_root_acceleration_weight >= 0 && p.geometric_root_acceleration_weight <= 100))
+    throw Error("train: geometric_root_acceleration_weight must be in [0, 100], got " +
+                std::to_string(p.geometric_root_acceleration_weight));
 }
 GenerateParams generate_params_default() { return GenerateParams(); }
 

@@ -9,7 +9,8 @@ namespace sinc {
 namespace detail {
 
 namespace {
-constexpr double kVelocityScale = 0.1;  // m/s errors weighted against metre errors
+constexpr double kVelocityScale = 0.1;       // m/s errors weighted against metre errors
+constexpr double kAccelerationScale = 0.01;  // m/s^2 errors likewise: 1 m/s^2 weighs as 1 cm
 
 // Rotation matrices [.., 3, 3] from 6D (first two rows), Gram-Schmidt as rotation_6d_to_matrix.
 torch::Tensor rotations_from_6d(const torch::Tensor& d6) {
@@ -87,7 +88,20 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto foot_speed = torch::stack(feet, -1);                                   // [B,T-1,4]
   auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
   auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
-  return position + kVelocityScale * velocity + weights.foot * foot;
+  auto total = position + kVelocityScale * velocity + weights.foot * foot;
+  if (weights.root_acceleration > 0 && T >= 3) {
+    // The root's acceleration: the positions' L1 lets the pelvis reach each frame's height by
+    // lurches (a squat that drops 15 cm in one frame); real pelvis paths are smooth.
+    auto root_acceleration = [&](const torch::Tensor& v) {
+      auto root = v.select(-2, 0);  // [B,T-1,3]: joint 0 is the root
+      return (root.narrow(1, 1, T - 2) - root.narrow(1, 0, T - 2)) * g.fps;
+    };
+    auto w_triples = w_pairs.narrow(1, 1, T - 2) * w_pairs.narrow(1, 0, T - 2);
+    auto accel = ((root_acceleration(v_pred) - root_acceleration(v_true)).abs().mean(-1) * w_triples).sum() /
+                 w_triples.sum().clamp_min(1.0);
+    total = total + weights.root_acceleration * kAccelerationScale * accel;
+  }
+  return total;
 }
 
 }  // namespace detail

@@ -57,7 +57,8 @@ LossSettings loss_settings_from(const TrainParams& p) {
                                              : TextRecon::Full;
   s.motion_mean = p.motion_latent == "mean";
   s.geometric_weight = p.geometric_weight;
-  s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight};
+  s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight,
+                       p.geometric_root_acceleration_weight};
   return s;
 }
 
