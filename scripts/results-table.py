@@ -121,17 +121,19 @@ def scores_of(data):
 
 def seed_table(loaded, seed_results):
     """Rows scored again after training from scratch with another seed: seed 0 / seed 1 cells."""
-    replicated = [(label, stem) for label, stem, folder, _ in ROWS
+    replicated = [(label, stem, folder) for label, stem, folder, _ in ROWS
                   if folder and os.path.exists(os.path.join(seed_results, stem + "-and.json"))]
     if not replicated:
         return []
+    folders = " ".join(dict.fromkeys(folder for _, _, folder in replicated))  # row 2 shares row 1's model
+    stems = " ".join(stem for _, stem, _ in replicated)
     out = ["", f"**Seed spread**: rows trained again from scratch with seed 1 (stage 1, VAE, prior: `SEED=1 "
-           f"OUT=models/ablations-seed1 scripts/train-ablations.sh single-only p05`), scored the same way "
-           f"(`MODELS=models/ablations-seed1 RESULTS={seed_results} scripts/eval-ablations.sh ...`). Each cell "
+           f"OUT=models/ablations-seed1 scripts/train-ablations.sh {folders}`), scored the same way "
+           f"(`MODELS=models/ablations-seed1 RESULTS={seed_results} scripts/eval-ablations.sh {stems}`). Each cell "
            "seed 0 / seed 1; a difference between rows smaller than a row's own seed-to-seed change is noise.",
            "", "| row | (a) TEMOS | (b) TEMOS | (c) TEMOS | (b) legs like A | (b) arm like B | (c) legs like A "
            "| (c) arm like B |", "|---|---|---|---|---|---|---|---|"]
-    for label, stem in replicated:
+    for label, stem, _ in replicated:
         a, b = scores_of(loaded[stem]), scores_of(load(os.path.join(seed_results, stem + "-and.json")))
         cells = []
         for key in ("single", "pairs", "unseen"):
