@@ -59,6 +59,12 @@ Motion straightened(const Motion& m) {
 }
 
 namespace {
+constexpr const char* kStraightSuffix = "#straight";  // id suffix of straightened_jogs' clips
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 // A made clip: the source's split, style and parts, a new id suffix, content, texts and motion.
 Clip derived_clip(const Clip& source, const std::string& id_suffix, const std::string& content,
                   std::vector<std::string> texts, Motion motion) {
@@ -75,7 +81,7 @@ std::vector<Clip> straightened_jogs(const std::vector<const Clip*>& clips) {
   std::vector<Clip> out;
   for (const Clip* c : clips)
     if (c->content == "jogLeftCircle4StepsRstart")
-      out.push_back(derived_clip(*c, "#straight", "jog", {"jog", "jog straight ahead", "jog in a straight line"},
+      out.push_back(derived_clip(*c, kStraightSuffix, "jog", {"jog", "jog straight ahead", "jog in a straight line"},
                                  straightened(c->motion)));
   return out;
 }
@@ -195,7 +201,12 @@ std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double sec
     if (!holds_two_cycles(c->motion.frames(), min_cycle_frames(kMinGaitCycleSeconds, c->motion.fps))) continue;
     const GaitCycle cycle = best_gait_cycle(c->motion);
     if (cycle.error > max_seam_m) continue;
-    out.push_back(derived_clip(*c, "#loop", c->content, c->texts, looped_gait(c->motion, cycle, seconds)));
+    Motion looped = looped_gait(c->motion, cycle, seconds);
+    // A straightened clip turns 0 in all but not within each cycle (its source's turn was not
+    // uniform): repeating its best cycle would jog a circle again (67-191 degrees in 6 s for the
+    // data's jogs), so the loop is straightened once more.
+    if (ends_with(c->id, kStraightSuffix)) looped = straightened(looped);
+    out.push_back(derived_clip(*c, "#loop", c->content, c->texts, std::move(looped)));
   }
   return out;
 }

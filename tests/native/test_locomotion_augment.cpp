@@ -178,6 +178,34 @@ TEST(LocomotionAugment, LoopedTurnKeepsTurning) {
   EXPECT_THROW(looped_gait(turn, GaitCycle{10, 50, 0}, 6.0), Error);
 }
 
+TEST(LocomotionAugment, AStraightenedJogStaysStraightWhenLooped) {
+  // A jog in place that goes straight for 1.2 s, then turns at 90 degrees per second (the data's
+  // jogs in a circle do not turn evenly): straightened, it turns 0 in all but each of its cycles
+  // still turns, so a loop of one cycle would circle again.
+  Clip jog;
+  jog.id = "j";
+  jog.content = "jogLeftCircle4StepsRstart";
+  jog.texts = {"jog in a circle to the left"};
+  jog.motion = Motion(48, 20.0);
+  for (int t = 0; t < 48; ++t) {
+    const double phase = 2 * M_PI * t / 16.0, heading = t < 24 ? 0.0 : M_PI / 2 * (t - 24) / 20.0;
+    jog.motion.set_rotation(t, 0, axis_rotation('z', heading) * axis_rotation('x', M_PI / 2));
+    jog.motion.set_rotation(t, SMPL_LEFT_HIP, axis_rotation('x', 0.4 * std::sin(phase)));
+    jog.motion.set_rotation(t, SMPL_RIGHT_HIP, axis_rotation('x', -0.4 * std::sin(phase)));
+    jog.motion.set_translation(t, Vec3(0, 0, 0.9));
+  }
+  const std::vector<Clip> straight = straightened_jogs({&jog});
+  ASSERT_EQ(straight.size(), 1u);
+  EXPECT_NEAR(figures(straight[0].motion).turn_deg, 0.0, 1.0);
+  const std::vector<Clip> looped = looped_gaits({&straight[0]}, 6.0);
+  ASSERT_EQ(looped.size(), 1u);
+  EXPECT_GE(looped[0].motion.seconds(), 6.0);
+  EXPECT_NEAR(figures(looped[0].motion).turn_deg, 0.0, 5.0);
+  // What the loop would do without the second straightening: repeat a turning cycle.
+  const Motion raw = looped_gait(straight[0].motion, best_gait_cycle(straight[0].motion), 6.0);
+  EXPECT_GT(std::abs(figures(raw).turn_deg), 20.0);
+}
+
 TEST(LocomotionAugment, OnlyShortGaitsAreLooped) {
   Clip run, wave, long_run;
   run.id = "r";
