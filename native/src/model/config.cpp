@@ -154,19 +154,15 @@ void train_params_validate(const TrainParams& p) {
   if (!(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60))
     throw Error("train: loop_gaits_seconds must be in [0, 60], got " + std::to_string(p.loop_gaits_seconds));
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
-  if (!(p.geometric_weight >= 0 && p.geometric_weight <= 100))
-    throw Error("train: geometric_weight must be in [0, 100], got " + std::to_string(p.geometric_weight));
-  if (!(p.geometric_foot_weight >= 0 && p.geometric_foot_weight <= 100))
-    throw Error("train: geometric_foot_weight must be in [0, 100], got " + std::to_string(p.geometric_foot_weight));
-  if (!(p.geometric_position_weight >= 0 && p.geometric_position_weight <= 100))
-    throw Error("train: geometric_position_weight must be in [0, 100], got " +
-                std::to_string(p.geometric_position_weight));
-  if (!(p.geometric_height_weight >= 0 && p.geometric_height_weight <= 100))
-    throw Error("train: geometric_height_weight must be in [0, 100], got " +
-                std::to_string(p.geometric_height_weight));
-  if (!(p.geometric_root_acceleration_weight >= 0 && p.geometric_root_acceleration_weight <= 100))
-    throw Error("train: geometric_root_acceleration_weight must be in [0, 100], got " +
-                std::to_string(p.geometric_root_acceleration_weight));
+  // The geometric losses' weights: each in [0, 100] (NaN fails too).
+  auto check_weight = [](const char* name, double w) {
+    if (!(w >= 0 && w <= 100)) throw Error(std::string("train: ") + name + " must be in [0, 100], got " + std::to_string(w));
+  };
+  check_weight("geometric_weight", p.geometric_weight);
+  check_weight("geometric_foot_weight", p.geometric_foot_weight);
+  check_weight("geometric_position_weight", p.geometric_position_weight);
+  check_weight("geometric_height_weight", p.geometric_height_weight);
+  check_weight("geometric_root_acceleration_weight", p.geometric_root_acceleration_weight);
 }
 GenerateParams generate_params_default() { return GenerateParams(); }
 
