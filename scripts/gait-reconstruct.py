@@ -4,7 +4,8 @@ through the motion encoder (latent mean) and decoder, with the gait figures of s
 for the real take and its reconstruction. A reconstruction that swings less than the real take
 says the VAE lost the gait; one that swings fully while generated motion does not says the
 text side (the prior) is the limit. "walk-circle" rows: the test walks bent onto a 75 °/s circle
-(sinc.bent_onto_circle, as training makes its circles).
+(sinc.bent_onto_circle, as training makes its circles); "jog-straight" rows: the test split's
+circle jogs straightened (sinc.straightened, as --straight-jogs makes the training's "jog").
 
     PYTHONPATH=python /usr/bin/python3 scripts/gait-reconstruct.py [--model M.sinc ...] [--takes 8]
 """
@@ -16,7 +17,9 @@ import numpy as np
 
 import sinc
 
-CONTENTS = ["walk", "run", "walk-back", "walk-circle"]
+CONTENTS = ["walk", "run", "walk-back", "walk-circle", "jog-straight"]
+# made gaits: the real content they are made from
+SOURCE_CONTENT = {"walk-circle": "walk", "jog-straight": "jogLeftCircle4StepsRstart"}
 # "walk-circle": the test walks bent onto a circle at this rate, as --augment-locomotion makes them
 CIRCLE_DEGREES_PER_SECOND = 75.0
 FIGURES = ["thigh_swing_deg", "cadence", "stance_slip"]
@@ -36,15 +39,17 @@ def main() -> int:
     for path in args.model or [None]:
         model = sinc.load_model(path)
         for content in CONTENTS:
-            circle = content == "walk-circle"
-            clips = sinc.dataset_clips(args.data, split="test", contents=["walk" if circle else content])[:args.takes]
+            source = SOURCE_CONTENT.get(content, content)
+            clips = sinc.dataset_clips(args.data, split="test", contents=[source])[:args.takes]
             real, rec = [], []
             for c in clips:
                 motion = sinc.resample(c["motion"], model.fps)
                 frames = min(motion.frames, int(round(args.seconds * model.fps)))
                 motion = motion.slice(0, frames)
-                if circle:
+                if content == "walk-circle":
                     motion = sinc.bent_onto_circle(motion, CIRCLE_DEGREES_PER_SECOND)
+                elif content == "jog-straight":
+                    motion = sinc.straightened(motion)
                 real.append(sinc.gait_figures(motion))
                 rec.append(sinc.gait_figures(sinc.reconstruct(motion, model)))
             if not clips:
