@@ -6,6 +6,12 @@
 
 namespace sinc {
 
+double root_heading(const Mat3& global_orientation) {
+  Vec3 f = global_orientation * Vec3::UnitZ();
+  if (std::hypot(f.x(), f.y()) < 1e-3) f = global_orientation * Vec3::UnitY();  // lying flat: the body's up axis
+  return std::atan2(f.y(), f.x());
+}
+
 namespace {
 // Heading rotation R (about world Z) removed from every frame. The reference (TEMOS smplvelp)
 // zeroes the x, y components of the frame-0 axis-angle and adds pi/2 to z; that is not
@@ -13,12 +19,13 @@ namespace {
 // error on a round trip), so we take the exact heading of the body's forward direction
 // (rest +Z) instead, with the reference's canonical facing at heading 0: R = Rz(phi + pi),
 // phi the forward direction's angle. The canonical body faces world -X at frame 0.
-Mat3 canonical_rotation(const Motion& m) {
-  const Mat3 G = m.rotation(0, 0);
-  Vec3 f = G * Vec3::UnitZ();
-  if (std::hypot(f.x(), f.y()) < 1e-3) f = G * Vec3::UnitY();  // lying flat: use the body's up axis
-  const double phi = std::atan2(f.y(), f.x());
-  return axis_rotation('Z', phi + M_PI);
+Mat3 canonical_rotation(const Motion& m) { return axis_rotation('Z', root_heading(m.rotation(0, 0)) + M_PI); }
+
+// The ground-plane vector (x, y) turned by `angle` about Z.
+void rotate_ground(double angle, double& x, double& y) {
+  const double c = std::cos(angle), s = std::sin(angle), rx = c * x - s * y;
+  y = s * x + c * y;
+  x = rx;
 }
 }  // namespace
 
@@ -39,7 +46,7 @@ Motion canonicalize(const Motion& m) {
   return out;
 }
 
-std::vector<float> motion_to_features(const Motion& m_in) {
+std::vector<float> motion_to_features(const Motion& m_in, RootVelocityFrame frame) {
   check(m_in.num_joints >= 22, "motion_to_features: motion needs 22 joints");
   const Motion m = canonicalize(m_in);
   const int T = m.frames();
@@ -52,8 +59,10 @@ std::vector<float> motion_to_features(const Motion& m_in) {
       row[1] = row[2] = 0.f;
     } else {
       const Vec3 q = m.translation(t - 1);
-      row[1] = static_cast<float>(p.x() - q.x());
-      row[2] = static_cast<float>(p.y() - q.y());
+      double dx = p.x() - q.x(), dy = p.y() - q.y();
+      if (frame == RootVelocityFrame::Heading) rotate_ground(-root_heading(m.rotation(t, 0)), dx, dy);
+      row[1] = static_cast<float>(dx);
+      row[2] = static_cast<float>(dy);
     }
     for (int j = 0; j < 22; ++j) {
       const Vec6 d = matrix_to_6d(m.rotation(t, j));
@@ -63,7 +72,7 @@ std::vector<float> motion_to_features(const Motion& m_in) {
   return f;
 }
 
-Motion features_to_motion(const float* features, int frames, double fps) {
+Motion features_to_motion(const float* features, int frames, double fps, RootVelocityFrame frame) {
   check(frames > 0, "features_to_motion: no frames");
   check(features != nullptr, "features_to_motion: null feature pointer");
   Motion m(frames, fps, 22);
@@ -72,16 +81,18 @@ Motion features_to_motion(const float* features, int frames, double fps) {
     const float* row = &features[static_cast<size_t>(t) * kFeatureDim];
     for (int k = 0; k < kFeatureDim; ++k)
       if (!std::isfinite(row[k])) throw Error("features_to_motion: non-finite feature at frame " + std::to_string(t));
-    if (t > 0) {
-      x += row[1];
-      y += row[2];
-    }
-    m.set_translation(t, Vec3(x, y, row[0]));
     for (int j = 0; j < 22; ++j) {
       Vec6 d;
       for (int k = 0; k < 6; ++k) d[k] = row[3 + j * 6 + k];
       m.set_rotation(t, j, rotation_6d_to_matrix(d));
     }
+    if (t > 0) {
+      double dx = row[1], dy = row[2];
+      if (frame == RootVelocityFrame::Heading) rotate_ground(root_heading(m.rotation(t, 0)), dx, dy);
+      x += dx;
+      y += dy;
+    }
+    m.set_translation(t, Vec3(x, y, row[0]));
   }
   return m;
 }

@@ -71,6 +71,50 @@ TEST(Features, InverseGivesCanonicalMotion) {
   for (size_t i = 0; i < f1.size(); ++i) EXPECT_NEAR(f1[i], f2[i], 1e-5);
 }
 
+// Root velocity in each frame's heading frame: the inverse recovers the same motion, the speed
+// is the same, and a walk bent onto a circle (the heading turning at a constant rate) keeps a
+// near-constant velocity where the world-frame one turns through every direction.
+TEST(Features, HeadingFrameRootVelocityRoundTripsAndStaysConstantOnACircle) {
+  for (unsigned seed = 0; seed < 3; ++seed) {
+    const Motion m = random_motion(40, seed, 0.9 * seed);
+    const auto f = motion_to_features(m, RootVelocityFrame::Heading);
+    const auto fw = motion_to_features(m);
+    const Motion back = features_to_motion(f.data(), 40, 20.0, RootVelocityFrame::Heading);
+    const auto P = forward_kinematics(canonicalize(m)), Q = forward_kinematics(back);
+    for (size_t i = 0; i < P.size(); ++i) ASSERT_NEAR((P[i] - Q[i]).norm(), 0.0, 1e-5) << seed;
+    for (int t = 1; t < 40; ++t) {
+      const float* a = &f[t * kFeatureDim];
+      const float* b = &fw[t * kFeatureDim];
+      EXPECT_NEAR(std::hypot(a[1], a[2]), std::hypot(b[1], b[2]), 1e-6);
+      for (int k = 3; k < kFeatureDim; ++k) ASSERT_EQ(a[k], b[k]);  // only the velocity differs
+      EXPECT_EQ(a[0], b[0]);
+    }
+  }
+  // A body walking a circle of radius 2 m, facing along its path, turning 90 degrees per second.
+  const int T = 80;
+  Motion circle(T, 20.0);
+  const double rest_heading = root_heading(y_up_to_z_up());
+  for (int t = 0; t < T; ++t) {
+    const double a = 0.5 * M_PI * t / 20.0;
+    circle.set_translation(t, Vec3(2 * std::cos(a), 2 * std::sin(a), 0.9));
+    // Facing along the path's tangent (-sin a, cos a): heading a + pi/2.
+    circle.set_rotation(t, 0, axis_rotation('Z', a + M_PI / 2 - rest_heading) * y_up_to_z_up());
+  }
+  const auto h = motion_to_features(circle, RootVelocityFrame::Heading);
+  const auto w = motion_to_features(circle);
+  double h_spread = 0, w_spread = 0;
+  for (int t = 2; t < T; ++t)
+    for (int k : {1, 2}) {
+      h_spread = std::max(h_spread, static_cast<double>(std::abs(h[t * kFeatureDim + k] - h[1 * kFeatureDim + k])));
+      w_spread = std::max(w_spread, static_cast<double>(std::abs(w[t * kFeatureDim + k] - w[1 * kFeatureDim + k])));
+    }
+  const double step = 2 * 0.5 * M_PI / 20.0;  // 0.157 m per frame
+  EXPECT_LT(h_spread, 1e-3 * step);
+  EXPECT_GT(w_spread, step);
+  // Its length is the chord of one frame's arc.
+  EXPECT_NEAR(std::hypot(h[5 * kFeatureDim + 1], h[5 * kFeatureDim + 2]), 2 * 2 * std::sin(0.5 * M_PI / 40.0), 1e-5);
+}
+
 TEST(Features, NormalizerRoundTrip) {
   std::vector<std::vector<float>> sets = {motion_to_features(random_motion(30, 1, 0.1)),
                                           motion_to_features(random_motion(20, 2, 2.0))};

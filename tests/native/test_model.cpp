@@ -19,6 +19,7 @@
 #include "sinc/features.h"
 #include "sinc/foot_contact.h"
 #include "sinc/kinematics.h"
+#include "sinc/locomotion_augment.h"
 #include "sinc/model.h"
 #include "sinc/skeleton.h"
 
@@ -443,6 +444,17 @@ TEST_F(ModelTest, InitFromStartsAtTheCheckpointsWeights) {
   EXPECT_EQ(pe.config().name, "tiny-text-pe");
   EXPECT_EQ(sinc::Model::load(ft.out_dir + "/model.sinc", tiny_vectors()).config().text_positional_encoding,
             with_pe.text_positional_encoding);
+  // A new root-velocity frame: the weights carry over, the normaliser refits the velocity's two
+  // channels only, and the result (saved and loaded) decodes in the new frame.
+  sinc::ModelConfig heading = tiny_config();
+  heading.root_velocity = sinc::RootVelocityFrame::Heading;
+  ft.out_dir = temp_dir("init-heading");
+  sinc::Model turned = sinc::train_model(data, heading, ft, tiny_vectors());
+  const auto loaded = sinc::Model::load(ft.out_dir + "/model.sinc", tiny_vectors());
+  EXPECT_EQ(loaded.config().root_velocity, sinc::RootVelocityFrame::Heading);
+  for (int k = 0; k < sinc::kFeatureDim; ++k)
+    if (k != 1 && k != 2) EXPECT_EQ(source.normalizer().mean[k], turned.normalizer().mean[k]) << k;
+  EXPECT_NE(source.normalizer().mean[1], turned.normalizer().mean[1]);
   sinc::ModelConfig other = tiny_config();
   other.name = "tiny-wide";
   other.ff_size = 256;
@@ -462,6 +474,19 @@ TEST_F(ModelTest, ConfigTextRoundTripAndErrors) {
   EXPECT_THROW(sinc::model_config_from_text("latent_dim 100\nnum_heads 3\n", "x"), sinc::Error);
   EXPECT_THROW(sinc::model_config_from_text("bogus 1\n", "x"), sinc::Error);
   EXPECT_THROW(sinc::model_config_from_text("fps abc\n", "x"), sinc::Error);
+  // The root velocity's frame: absent = world (every older checkpoint), written only when heading.
+  EXPECT_EQ(back.root_velocity, sinc::RootVelocityFrame::World);
+  EXPECT_EQ(sinc::model_config_to_text(ref).find("root_velocity"), std::string::npos);
+  auto heading = ref;
+  heading.root_velocity = sinc::RootVelocityFrame::Heading;
+  EXPECT_EQ(sinc::model_config_from_text(sinc::model_config_to_text(heading), "h").root_velocity,
+            sinc::RootVelocityFrame::Heading);
+  try {
+    sinc::model_config_from_text("root_velocity local\n", "cfg");
+    FAIL() << "an unknown frame must be refused";
+  } catch (const sinc::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'world' or 'heading'"), std::string::npos) << e.what();
+  }
   // Reference size is about 16M parameters (SPEC §4).
   sinc::Model big(ref, tiny_vectors());
   EXPECT_GT(big.parameter_count(), 12000000);
@@ -740,6 +765,34 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   EXPECT_NEAR(accel_cost(high), 0.f, 1e-5);
   // Per-frame L1 over x, y, z (mean of 3) of 40 m/s^2 on 2 of T - 2 frames, at 0.01 per m/s^2.
   EXPECT_NEAR(accel_cost(lurch), 0.01f * (2.0f * 40.0f / 3.0f) / static_cast<float>(T - 2), 1e-4);
+}
+
+// Heading-relative root velocity features turn back into the world-frame ones inside the loss,
+// so the geometric terms see the same world motion in either frame.
+TEST_F(ModelTest, GeometricLossTurnsHeadingFrameVelocityToTheWorld) {
+  sinc::Dataset data = tiny_dataset();
+  const sinc::Motion m = sinc::bent_onto_circle(data.clips[0].motion, 80.0);
+  auto as_tensor = [&](std::vector<float> f) {
+    return torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+  };
+  const auto world = as_tensor(sinc::motion_to_features(m));
+  const auto heading = as_tensor(sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading));
+  sinc::Normalizer identity;
+  identity.mean.assign(sinc::kFeatureDim, 0.f);
+  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
+  const auto gw = sinc::detail::geometry_make(identity, 20.0, torch::kCPU);
+  const auto gh = sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+  EXPECT_GT((heading.narrow(-1, 1, 2) - world.narrow(-1, 1, 2)).abs().max().item<float>(), 0.01f);
+  EXPECT_LT((sinc::detail::root_ground_displacement(heading, gh) - world.narrow(-1, 1, 2)).abs().max().item<float>(),
+            1e-5f);
+  auto valid = torch::ones({1, m.frames()}, torch::kBool);
+  auto contacts = torch::zeros({1, m.frames(), sinc::kNumContacts});  // the foot term charges speed, not error
+  auto off = [](torch::Tensor f) {
+    f.narrow(-1, 1, 1).add_(0.02);  // the root drifting 0.4 m/s along one axis
+    return f;
+  };
+  EXPECT_NEAR(sinc::detail::geometric_loss(heading, heading, contacts, valid, gh).item<float>(), 0.f, 1e-6);
+  EXPECT_GT(sinc::detail::geometric_loss(off(heading.clone()), heading, contacts, valid, gh).item<float>(), 1e-3f);
 }
 
 // --- latent diffusion prior ---

@@ -49,6 +49,9 @@ struct ModelConfig {
   // decoder was trained on latent means alone decodes samples far from them poorly; its
   // measured best scale is stored here (generate's `temperature` overrides it).
   double sample_temperature = 1.0;
+  // The frame of the root's ground velocity features (sinc/features.h); World for every model
+  // trained before Heading existed (a config text without the key means World).
+  RootVelocityFrame root_velocity = RootVelocityFrame::World;
   // Latent diffusion prior (model/latent_prior.cpp): z is sampled by a denoiser conditioned on
   // the text's Gaussian instead of from the Gaussian itself. 0 = none (the TEMOS/SINC sampling;
   // also what a config text without the key means). Trained after the VAE by train_latent_prior.
@@ -68,6 +71,9 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
 // "default", "reference", or else a config file's path (what `--config` accepts).
 ModelConfig model_config_by_name(const std::string& name_or_path);
 std::string model_config_to_text(const ModelConfig& c);
+// "world" or "heading" (the config key root_velocity, sinc-train's --root-velocity); else Error
+// naming `where`.
+RootVelocityFrame root_velocity_frame_from_name(const std::string& name, const std::string& where);
 
 // Training settings. Defaults live here only; the sinc-train tool reads them.
 struct TrainParams {

@@ -174,7 +174,7 @@ Sample SampleMaker::make(int index, std::mt19937_64& rng, const Normalizer& norm
     s.synthetic = true;
   }
   s.frames = motion.frames();
-  s.features = motion_to_features(motion);
+  s.features = motion_to_features(motion, settings_.root_velocity);
   s.contacts = foot_contact_labels(joint_track_from_motion(motion));
   if (norm.valid()) norm.apply(s.features.data(), s.frames);
   return s;

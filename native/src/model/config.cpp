@@ -51,6 +51,8 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "max_frames " << c.max_frames << "\n"
     << "contact_outputs " << c.contact_outputs << "\n"
     << "sample_temperature " << c.sample_temperature << "\n";
+  if (c.root_velocity == RootVelocityFrame::Heading)  // absent = world: older files stay byte-identical
+    s << "root_velocity heading\n";
   if (c.prior_hidden > 0)  // absent = no prior: files without one stay byte-identical
     s << "prior_hidden " << c.prior_hidden << "\n"
       << "prior_blocks " << c.prior_blocks << "\n"
@@ -81,6 +83,12 @@ void config_validate(const ModelConfig& c, const std::string& where) {
   if (!(c.prior_guidance >= 0 && c.prior_guidance <= 20)) bad("prior_guidance", "must be in [0, 20]");
 }
 }  // namespace
+
+RootVelocityFrame root_velocity_frame_from_name(const std::string& name, const std::string& where) {
+  if (name == "world") return RootVelocityFrame::World;
+  if (name == "heading") return RootVelocityFrame::Heading;
+  throw Error(where + ": root_velocity must be 'world' or 'heading', got '" + name + "'");
+}
 
 ModelConfig model_config_by_name(const std::string& name_or_path) {
   if (name_or_path == "default") return model_config_default();
@@ -116,6 +124,7 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
       else if (key == "max_frames") c.max_frames = std::stoi(value);
       else if (key == "contact_outputs") c.contact_outputs = std::stoi(value);
       else if (key == "sample_temperature") c.sample_temperature = std::stod(value);
+      else if (key == "root_velocity") c.root_velocity = root_velocity_frame_from_name(value, where);
       else if (key == "prior_hidden") c.prior_hidden = std::stoi(value);
       else if (key == "prior_blocks") c.prior_blocks = std::stoi(value);
       else if (key == "prior_sample_steps") c.prior_sample_steps = std::stoi(value);

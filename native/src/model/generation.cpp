@@ -16,14 +16,14 @@ namespace sinc {
 namespace {
 // Decoder output [B,T,135 + C] -> motions; contact probabilities (frames * 4 each) when C > 0.
 std::vector<Motion> features_to_motions(const torch::Tensor& out, const Normalizer& norm, double fps,
-                                        std::vector<std::vector<float>>* contacts) {
+                                        RootVelocityFrame frame, std::vector<std::vector<float>>* contacts) {
   auto cpu = out.to(torch::kCPU).narrow(-1, 0, kFeatureDim).contiguous();
   const int64_t B = cpu.size(0), T = cpu.size(1);
   std::vector<Motion> motions;
   for (int64_t i = 0; i < B; ++i) {
     std::vector<float> f(cpu[i].data_ptr<float>(), cpu[i].data_ptr<float>() + T * kFeatureDim);
     norm.inverse(f.data(), static_cast<int>(T));
-    motions.push_back(features_to_motion(f.data(), static_cast<int>(T), fps));
+    motions.push_back(features_to_motion(f.data(), static_cast<int>(T), fps, frame));
   }
   if (contacts) {
     contacts->clear();
@@ -58,7 +58,7 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
     auto valid = torch::ones({B, frames}, torch::TensorOptions().dtype(torch::kBool).device(impl_->device));
     out = impl_->vae->decoder->forward(zt, valid, false);
   }
-  return features_to_motions(out, impl_->normalizer, impl_->config.fps, contacts);
+  return features_to_motions(out, impl_->normalizer, impl_->config.fps, impl_->config.root_velocity, contacts);
 }
 
 std::vector<Motion> Model::generate(const GenerateParams& p) const {

@@ -23,8 +23,9 @@ torch::Tensor rotations_from_6d(const torch::Tensor& d6) {
 }
 }  // namespace
 
-Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device) {
+Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device, RootVelocityFrame root_velocity) {
   Geometry g;
+  g.root_velocity = root_velocity;
   g.mean = torch::from_blob(const_cast<float*>(norm.mean.data()), {kFeatureDim}, torch::kFloat32).clone().to(device);
   g.scale = (torch::from_blob(const_cast<float*>(norm.std.data()), {kFeatureDim}, torch::kFloat32).clone() +
              Normalizer::kEps).to(device);
@@ -53,6 +54,21 @@ torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g) {
   return torch::stack(pos, -2);
 }
 
+torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geometry& g) {
+  auto d = features.narrow(-1, 1, 2);
+  if (g.root_velocity == RootVelocityFrame::World) return d;
+  // root_heading (features.cpp): the root's forward axis (rest +Z, the matrix's third column)
+  // on the ground, its up axis (second column) when lying flat.
+  auto R = rotations_from_6d(features.narrow(-1, 3, 6));  // [B,T,3,3]
+  auto ground = [&](int column) { return R.select(-1, column).narrow(-1, 0, 2); };
+  auto forward = ground(2), up = ground(1);
+  auto flat = forward.norm(2, -1, true) < 1e-3;
+  auto f = torch::where(flat, up, forward);
+  f = f / f.norm(2, -1, true).clamp_min(1e-8);
+  auto c = f.select(-1, 0), s = f.select(-1, 1), x = d.select(-1, 0), y = d.select(-1, 1);
+  return torch::stack({c * x - s * y, s * x + c * y}, -1);
+}
+
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
                              const GeometricWeights& weights) {
@@ -72,7 +88,7 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto world_velocity = [&](const torch::Tensor& f, const torch::Tensor& p) {
     const int64_t T = p.size(1);
     auto local = p.narrow(1, 1, T - 1) - p.narrow(1, 0, T - 1);
-    auto root = torch::cat({f.narrow(1, 1, T - 1).narrow(-1, 1, 2),
+    auto root = torch::cat({root_ground_displacement(f.narrow(1, 1, T - 1), g),
                             f.narrow(1, 1, T - 1).narrow(-1, 0, 1) - f.narrow(1, 0, T - 1).narrow(-1, 0, 1)}, -1);
     return (local + root.unsqueeze(-2)) * g.fps;  // [B,T-1,22,3] m/s
   };

@@ -224,10 +224,15 @@ struct Geometry {
   torch::Tensor mean, scale;  // [135]: features = normalised * scale + mean
   torch::Tensor offsets;      // [22,3] rest offsets (Y up)
   double fps = 20.0;
+  RootVelocityFrame root_velocity = RootVelocityFrame::World;  // the frame of feature channels 1, 2
 };
-Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device);
+Geometry geometry_make(const Normalizer& norm, double fps, torch::Device device,
+                       RootVelocityFrame root_velocity = RootVelocityFrame::World);
 // Root-relative joint positions [B,T,22,3] of un-normalised features [B,T,>=135].
 torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g);
+// The root's ground displacement per frame [B,T,2] in the canonical world frame (channels 1, 2,
+// turned by each frame's root heading when they are heading-relative; sinc/features.h).
+torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geometry& g);
 // The terms' weights inside geometric_loss (TrainParams::geometric_*_weight).
 struct GeometricWeights {
   double position = 1.0;  // L1 of root-relative joint positions (m)

@@ -117,10 +117,10 @@ std::string json_list(const std::vector<std::string>& v) {
 }
 
 // Normaliser statistics over whole clips at the model's frame rate.
-Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps) {
+Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps, RootVelocityFrame frame) {
   std::vector<std::vector<float>> features;
   for (const Clip* c : clips)
-    features.push_back(motion_to_features(at_fps(c->motion, fps)));
+    features.push_back(motion_to_features(at_fps(c->motion, fps), frame));
   return Normalizer::fit(features);
 }
 }  // namespace
@@ -173,13 +173,6 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion,
                                                           params.loop_gaits_seconds, params.straight_jogs, params.seed,
                                                           augmented);
-  detail::SampleMaker train_set(train_clips, settings, labeler);
-  std::unique_ptr<detail::SampleMaker> val_set;
-  if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
-  log_message(SINC_LOG_INFO, "train: " + std::to_string(train_set.size()) + " train clips (" +
-                                 std::to_string(train_set.clips_with_partners()) + " with compatible partners), " +
-                                 std::to_string(val_clips.size()) + " val clips");
-
   const bool resuming = params.resume && std::filesystem::exists(model_path) &&
                         std::filesystem::exists(state_path) && std::filesystem::exists(optim_path);
   ResumeState state;
@@ -197,16 +190,39 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     ModelConfig seeded = model.config();
     seeded.name = config.name;
     seeded.text_positional_encoding = config.text_positional_encoding;
+    seeded.root_velocity = config.root_velocity;  // a new frame refits its two channels below
     if (model_config_to_text(seeded) != model_config_to_text(config))
       throw Error("train: --init-from " + params.init_from + " has config '" + model.config().name +
                   "', which differs from the config asked for ('" + config.name + "')");
+    const bool new_frame = model.config().root_velocity != seeded.root_velocity;
     model.impl().config = seeded;
     model.impl().vae->text_encoder->positional_encoding = seeded.text_positional_encoding;
+    if (new_frame) {
+      // Only the root velocity's two channels change meaning: the rest keep their statistics.
+      Normalizer norm = model.impl().normalizer;
+      const Normalizer fitted = fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips,
+                                               seeded.fps, seeded.root_velocity);
+      for (int k : {1, 2}) {
+        norm.mean[k] = fitted.mean[k];
+        norm.std[k] = fitted.std[k];
+      }
+      model.set_normalizer(norm);
+      log_message(SINC_LOG_INFO, "train: root velocity features changed frame; their normaliser channels refitted");
+    }
   }
   // A new model fits the normaliser; a resumed or initialised one keeps the statistics its
   // weights were trained with.
   if (!resuming && !initialising) model.set_normalizer(
-      fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips, config.fps));
+      fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips, config.fps, config.root_velocity));
+  // Features in the frame of the model trained (a resumed model's own, whatever --config says).
+  settings.root_velocity = model.config().root_velocity;
+  detail::SampleMaker train_set(train_clips, settings, labeler);
+  std::unique_ptr<detail::SampleMaker> val_set;
+  if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
+  log_message(SINC_LOG_INFO, "train: " + std::to_string(train_set.size()) + " train clips (" +
+                                 std::to_string(train_set.clips_with_partners()) + " with compatible partners), " +
+                                 std::to_string(val_clips.size()) + " val clips");
+
   auto& impl = model.impl();
   impl.vae->to(device);
   impl.device = device;
@@ -233,7 +249,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                                    std::to_string(params.learning_rate));
   }
   const Normalizer& norm = impl.normalizer;
-  const detail::Geometry geometry = detail::geometry_make(norm, config.fps, device);
+  const detail::Geometry geometry = detail::geometry_make(norm, config.fps, device, model.config().root_velocity);
   detail::LossSettings loss_settings = base_loss_settings;
   loss_settings.geometry = &geometry;
 

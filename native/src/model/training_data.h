@@ -19,6 +19,7 @@ struct SampleSettings {
   double p_synthetic = 0.5;
   bool random_compose = false;
   bool crop_from_start = false;  // crops begin at the clip's first frame (see TrainParams)
+  RootVelocityFrame root_velocity = RootVelocityFrame::World;  // the model's feature frame
   std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels, unordered
 };
 

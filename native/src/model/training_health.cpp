@@ -73,7 +73,7 @@ std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
         const int start = room * k / (kProbeOffsets - 1);
         crops.push_back(clip.slice(start, start + probe.crop_frames));
         Sample smp;
-        smp.features = motion_to_features(crops.back());
+        smp.features = motion_to_features(crops.back(), impl.config.root_velocity);
         smp.frames = probe.crop_frames;
         impl.normalizer.apply(smp.features.data(), smp.frames);
         samples.push_back(std::move(smp));

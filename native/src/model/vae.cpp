@@ -178,7 +178,7 @@ std::vector<float> Model::encode_motion_mean(const std::vector<Motion>& motions)
           "encode_motion_mean: motion has " + std::to_string(m.frames()) + " frames, must be in [1, " +
               std::to_string(impl_->config.max_frames) + "]");
     detail::Sample s;
-    s.features = motion_to_features(m);
+    s.features = motion_to_features(m, impl_->config.root_velocity);
     s.frames = m.frames();
     impl_->normalizer.apply(s.features.data(), s.frames);
     samples.push_back(std::move(s));

@@ -39,7 +39,7 @@ void usage() {
                "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
-               "         [--init-from MODEL.sinc] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
+               "         [--init-from MODEL.sinc] [--root-velocity world|heading] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
                "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A]]\n"
                "         [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   });
   try {
     sinc::TrainParams params = sinc::train_params_default();
-    std::string config_name = "default", data_path;
+    std::string config_name = "default", data_path, root_velocity;
     bool plot_only = false;  // redraw DIR/loss-curve.png from DIR/train.jsonl (e.g. mid-run)
     for (sinc_tools::Args args(argc, argv); args.next();) {
       const std::string a = args.flag();
@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
       else if (a == "--straight-jogs") params.straight_jogs = true;
       else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
       else if (a == "--init-from") params.init_from = args.value();
+      else if (a == "--root-velocity") root_velocity = args.value();
       else if (a == "--learning-rate") params.learning_rate = args.number();
       else if (a == "--checkpoint-minutes") params.checkpoint_minutes = args.number();
       else if (a == "--resume") params.resume = true;
@@ -118,6 +119,7 @@ int main(int argc, char** argv) {
     if (!(params.p_synthetic >= 0 && params.p_synthetic <= 1)) throw sinc::Error("--p-synthetic must be in [0, 1]");
 
     sinc::ModelConfig config = sinc::model_config_by_name(config_name);
+    if (!root_velocity.empty()) config.root_velocity = sinc::root_velocity_frame_from_name(root_velocity, "--root-velocity");
     sinc::Dataset data = sinc::dataset_load(data_path);
     auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
     std::fprintf(stderr, "data %s: %zu clips at %.1f fps; word vectors: %d words\n", data_path.c_str(),
