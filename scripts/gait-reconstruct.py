@@ -6,6 +6,10 @@ says the VAE lost the gait; one that swings fully while generated motion does no
 text side (the prior) is the limit. "walk-circle" rows: the test walks bent onto a 75 °/s circle
 (sinc.bent_onto_circle, as training makes its circles); "jog-straight" rows: the test split's
 circle jogs straightened (sinc.straightened, as --straight-jogs makes the training's "jog").
+The last column is the root's path: the reconstruction's mean ground-velocity error (m/s) and its
+mean "crab" error (the angle between the pelvis' velocity and the body's facing, reconstruction
+against real, degrees) while the real pelvis moves faster than 0.3 m/s; a body whose path drifts
+sideways against its facing slides its stance foot.
 
     PYTHONPATH=python /usr/bin/python3 scripts/gait-reconstruct.py [--model M.sinc ...] [--takes 8]
 """
@@ -23,6 +27,30 @@ SOURCE_CONTENT = {"walk-circle": "walk", "jog-straight": "jogLeftCircle4StepsRst
 # "walk-circle": the test walks bent onto a circle at this rate, as --augment-locomotion makes them
 CIRCLE_DEGREES_PER_SECOND = 75.0
 FIGURES = ["thigh_swing_deg", "cadence", "stance_slip"]
+LEFT_HIP, RIGHT_HIP = 1, 2
+
+
+def facing(motion):
+    """The body's facing angle per frame (radians) from the hips: forward = (left - right) x up."""
+    p = sinc.forward_kinematics(motion)
+    lr = p[:, LEFT_HIP, :2] - p[:, RIGHT_HIP, :2]
+    return np.arctan2(-lr[:, 0], lr[:, 1])
+
+
+def root_path_errors(real, reconstructed):
+    """(mean ground-velocity error m/s, mean crab-angle error degrees) of the reconstruction,
+    both motions canonical (the reconstruction is decoded in the canonical frame)."""
+    def velocity_and_crab(m):
+        v = np.diff(np.asarray(m.trans)[:, :2], axis=0) * m.fps
+        crab = np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0]) - facing(m)[1:])))
+        return v, crab
+    v_real, crab_real = velocity_and_crab(real)
+    v_rec, crab_rec = velocity_and_crab(reconstructed)
+    moving = np.linalg.norm(v_real, axis=1) > 0.3
+    if not moving.any():
+        return float("nan"), float("nan")
+    crab_error = np.abs(np.angle(np.exp(1j * (crab_rec - crab_real))))[moving]
+    return float(np.linalg.norm(v_real - v_rec, axis=1)[moving].mean()), float(np.degrees(crab_error).mean())
 
 
 def main() -> int:
@@ -34,14 +62,16 @@ def main() -> int:
                                                    "dataset-20fps.bin"))
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
-    print("| model | content | real swing ° / cadence / slip | reconstructed swing ° / cadence / slip |")
-    print("|---|---|---|---|")
-    for path in args.model or [None]:
-        model = sinc.load_model(path)
+    print("| model | content | real swing ° / cadence / slip | reconstructed swing ° / cadence / slip "
+          "| root velocity error m/s / crab error ° |")
+    print("|---|---|---|---|---|")
+    for model_path in args.model or [None]:
+        model = sinc.load_model(model_path)
+        path_name = model_path or "default"
         for content in CONTENTS:
             source = SOURCE_CONTENT.get(content, content)
             clips = sinc.dataset_clips(args.data, split="test", contents=[source])[:args.takes]
-            real, rec = [], []
+            real, rec, path = [], [], []
             for c in clips:
                 motion = sinc.resample(c["motion"], model.fps)
                 frames = min(motion.frames, int(round(args.seconds * model.fps)))
@@ -50,12 +80,17 @@ def main() -> int:
                     motion = sinc.bent_onto_circle(motion, CIRCLE_DEGREES_PER_SECOND)
                 elif content == "jog-straight":
                     motion = sinc.straightened(motion)
+                motion = sinc.canonicalize(motion)
+                reconstructed = sinc.reconstruct(motion, model)
                 real.append(sinc.gait_figures(motion))
-                rec.append(sinc.gait_figures(sinc.reconstruct(motion, model)))
+                rec.append(sinc.gait_figures(reconstructed))
+                path.append(root_path_errors(motion, reconstructed))
             if not clips:
                 continue
             cell = lambda rows: " / ".join(f"{np.nanmean([r[k] for r in rows]):.2f}" for k in FIGURES)
-            print(f"| {path or 'default'} | {content} ({len(clips)}) | {cell(real)} | {cell(rec)} |")
+            velocity_error, crab_error = np.nanmean(np.array(path), axis=0)
+            print(f"| {path_name} | {content} ({len(clips)}) | {cell(real)} | {cell(rec)} "
+                  f"| {velocity_error:.3f} / {crab_error:.1f} |")
     return 0
 
 
