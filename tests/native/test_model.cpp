@@ -793,6 +793,14 @@ TEST_F(ModelTest, GeometricLossTurnsHeadingFrameVelocityToTheWorld) {
   };
   EXPECT_NEAR(sinc::detail::geometric_loss(heading, heading, contacts, valid, gh).item<float>(), 0.f, 1e-6);
   EXPECT_GT(sinc::detail::geometric_loss(off(heading.clone()), heading, contacts, valid, gh).item<float>(), 1e-3f);
+  // The same bent knee costs the same in either frame (the loss sees one world motion).
+  auto bent_knee = [](torch::Tensor f) {
+    f.narrow(-1, 3 + 6 * 4, 6).add_(0.3);
+    return f;
+  };
+  contacts.fill_(1.0f);  // the planted-foot term too: world foot speeds
+  EXPECT_NEAR(sinc::detail::geometric_loss(bent_knee(heading.clone()), heading, contacts, valid, gh).item<float>(),
+              sinc::detail::geometric_loss(bent_knee(world.clone()), world, contacts, valid, gw).item<float>(), 1e-5);
 }
 
 // --- latent diffusion prior ---

@@ -173,6 +173,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion,
                                                           params.loop_gaits_seconds, params.straight_jogs, params.seed,
                                                           augmented);
+  const auto& normaliser_clips = params.normalizer_on_contents ? train_clips : all_train_clips;
   const bool resuming = params.resume && std::filesystem::exists(model_path) &&
                         std::filesystem::exists(state_path) && std::filesystem::exists(optim_path);
   ResumeState state;
@@ -200,8 +201,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     if (new_frame) {
       // Only the root velocity's two channels change meaning: the rest keep their statistics.
       Normalizer norm = model.impl().normalizer;
-      const Normalizer fitted = fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips,
-                                               seeded.fps, seeded.root_velocity);
+      const Normalizer fitted = fit_normalizer(normaliser_clips, seeded.fps, seeded.root_velocity);
       for (int k : {1, 2}) {
         norm.mean[k] = fitted.mean[k];
         norm.std[k] = fitted.std[k];
@@ -212,8 +212,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   }
   // A new model fits the normaliser; a resumed or initialised one keeps the statistics its
   // weights were trained with.
-  if (!resuming && !initialising) model.set_normalizer(
-      fit_normalizer(params.normalizer_on_contents ? train_clips : all_train_clips, config.fps, config.root_velocity));
+  if (!resuming && !initialising)
+    model.set_normalizer(fit_normalizer(normaliser_clips, config.fps, config.root_velocity));
   // Features in the frame of the model trained (a resumed model's own, whatever --config says).
   settings.root_velocity = model.config().root_velocity;
   detail::SampleMaker train_set(train_clips, settings, labeler);
