@@ -5,7 +5,10 @@ for the real take and its reconstruction. A reconstruction that swings less than
 says the VAE lost the gait; one that swings fully while generated motion does not says the
 text side (the prior) is the limit. "walk-circle" rows: the test walks bent onto a 75 °/s circle
 (sinc.bent_onto_circle, as training makes its circles); "jog-straight" rows: the test split's
-circle jogs straightened (sinc.straightened, as --straight-jogs makes the training's "jog").
+circle jogs straightened (sinc.straightened, as --straight-jogs makes the training's "jog");
+"jog-loop" rows: the *training* split's jogs as training sees them (straightened, looped to 6 s
+by their own gait cycle and straightened again, as --straight-jogs --loop-gaits 6 make them).
+Each gait cell: thigh swing / cadence / stance slip / mean pelvis speed (m/s).
 The last column is the root's path: the reconstruction's mean ground-velocity error (m/s) and its
 mean "crab" error (the angle between the pelvis' velocity and the body's facing, reconstruction
 against real, degrees) while the real pelvis moves faster than 0.3 m/s; a body whose path drifts
@@ -21,20 +24,15 @@ import numpy as np
 
 import sinc
 
-CONTENTS = ["walk", "run", "walk-back", "walk-circle", "jog-straight"]
+CONTENTS = ["walk", "run", "walk-back", "walk-circle", "jog-straight", "jog-loop"]
 # made gaits: the real content they are made from
-SOURCE_CONTENT = {"walk-circle": "walk", "jog-straight": "jogLeftCircle4StepsRstart"}
+SOURCE_CONTENT = {"walk-circle": "walk", "jog-straight": "jogLeftCircle4StepsRstart",
+                  "jog-loop": "jogLeftCircle4StepsRstart"}
+SPLIT = {"jog-loop": "train"}  # the rest: the test split
+LOOP_SECONDS = 6.0
 # "walk-circle": the test walks bent onto a circle at this rate, as --augment-locomotion makes them
 CIRCLE_DEGREES_PER_SECOND = 75.0
-FIGURES = ["thigh_swing_deg", "cadence", "stance_slip"]
-LEFT_HIP, RIGHT_HIP = 1, 2
-
-
-def facing(motion):
-    """The body's facing angle per frame (radians) from the hips: forward = (left - right) x up."""
-    p = sinc.forward_kinematics(motion)
-    lr = p[:, LEFT_HIP, :2] - p[:, RIGHT_HIP, :2]
-    return np.arctan2(-lr[:, 0], lr[:, 1])
+FIGURES = ["thigh_swing_deg", "cadence", "stance_slip", "pelvis_speed"]
 
 
 def root_path_errors(real, reconstructed):
@@ -42,7 +40,7 @@ def root_path_errors(real, reconstructed):
     both motions canonical (the reconstruction is decoded in the canonical frame)."""
     def velocity_and_crab(m):
         v = np.diff(np.asarray(m.trans)[:, :2], axis=0) * m.fps
-        crab = np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0]) - facing(m)[1:])))
+        crab = np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0]) - sinc.facing_headings(m)[1:])))
         return v, crab
     v_real, crab_real = velocity_and_crab(real)
     v_rec, crab_rec = velocity_and_crab(reconstructed)
@@ -62,7 +60,7 @@ def main() -> int:
                                                    "dataset-20fps.bin"))
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
-    print("| model | content | real swing ° / cadence / slip | reconstructed swing ° / cadence / slip "
+    print("| model | content | real swing ° / cadence / slip / m/s | reconstructed swing ° / cadence / slip / m/s "
           "| root velocity error m/s / crab error ° |")
     print("|---|---|---|---|---|")
     for model_path in args.model or [None]:
@@ -70,10 +68,12 @@ def main() -> int:
         path_name = model_path or "default"
         for content in CONTENTS:
             source = SOURCE_CONTENT.get(content, content)
-            clips = sinc.dataset_clips(args.data, split="test", contents=[source])[:args.takes]
+            clips = sinc.dataset_clips(args.data, split=SPLIT.get(content, "test"), contents=[source])[:args.takes]
             real, rec, path = [], [], []
             for c in clips:
                 motion = sinc.resample(c["motion"], model.fps)
+                if content == "jog-loop":
+                    motion = sinc.straightened(sinc.looped_gait(sinc.straightened(motion), LOOP_SECONDS)[0])
                 frames = min(motion.frames, int(round(args.seconds * model.fps)))
                 motion = motion.slice(0, frames)
                 if content == "walk-circle":

@@ -7,7 +7,8 @@ Prints, for real test-split walks and runs and for generated prompts, the three 
                 ~0 planted feet, 1 a gliding body
   cadence       switches of the lower ankle per second (2 cm hysteresis)
   thigh swing   std of the thigh's sagittal angle in the body's facing frame, degrees
-plus the knees' 99th-percentile acceleration (foot lock's leg IK must not snap them), travel along the frame-0 facing (negative = backwards) and the heading's turn, averaged as
+plus the knees' 99th-percentile acceleration (foot lock's leg IK must not snap them), the mean
+pelvis speed, travel along the frame-0 facing (negative = backwards) and the heading's turn, averaged as
 |turn| (a prompt that names no side, "walk in a circle", may circle either way: a signed mean
 would count a left and a right circle as no turn).
 Generated rows are measured with foot lock OFF and ON (foot lock must not hide gliding legs).
@@ -45,7 +46,8 @@ PROMPTS = [
 ]
 REAL_CONTENTS = {"walk": "walk (real, test split)", "run": "run (real, test split)",
                  "walk-back": "walk backwards (real, test split)"}
-COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m", "turn_deg", "knee_accel_p99"]
+COLUMNS = ["thigh_swing_deg", "cadence", "stance_slip", "travel_along_facing_m", "turn_deg", "knee_accel_p99",
+           "pelvis_speed"]
 KNEES = [4, 5]  # SMPL left / right knee
 
 
@@ -147,8 +149,9 @@ def main() -> int:
                                     model=model, foot_lock=lock, temperature=args.temperature)
             name = " + ".join(actions) + (" [foot lock]" if lock else "")
             results[name] = mean_of([figures_of(m) for m in motions])
-    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | abs turn ° | knee accel p99 m/s² |")
-    print("|---|---|---|---|---|---|---|")
+    print("| motion | thigh swing ° | cadence steps/s | stance slip | along facing m | abs turn ° | knee accel p99 m/s² "
+          "| pelvis m/s |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, r in results.items():
         print(f"| {name} | " + " | ".join(f"{r[c]:.2f}" for c in COLUMNS) + " |")
     squats = squat_rows(model, args.data, args.samples, args.seed, args.temperature)

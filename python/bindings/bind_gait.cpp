@@ -1,8 +1,9 @@
-// Gait figures, foot-contact labels and foot lock (sinc/gait.h, sinc/foot_contact.h).
+// Gait figures, the facing they use, foot-contact labels and foot lock (sinc/gait.h, sinc/foot_contact.h).
 #include "common.h"
 #include "sinc/foot_contact.h"
 #include "sinc/gait.h"
 #include "sinc/locomotion_augment.h"
+#include "sinc/metrics.h"
 
 namespace sinc_py {
 
@@ -26,6 +27,17 @@ void bind_gait(py::module_& mod) {
   }, py::arg("motion"),
      "Do the legs step? stance_slip (lower ankle speed / pelvis speed while moving, median; ~0 planted,\n"
      "1 gliding, nan when never moving), cadence (steps/s), thigh_swing_deg, travel_along_facing_m, turn_deg.");
+  mod.def("facing_headings", [](const sinc::Motion& m) {
+    std::vector<double> h(static_cast<size_t>(m.frames()));
+    {
+      py::gil_scoped_release release;
+      const sinc::JointTrack track = sinc::joint_track_from_motion(m);
+      for (int f = 0; f < track.frames; ++f) h[static_cast<size_t>(f)] = sinc::joint_track_heading(track, f);
+    }
+    return to_numpy(std::move(h), {m.frames()});
+  }, py::arg("motion"),
+     "(T,) the body's facing per frame (radians, atan2(y, x) of up x (right - left) over hips and\n"
+     "shoulders): the facing the gait figures use.");
   mod.def("foot_contact_labels", [](const sinc::Motion& m) {
     std::vector<float> c;
     {

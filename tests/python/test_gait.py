@@ -18,6 +18,20 @@ def test_real_walk_steps(walk_bvh):
     assert g["travel_along_facing_m"] > 1.0, g  # a forward walk travels along its facing
 
 
+def test_facing_headings_turn_with_the_body_and_match_the_gait_figures(walk_bvh):
+    walk = sinc.load_bvh(walk_bvh).resample(20.0)
+    h = sinc.facing_headings(walk)
+    assert h.shape == (walk.frames,)
+    # A real walk faces roughly along its own travel (the figures' frame-0 facing).
+    path = np.asarray(walk.trans)[-1, :2] - np.asarray(walk.trans)[0, :2]
+    assert abs(math.remainder(math.atan2(path[1], path[0]) - h[0], 2 * math.pi)) < math.radians(30)
+    # Bent onto a 60 deg/s circle, the facing turns by the figures' turn_deg.
+    bent = sinc.bent_onto_circle(walk, 60.0)
+    turn = math.degrees(np.unwrap(sinc.facing_headings(bent))[-1] - np.unwrap(sinc.facing_headings(bent))[0])
+    assert abs(turn - sinc.gait_figures(bent)["turn_deg"]) < 1.0
+    assert abs(turn - 60.0 * (bent.frames - 1) / bent.fps) < 20.0
+
+
 def test_real_wave_does_not_travel(wave_bvh):
     g = sinc.gait_figures(sinc.load_bvh(wave_bvh).resample(20.0))
     assert g["cadence"] < 0.5 and g["thigh_swing_deg"] < 5.0, g
