@@ -765,6 +765,21 @@ TEST_F(ModelTest, GeometricLossUsesTheCoresForwardKinematics) {
   EXPECT_NEAR(accel_cost(high), 0.f, 1e-5);
   // Per-frame L1 over x, y, z (mean of 3) of 40 m/s^2 on 2 of T - 2 frames, at 0.01 per m/s^2.
   EXPECT_NEAR(accel_cost(lurch), 0.01f * (2.0f * 40.0f / 3.0f) / static_cast<float>(T - 2), 1e-4);
+  // The root-path term: a root 1 cm per frame behind along x falls k cm behind by pair k; its
+  // cost is the mean over the T - 1 pairs of that lag's L1 over x and y (mean of 2), and a pelvis
+  // too high (no ground displacement) costs nothing on it.
+  auto path_weights = weights(1.0, 0.1);
+  path_weights.root_path = 1.0;
+  auto path_cost = [&](const torch::Tensor& x) {
+    return sinc::detail::geometric_loss(x, features, contacts, valid, g, path_weights).item<float>() -
+           sinc::detail::geometric_loss(x, features, contacts, valid, g, weights(1.0, 0.1)).item<float>();
+  };
+  auto slow = features.clone();
+  slow.narrow(-1, 1, 1).sub_(0.01);
+  double want = 0;
+  for (int64_t k = 1; k < T; ++k) want += 0.01 * static_cast<double>(k) / 2.0;
+  EXPECT_NEAR(path_cost(slow), want / static_cast<double>(T - 1), 1e-3);
+  EXPECT_NEAR(path_cost(high), 0.f, 1e-5);
 }
 
 // Heading-relative root velocity features turn back into the world-frame ones inside the loss,

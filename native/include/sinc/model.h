@@ -146,6 +146,11 @@ struct TrainParams {
   // Weight of a term on the root's world acceleration (1 m/s^2 of error weighs as 1 cm at 1):
   // without it a squat's pelvis drops by lurches. 0 = off (models before 2026-12-20).
   double geometric_root_acceleration_weight = 0.0;
+  // Weight of a term on the root's ground path (its displacement integrated from the crop's first
+  // frame, metres): a steady speed deficit costs little per frame in the velocity terms but adds
+  // up along the path, and it is what makes a generated jog's stance foot slide backwards.
+  // 0 = off (models before 2026-12-21).
+  double geometric_root_path_weight = 0.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;

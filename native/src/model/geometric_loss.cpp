@@ -105,6 +105,15 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
   auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
   auto total = position + kVelocityScale * velocity + weights.foot * foot;
+  if (weights.root_path > 0) {
+    // The root's ground path from the first frame: a pelvis 0.14 m/s too slow (a reconstructed
+    // jog) costs 0.014 per frame in the velocity term but is 0.7 m behind after 5 s here.
+    auto path = [&](const torch::Tensor& f) {
+      return torch::cumsum(root_ground_displacement(f.narrow(1, 1, T - 1), g) * w_pairs.unsqueeze(-1), 1);
+    };
+    auto drift = ((path(pred) - path(target)).abs().mean(-1) * w_pairs).sum() / pairs;
+    total = total + weights.root_path * drift;
+  }
   if (weights.root_acceleration > 0 && T >= 3) {
     // The root's acceleration: the positions' L1 lets the pelvis reach each frame's height by
     // lurches (a squat that drops 15 cm in one frame); real pelvis paths are smooth.

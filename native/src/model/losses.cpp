@@ -58,7 +58,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
   s.motion_mean = p.motion_latent == "mean";
   s.geometric_weight = p.geometric_weight;
   s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight,
-                       p.geometric_root_acceleration_weight};
+                       p.geometric_root_acceleration_weight, p.geometric_root_path_weight};
   return s;
 }
 

@@ -239,10 +239,11 @@ struct GeometricWeights {
   double foot = 0.1;      // speed of the foot joints where the real motion is in contact (m/s)
   double height = 0.0;    // L1 of every joint's height above the floor: root height + its own z (m)
   double root_acceleration = 0.0;  // L1 of the root's world acceleration (m/s^2, 1 weighs as 1 cm)
+  double root_path = 0.0;  // L1 of the root's ground path from the first frame (m)
 };
 // weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
-// feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration,
-// masked means over valid frames.
+// feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
+// weights.root_path x root path, masked means over valid frames.
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
                              const GeometricWeights& weights = {});

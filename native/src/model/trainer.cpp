@@ -274,6 +274,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << ",\"geometric_foot_weight\":" << params.geometric_foot_weight
                      << ",\"geometric_height_weight\":" << params.geometric_height_weight
                      << ",\"geometric_root_acceleration_weight\":" << params.geometric_root_acceleration_weight
+                     << ",\"geometric_root_path_weight\":" << params.geometric_root_path_weight
                      << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
                      << ",\"loop_gaits_seconds\":" << params.loop_gaits_seconds
                      << ",\"straight_jogs\":" << (params.straight_jogs ? "true" : "false")

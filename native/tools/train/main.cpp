@@ -40,7 +40,7 @@ void usage() {
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--root-velocity world|heading] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
-               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A]]\n"
+               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A] [--geometric-root-path-weight R]]\n"
                "         [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
       else if (a == "--geometric-foot-weight") params.geometric_foot_weight = args.number();
       else if (a == "--geometric-height-weight") params.geometric_height_weight = args.number();
       else if (a == "--geometric-root-acceleration-weight") params.geometric_root_acceleration_weight = args.number();
+      else if (a == "--geometric-root-path-weight") params.geometric_root_path_weight = args.number();
       else if (a == "--augment-locomotion") params.augment_locomotion = true;
       else if (a == "--loop-gaits") params.loop_gaits_seconds = args.number();
       else if (a == "--straight-jogs") params.straight_jogs = true;
