@@ -452,6 +452,18 @@ TEST_F(ModelTest, InitFromStartsAtTheCheckpointsWeights) {
   sinc::Model turned = sinc::train_model(data, heading, ft, tiny_vectors());
   const auto loaded = sinc::Model::load(ft.out_dir + "/model.sinc", tiny_vectors());
   EXPECT_EQ(loaded.config().root_velocity, sinc::RootVelocityFrame::Heading);
+  // config.txt beside the checkpoint says so too; a resume that names the world-frame config
+  // continues the heading-frame model, and config.txt stays the model's.
+  auto config_file = [&] {
+    std::ifstream f(ft.out_dir + "/config.txt");
+    return sinc::model_config_from_text(std::string(std::istreambuf_iterator<char>(f), {}), "config.txt");
+  };
+  EXPECT_EQ(config_file().root_velocity, sinc::RootVelocityFrame::Heading);
+  ft.resume = true;
+  ft.epochs = 2;
+  sinc::train_model(data, tiny_config(), ft, tiny_vectors());
+  EXPECT_EQ(config_file().root_velocity, sinc::RootVelocityFrame::Heading);
+  ft.resume = false;
   for (int k = 0; k < sinc::kFeatureDim; ++k)
     if (k != 1 && k != 2) EXPECT_EQ(source.normalizer().mean[k], turned.normalizer().mean[k]) << k;
   EXPECT_NE(source.normalizer().mean[1], turned.normalizer().mean[1]);

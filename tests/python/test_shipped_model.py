@@ -38,12 +38,15 @@ def _wrists_above_shoulders(motion):
 
 
 def test_arms_do_what_the_text_says(model):
-    for m in sinc.generate("wave with the right hand", seconds=4, samples=SAMPLES, seed=0, model=model):
+    # Over 16 samples: the right hand alone in every one, both hands in at least 14. A sampled
+    # model raises one arm for "both hands" now and then (the shipped models: 45-48 of 48); a
+    # rate over 16 says more of that than "none in the first 4" did, which an 8 % outlier rate
+    # passes two times in three.
+    for m in sinc.generate("wave with the right hand", seconds=4, samples=16, seed=0, model=model):
         left, right = _wrists_above_shoulders(m)
         assert right > 0.3 and left < 0.2, (left, right)
-    for m in sinc.generate("raise both hands", seconds=4, samples=SAMPLES, seed=0, model=model):
-        left, right = _wrists_above_shoulders(m)
-        assert left > 0.3 and right > 0.3, (left, right)
+    both = [_wrists_above_shoulders(m) for m in sinc.generate("raise both hands", seconds=4, samples=16, seed=0, model=model)]
+    assert sum(left > 0.3 and right > 0.3 for left, right in both) >= 14, both
 
 
 def test_squats_drop_no_faster_than_people(model):
@@ -59,3 +62,16 @@ def test_squats_drop_no_faster_than_people(model):
         assert -(np.diff(z) * m.fps).min() <= 2.5, "the squat drops faster than any real squat"
     assert np.median(drops) >= 0.15, drops
 
+
+
+def test_config_txt_describes_the_shipped_weights():
+    # models/default/config.txt is what a reader (and the add-on bundle) sees of the model: it
+    # must be the weights' own config, e.g. their root-velocity frame (sinc-train once wrote the
+    # command line's config there, without "root_velocity heading", for a resumed heading run).
+    from pathlib import Path
+    text = (Path(__file__).resolve().parents[2] / "models" / "default" / "config.txt").read_text()
+    written = dict(line.split(" ", 1) for line in text.splitlines() if line.strip())
+    shipped = sinc.load_model(None).config
+    assert written.get("root_velocity", "world") == shipped["root_velocity"] == "heading"
+    for key in ("latent_dim", "ff_size", "decoder_layers", "contact_outputs", "max_frames"):
+        assert int(written[key]) == shipped[key], key

@@ -284,6 +284,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   auto save_all = [&]() {
     impl.vae->eval();
     model.save(model_path);
+    // The config of the model this run trains (a resumed or initialised model's own, e.g. its
+    // root-velocity frame), not the one the command line named.
+    std::ofstream(params.out_dir + "/config.txt") << model_config_to_text(model.config());
     torch::save(optimizer, optim_path + ".tmp");
     std::filesystem::rename(optim_path + ".tmp", optim_path);
     torch::save(at::detail::getDefaultCPUGenerator().get_state(), rng_path + ".tmp");

@@ -126,10 +126,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "data %s: %zu clips at %.1f fps; word vectors: %d words\n", data_path.c_str(),
                  data.clips.size(), data.fps, vectors->size());
     std::filesystem::create_directories(params.out_dir);
-    {
-      std::ofstream c(params.out_dir + "/config.txt");
-      c << sinc::model_config_to_text(config);
-    }
 
     auto callback = [&](const sinc::TrainProgress& p) {
       if (p.epoch_end) {
