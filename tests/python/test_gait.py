@@ -103,11 +103,13 @@ def test_looped_gait_extends_a_real_walk_without_a_pop(walk_bvh):
         sinc.looped_gait(walk.slice(0, 20), 8.0)
 
 
-def test_straightened_real_jogs_go_straight_and_keep_their_gait():
+def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
     """The data's only jogs (HDM05) circle left; --straight-jogs trains on them straightened."""
     data = os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"), "dataset-20fps.bin")
-    if not os.path.exists(data):
-        pytest.skip("no built dataset")
+    if not os.path.exists(data):  # a fresh checkout (CI): HDM05 alone, built from the real archive
+        from sinc import cli
+        data = str(tmp_path / "hdm05-20fps.bin")
+        assert cli.main(["data", "build", "--datasets", "hdm05", "--out", data, "--quiet"]) == 0
     clips = sinc.dataset_clips(data, split="train", contents=["jogLeftCircle4StepsRstart"])
     assert clips, "the dataset should hold HDM05's jogs"
     for c in clips[:4]:
