@@ -25,7 +25,7 @@ py::dict config_to_dict(const sinc::ModelConfig& c) {
   d["max_frames"] = c.max_frames;
   d["contact_outputs"] = c.contact_outputs;
   d["sample_temperature"] = c.sample_temperature;
-  d["root_velocity"] = c.root_velocity == sinc::RootVelocityFrame::Heading ? "heading" : "world";
+  d["root_velocity"] = sinc::root_velocity_frame_name(c.root_velocity);
   d["prior_hidden"] = c.prior_hidden;
   d["prior_blocks"] = c.prior_blocks;
   d["prior_sample_steps"] = c.prior_sample_steps;

@@ -4,6 +4,8 @@ no faster than people do. Thresholds are the issue's, or set from real mocap (se
 
 Before shipping a new model: SINC_CANDIDATE_MODEL=path/model.sinc pytest tests/python/test_shipped_model.py
 tests/python/test_timeline.py (the `model` fixture of conftest.py loads it)."""
+import os
+
 import numpy as np
 import pytest
 
@@ -63,13 +65,13 @@ def test_squats_drop_no_faster_than_people(model):
     assert np.median(drops) >= 0.15, drops
 
 
-
 def test_config_txt_describes_the_shipped_weights():
     # models/default/config.txt is what a reader (and the add-on bundle) sees of the model: it
     # must be the weights' own config, e.g. their root-velocity frame (sinc-train once wrote the
     # command line's config there, without "root_velocity heading", for a resumed heading run).
-    from pathlib import Path
-    text = (Path(__file__).resolve().parents[2] / "models" / "default" / "config.txt").read_text()
+    from conftest import ROOT
+    with open(os.path.join(ROOT, "models", "default", "config.txt")) as f:
+        text = f.read()
     written = dict(line.split(" ", 1) for line in text.splitlines() if line.strip())
     shipped = sinc.load_model(None).config
     assert written.get("root_velocity", "world") == shipped["root_velocity"] == "heading"

@@ -74,6 +74,8 @@ std::string model_config_to_text(const ModelConfig& c);
 // "world" or "heading" (the config key root_velocity, sinc-train's --root-velocity); else Error
 // naming `where`.
 RootVelocityFrame root_velocity_frame_from_name(const std::string& name, const std::string& where);
+// Its inverse: "world" or "heading".
+const char* root_velocity_frame_name(RootVelocityFrame frame);
 
 // Training settings. Defaults live here only; the sinc-train tool reads them.
 struct TrainParams {

@@ -52,7 +52,7 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "contact_outputs " << c.contact_outputs << "\n"
     << "sample_temperature " << c.sample_temperature << "\n";
   if (c.root_velocity == RootVelocityFrame::Heading)  // absent = world: older files stay byte-identical
-    s << "root_velocity heading\n";
+    s << "root_velocity " << root_velocity_frame_name(c.root_velocity) << "\n";
   if (c.prior_hidden > 0)  // absent = no prior: files without one stay byte-identical
     s << "prior_hidden " << c.prior_hidden << "\n"
       << "prior_blocks " << c.prior_blocks << "\n"
@@ -88,6 +88,10 @@ RootVelocityFrame root_velocity_frame_from_name(const std::string& name, const s
   if (name == "world") return RootVelocityFrame::World;
   if (name == "heading") return RootVelocityFrame::Heading;
   throw Error(where + ": root_velocity must be 'world' or 'heading', got '" + name + "'");
+}
+
+const char* root_velocity_frame_name(RootVelocityFrame frame) {
+  return frame == RootVelocityFrame::Heading ? "heading" : "world";
 }
 
 ModelConfig model_config_by_name(const std::string& name_or_path) {

@@ -108,10 +108,12 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   if (weights.root_path > 0) {
     // The root's ground path from the first frame: a pelvis 0.14 m/s too slow (a reconstructed
     // jog) costs 0.014 per frame in the velocity term but is 0.7 m behind after 5 s here.
-    auto path = [&](const torch::Tensor& f) {
-      return torch::cumsum(root_ground_displacement(f.narrow(1, 1, T - 1), g) * w_pairs.unsqueeze(-1), 1);
+    // The root (joint 0) sits at the origin of local_joints, so its world velocity is its ground
+    // displacement (and height change) times fps.
+    auto path = [&](const torch::Tensor& v) {
+      return torch::cumsum(v.select(-2, 0).narrow(-1, 0, 2) / g.fps * w_pairs.unsqueeze(-1), 1);
     };
-    auto drift = ((path(pred) - path(target)).abs().mean(-1) * w_pairs).sum() / pairs;
+    auto drift = ((path(v_pred) - path(v_true)).abs().mean(-1) * w_pairs).sum() / pairs;
     total = total + weights.root_path * drift;
   }
   if (weights.root_acceleration > 0 && T >= 3) {
