@@ -6,7 +6,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 shared="${1:-$here/../shared/data}"
 cache="${2:-${SINC_DATA_CACHE:-$here/build/data-cache}}"
 mkdir -p "$cache"
-for archive in bandai-namco-1 bandai-namco-2 hdm05-subset cmu-subset; do
+for archive in bandai-namco-1 bandai-namco-2 hdm05-subset cmu-subset cmu-extra reactidle deepmimic quaternius-ual; do
   src="$shared/$archive.tar.xz"
   dst="$cache/$archive"
   if [ -f "$dst/.unpacked" ]; then continue; fi

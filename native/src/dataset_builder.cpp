@@ -233,6 +233,54 @@ void find_cmu(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::s
   }
 }
 
+// The first folder named `name` at or below dir (archives nest their tree one level down).
+fs::path find_folder(const fs::path& dir, const std::string& name, const std::string& dataset) {
+  if (dir.filename() == name) return dir;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_directory() && e.path().filename() == name) return e.path();
+  throw Error(dataset + ": no '" + name + "' folder under '" + dir.string() + "'");
+}
+
+// cmu-extra: m21_data/content/<label>.bvh, the file stem naming the action.
+void find_cmu_extra(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::string>& skipped) {
+  const fs::path content = find_folder(dir, "content", "cmu-extra");
+  for (const fs::path& bvh : sorted_files(content, ".bvh")) {
+    const std::string stem = bvh.stem().string();
+    if (stem == "jump") continue;  // the same take as hop.bvh (the archive's README)
+    try {
+      TakeRef t;
+      t.dataset = "cmuextra";
+      t.id = "cmuextra/" + stem;
+      t.path = bvh.string();
+      t.source = fs::relative(bvh, dir).string();
+      t.labels = cmu_extra_labels(stem);
+      out.push_back(std::move(t));
+    } catch (const Error& e) {
+      skipped.push_back(bvh.string() + ": " + e.what());
+    }
+  }
+}
+
+// ReActIdle: acted/NNN_acted.bvh and genuine/NNN_genuine.bvh, NNN the performer. Performers
+// 000-002 are the sealed test split, both of their takes, so no test idle shows a person seen in
+// training; the others split train/val as usual.
+void find_reactidle(const fs::path& dir, std::vector<TakeRef>& out) {
+  for (const char* kind : {"acted", "genuine"}) {
+    const fs::path folder = find_folder(dir, kind, "ReActIdle");
+    for (const fs::path& bvh : sorted_files(folder, ".bvh")) {
+      TakeRef t;
+      t.dataset = "reactidle";
+      t.id = "reactidle/" + bvh.stem().string();
+      t.path = bvh.string();
+      t.source = fs::relative(bvh, dir).string();
+      t.labels = reactidle_labels(kind);
+      const std::string performer = bvh.stem().string().substr(0, 3);
+      if (performer == "000" || performer == "001" || performer == "002") t.forced_split = "test";
+      out.push_back(std::move(t));
+    }
+  }
+}
+
 // FNV-1a: a hash that is the same on every platform (std::hash is not).
 uint64_t stable_hash(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
@@ -272,7 +320,9 @@ std::string dataset_archive_name(const std::string& dataset) {
   if (dataset == "bandai2") return "bandai-namco-2";
   if (dataset == "hdm05") return "hdm05-subset";
   if (dataset == "cmu") return "cmu-subset";
-  throw Error("unknown dataset '" + dataset + "' (known: bandai1, bandai2, hdm05, cmu)");
+  if (dataset == "cmuextra") return "cmu-extra";
+  if (dataset == "reactidle") return "reactidle";
+  throw Error("unknown dataset '" + dataset + "' (known: bandai1, bandai2, hdm05, cmu, cmuextra, reactidle)");
 }
 
 DatasetBuildParams dataset_build_default_params() { return DatasetBuildParams(); }
@@ -288,6 +338,8 @@ std::vector<TakeRef> find_takes(const DatasetBuildParams& params, std::vector<st
     std::vector<TakeRef> takes;
     if (dataset == "bandai1" || dataset == "bandai2") find_bandai(dataset, dir, takes, skipped);
     else if (dataset == "hdm05") find_hdm05(dir, takes, skipped);
+    else if (dataset == "cmuextra") find_cmu_extra(dir, takes, skipped);
+    else if (dataset == "reactidle") find_reactidle(dir, takes);
     else find_cmu(dir, takes, skipped);
     if (params.limit_per_dataset > 0 && static_cast<int>(takes.size()) > params.limit_per_dataset) {
       // Evenly spaced takes, so a quick build still sees every content (files sort by content).

@@ -33,12 +33,12 @@ const std::map<std::string, ContentEntry>& bandai_contents() {
       {"run", {{"run forward", "run", "run straight ahead"}, kLocomotion}},
       {"dash", {{"sprint forward", "dash forward", "run forward very fast"}, kLocomotion}},
       {"walk-back", {{"walk backwards", "step backwards", "walk backward"}, kLocomotion}},
-      {"walk-left", {{"walk to the left", "walk towards the left", "walk leftwards"}, kLocomotion}},
-      {"walk-right", {{"walk to the right", "walk towards the right", "walk rightwards"}, kLocomotion}},
+      {"walk-left", {{"walk to the left", "walk towards the left", "walk leftwards", "step sideways to the left", "sidestep to the left"}, kLocomotion}},
+      {"walk-right", {{"walk to the right", "walk towards the right", "walk rightwards", "step sideways to the right", "sidestep to the right"}, kLocomotion}},
       {"walk-turn-left", {{"walk and turn left", "walk forward and turn to the left", "walk in a left turn"}, kLocomotion}},
       {"walk-turn-right", {{"walk and turn right", "walk forward and turn to the right", "walk in a right turn"}, kLocomotion}},
       // Bowing pivots at the hips: torso + global (the paper maps "waist" to global).
-      {"bow", {{"bow", "take a bow", "bow forward politely"}, parts_of({PART_GLOBAL, PART_TORSO})}},
+      {"bow", {{"bow", "take a bow", "bow forward politely", "bow down", "bend forward in a bow"}, parts_of({PART_GLOBAL, PART_TORSO})}},
       {"bye", {{"wave goodbye with the right hand", "wave goodbye", "say goodbye with a wave of the hand"},
                parts_of({PART_RIGHT_ARM})}},
       {"byebye", {{"wave goodbye with both hands", "wave both hands goodbye", "say goodbye waving both hands"},
@@ -50,8 +50,8 @@ const std::map<std::string, ContentEntry>& bandai_contents() {
                    parts_of({PART_LEFT_ARM})}},
       {"call", {{"call out with both hands around the mouth", "call someone", "shout to someone with hands at the mouth"},
                 kBothArms}},
-      {"punch", {{"punch", "throw a punch", "punch forward"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
-      {"kick", {{"kick", "kick forward", "do a kick"}, kLocomotion}},
+      {"punch", {{"punch", "throw a punch", "punch forward", "hit forward with the fist"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"kick", {{"kick", "kick forward", "do a kick", "kick with the leg"}, kLocomotion}},
       {"slash", {{"slash with a sword", "swing a sword", "make a slashing motion"}, kAllParts}},
       {"dance-long", {{"dance", "do a dance", "perform a dance"}, kAllParts}},
       {"dance-short", {{"dance", "do a short dance", "perform a dance"}, kAllParts}},
@@ -99,27 +99,27 @@ struct Hdm05Entry {
 
 const std::map<std::string, Hdm05Entry>& hdm05_classes() {
   static const std::map<std::string, Hdm05Entry> table = {
-      {"squat1Reps", {{"do a squat", "squat down and stand up", "squat once"}, kLocomotion}},
-      {"hopBothLegs1hops", {{"hop on both legs", "hop forward with both feet", "jump once on both feet"}, kLocomotion}},
+      {"squat1Reps", {{"do a squat", "squat down and stand up", "squat once", "squat", "crouch down and get back up", "crouch"}, kLocomotion}},
+      {"hopBothLegs1hops", {{"hop on both legs", "hop forward with both feet", "jump once on both feet", "jump", "jump forward", "hop"}, kLocomotion}},
       // Bending down to the floor: the arm, the torso and the hips (global).
       {"depositFloorR", {{"put something on the floor with the right hand", "bend down and place an object on the floor",
-                          "set something down on the floor with the right hand"},
+                          "set something down on the floor with the right hand", "bend down and reach to the floor"},
                          parts_of({PART_GLOBAL, PART_TORSO, PART_RIGHT_ARM})}},
       {"grabHighR", {{"reach up and grab something with the right hand", "grab something high up with the right hand",
-                      "reach up high with the right arm"},
+                      "reach up high with the right arm", "reach up"},
                      parts_of({PART_RIGHT_ARM})}},
-      {"kickLFront1Reps", {{"kick forward with the left leg", "do a front kick with the left leg", "kick with the left foot"},
+      {"kickLFront1Reps", {{"kick forward with the left leg", "do a front kick with the left leg", "kick with the left foot", "kick with the left leg"},
                            parts_of({PART_LEFT_LEG})}},
       {"elbowToKnee1RepsLelbowStart", {{"touch the knee with the opposite elbow", "bring each elbow to the opposite knee",
-                                        "touch the left elbow to the right knee"},
+                                        "touch the left elbow to the right knee", "touch the elbows to the knees"},
                                        parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM, PART_LEFT_LEG, PART_RIGHT_LEG})}},
-      {"lieDownFloor", {{"lie down on the floor", "lie down on the ground", "get down and lie on the floor"}, kAllParts}},
-      {"jogLeftCircle4StepsRstart", {{"jog in a circle to the left", "jog around in a left circle", "jog in a small circle turning left"},
+      {"lieDownFloor", {{"lie down on the floor", "lie down on the ground", "get down and lie on the floor", "lie down", "lie on the floor"}, kAllParts}},
+      {"jogLeftCircle4StepsRstart", {{"jog in a circle to the left", "jog around in a left circle", "jog in a small circle turning left", "jog in a circle", "run in a circle"},
                                      kLocomotion}},
-      {"rotateArmsBothBackward1Reps", {{"rotate both arms backwards", "circle both arms backwards", "swing both arms around backwards"},
+      {"rotateArmsBothBackward1Reps", {{"rotate both arms backwards", "circle both arms backwards", "swing both arms around backwards", "circle the arms", "swing the arms around"},
                                        kBothArms}},
-      {"sneak2StepsLStart", {{"sneak forward", "sneak forward two steps", "tiptoe forward quietly"}, kLocomotion}},
-      {"throwBasketball", {{"throw a basketball", "throw a ball with both hands", "shoot a basketball"},
+      {"sneak2StepsLStart", {{"sneak forward", "sneak forward two steps", "tiptoe forward quietly", "sneak", "creep forward"}, kLocomotion}},
+      {"throwBasketball", {{"throw a basketball", "throw a ball with both hands", "shoot a basketball", "throw a ball", "throw"},
                            parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
   };
   return table;
@@ -370,6 +370,63 @@ ActionLabels cmu_labels(const std::string& description_in, const std::vector<std
   }
   out.texts.erase(std::remove(out.texts.begin(), out.texts.end(), std::string()), out.texts.end());
   check(!out.texts.empty(), "CMU: empty description");
+  return out;
+}
+
+namespace {
+// Content per clip file of cmu-extra; jump.bvh repeats hop.bvh (the archive's README) and is
+// left out by the finder, walks share Bandai's "walk" content.
+const std::map<std::string, ContentEntry>& cmu_extra_contents() {
+  static const std::map<std::string, ContentEntry> table = {
+      {"walk", {{"walk forward", "walk", "walk straight ahead"}, kLocomotion}},
+      {"female-walk", {{"walk forward", "walk in a feminine way", "walk ahead"}, kLocomotion}},
+      {"jumping-jack", {{"do jumping jacks", "jumping jacks", "jump spreading the arms and legs", "do star jumps"}, kAllParts}},
+      {"hop", {{"hop forward", "hop on one foot", "jump forward in small hops"}, kLocomotion}},
+      {"jump-across", {{"jump across", "jump forward over something", "leap forward"}, kLocomotion}},
+      {"box-1", {{"box", "throw punches like a boxer", "punch with both fists"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"box-2", {{"box", "shadow box", "throw punches"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"box-3", {{"box", "punch like a boxer", "throw jabs"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"kick", {{"kick", "kick forward", "do a kick"}, kLocomotion}},
+      {"dance", {{"dance", "do a dance", "dance around"}, kAllParts}},
+      {"wipe", {{"wipe a surface", "wipe a table with the hand", "clean a surface"}, parts_of({PART_TORSO, PART_RIGHT_ARM})}},
+      {"swim", {{"swim", "make swimming strokes", "move the arms as if swimming"}, kAllParts}},
+  };
+  return table;
+}
+// The shared content label of each cmu-extra stem (boxing takes are one content).
+std::string cmu_extra_content(const std::string& stem) {
+  if (stem.rfind("box-", 0) == 0) return "box";
+  if (stem == "female-walk") return "walk";
+  return stem;
+}
+}  // namespace
+
+ActionLabels cmu_extra_labels(const std::string& stem) {
+  auto it = cmu_extra_contents().find(stem);
+  check(it != cmu_extra_contents().end(), "CMU extra: unknown clip '" + stem + "'");
+  ActionLabels out;
+  out.content = cmu_extra_content(stem);
+  out.texts = it->second.phrases;
+  out.parts = it->second.parts;
+  return out;
+}
+
+std::vector<std::string> cmu_extra_known_stems() {
+  std::vector<std::string> v;
+  for (const auto& kv : cmu_extra_contents()) v.push_back(kv.first);
+  return v;
+}
+
+ActionLabels reactidle_labels(const std::string& style) {
+  check(style == "acted" || style == "genuine", "ReActIdle: unknown take kind '" + style + "' (acted or genuine)");
+  ActionLabels out;
+  out.content = "idle";
+  out.style = style;
+  // Standing idle moves nothing on purpose: every part is "used" (held still), so nothing is
+  // composed onto it by accident.
+  out.parts = kAllParts;
+  out.texts = {"stand still", "stand idle", "stand in place", "stand and wait", "stand still and look around",
+               "stand idle shifting the weight", "stand", "wait", "do nothing", "idle"};
   return out;
 }
 

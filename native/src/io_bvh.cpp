@@ -431,24 +431,34 @@ double bvh_fps(const BvhFile& bvh) {
   return std::fabs(fps - whole) < 1e-4 * fps ? whole : fps;
 }
 
-SourceMotion bvh_to_source_motion(const BvhFile& bvh) {
+SourceMotion bvh_to_source_motion(const BvhFile& bvh, bool with_end_sites) {
   SourceMotion sm;
   sm.path = bvh.path;
   const size_t J = bvh.joints.size();
-  for (const BvhJoint& joint : bvh.joints) {
-    sm.skeleton.names.push_back(joint.name);
-    sm.skeleton.parents.push_back(joint.parent);
+  std::vector<int> ends;  // joints whose End Site becomes a point
+  for (size_t j = 0; j < J; ++j) {
+    sm.skeleton.names.push_back(bvh.joints[j].name);
+    sm.skeleton.parents.push_back(bvh.joints[j].parent);
+    if (with_end_sites && bvh.joints[j].has_end_site) ends.push_back(static_cast<int>(j));
   }
+  for (int j : ends) {
+    sm.skeleton.names.push_back(bvh.joints[j].name + "/end");
+    sm.skeleton.parents.push_back(j);
+  }
+  const size_t points = J + ends.size();
   sm.fps = bvh_fps(bvh);
   sm.frames = bvh.frames;
-  sm.positions.resize(static_cast<size_t>(bvh.frames) * J);
+  sm.positions.resize(static_cast<size_t>(bvh.frames) * points);
   const double scale = bvh_unit_scale(bvh);
   const auto jcs = resolve_channels(bvh);
   std::vector<Mat3> G(J);
+  std::vector<Vec3> P(J);
   for (int t = 0; t < bvh.frames; ++t) {
-    Vec3* P = &sm.positions[static_cast<size_t>(t) * J];
-    frame_fk(bvh, jcs, t, P, G.data());
-    for (size_t j = 0; j < J; ++j) P[j] *= scale;
+    Vec3* out = &sm.positions[static_cast<size_t>(t) * points];
+    frame_fk(bvh, jcs, t, P.data(), G.data());
+    for (size_t j = 0; j < J; ++j) out[j] = scale * P[j];
+    for (size_t e = 0; e < ends.size(); ++e)
+      out[J + e] = scale * (P[ends[e]] + G[ends[e]] * bvh.joints[ends[e]].end_site);
   }
   return sm;
 }

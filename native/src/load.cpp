@@ -45,7 +45,7 @@ double amc_fps_from_name(const std::string& path) {
 Motion load_bvh_smpl(const std::string& path, double target_fps) {
   const BvhFile bvh = bvh_parse(path);
   if (bvh_is_smpl(bvh)) return at_rate(bvh_to_smpl_motion(bvh).with_joints(kNumBodyJoints), target_fps);
-  const SourceMotion sm = bvh_to_source_motion(bvh);
+  const SourceMotion sm = bvh_to_source_motion(bvh, /*with_end_sites=*/true);
   const JointMap* map = nullptr;
   try {
     map = &detect_joint_map(sm.skeleton);

@@ -126,10 +126,76 @@ JointMap hdm05_asf() {
   return m;
 }
 
+// CMU-style BVH names (cmu-extra: Hips, LeftUpLeg, Spine, Spine1, Neck1, ...). Hips sits
+// 10 cm above the thighs, Spine 11.6 cm above Hips, Spine1 12 cm above that; the shoulders
+// start at Spine1 (LeftShoulder coincides with it).
+JointMap cmu_bvh() {
+  JointMap m;
+  m.name = "cmu-bvh";
+  m.joints = {{
+      joint("Hips"),                                        // pelvis
+      joint("LeftUpLeg"),                                   // left_hip
+      joint("RightUpLeg"),                                  // right_hip
+      joint("Spine", -10.0),                                // spine1 (tilted back as Bandai's Spine)
+      joint("LeftLeg"),                                     // left_knee
+      joint("RightLeg"),                                    // right_knee
+      between("Spine", "Spine1", 0.8),                      // spine2
+      joint("LeftFoot"),                                    // left_ankle
+      joint("RightFoot"),                                   // right_ankle
+      between("Spine1", "Neck1", 0.3),                      // spine3
+      joint("LeftToeBase"),                                 // left_foot
+      joint("RightToeBase"),                                // right_foot
+      joint("Neck1"),                                       // neck
+      between("LeftShoulder", "LeftArm", 0.4),              // left_collar
+      between("RightShoulder", "RightArm", 0.4),            // right_collar
+      joint("Head", 37.7),                                  // head: straight above Neck1, as Bandai's
+      joint("LeftArm"),                                     // left_shoulder
+      joint("RightArm"),                                    // right_shoulder
+      joint("LeftForeArm"),                                 // left_elbow
+      joint("RightForeArm"),                                // right_elbow
+      joint("LeftHand"),                                    // left_wrist
+      joint("RightHand"),                                   // right_wrist
+  }};
+  return m;
+}
+
+// ReActIdle's Rigify-like BVH (pelvis, spine, spine.001, neck, face, shoulder/upper_arm/forearm,
+// thigh/shin/foot): wrists, toes and head top exist only as End Sites ("forearm.L/end").
+// "spine" coincides with the root at the thighs' height; spine.001 is 23 cm up, neck 46 cm.
+JointMap reactidle_bvh() {
+  JointMap m;
+  m.name = "reactidle";
+  m.joints = {{
+      between("pelvis", "spine.001", 0.35),                 // pelvis: SMPL's sits ~8 cm above the hips
+      joint("thigh.L"),                                     // left_hip
+      joint("thigh.R"),                                     // right_hip
+      between("pelvis", "spine.001", 0.75, -10.0),          // spine1
+      joint("shin.L"),                                      // left_knee
+      joint("shin.R"),                                      // right_knee
+      between("spine.001", "neck", 0.2),                    // spine2
+      joint("foot.L"),                                      // left_ankle
+      joint("foot.R"),                                      // right_ankle
+      between("spine.001", "neck", 0.45),                   // spine3
+      joint("foot.L/end"),                                  // left_foot
+      joint("foot.R/end"),                                  // right_foot
+      joint("neck"),                                        // neck
+      between("shoulder.L", "upper_arm.L", 0.4),            // left_collar (shoulder.L sits at the neck)
+      between("shoulder.R", "upper_arm.R", 0.4),            // right_collar
+      joint("face", 37.7),                                  // head: straight above the neck, as Bandai's
+      joint("upper_arm.L"),                                 // left_shoulder
+      joint("upper_arm.R"),                                 // right_shoulder
+      joint("forearm.L"),                                   // left_elbow
+      joint("forearm.R"),                                   // right_elbow
+      joint("forearm.L/end"),                               // left_wrist
+      joint("forearm.R/end"),                               // right_wrist
+  }};
+  return m;
+}
+
 }  // namespace
 
 const std::vector<JointMap>& builtin_joint_maps() {
-  static const std::vector<JointMap> maps = {bandai_namco(), cmu_cc_base(), hdm05_asf()};
+  static const std::vector<JointMap> maps = {bandai_namco(), cmu_cc_base(), hdm05_asf(), cmu_bvh(), reactidle_bvh()};
   return maps;
 }
 

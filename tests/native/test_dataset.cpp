@@ -430,6 +430,8 @@ TEST(DatasetBuilderReal, EveryTakeIsFoundAndLabelled) {
   EXPECT_EQ(per_dataset["bandai2"], 2762);
   EXPECT_EQ(per_dataset["hdm05"], 287);
   EXPECT_EQ(per_dataset["cmu"], 61);
+  EXPECT_EQ(per_dataset["cmuextra"], 12);   // 13 files, jump.bvh repeats hop.bvh
+  EXPECT_EQ(per_dataset["reactidle"], 22);  // 25 takes, 3 acted ones missing upstream
 }
 
 TEST(DatasetBuilderReal, SmallRealBuild) {

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "model/model_impl.h"
@@ -557,6 +558,31 @@ TEST_F(ModelTest, FocusEntriesSetHowOftenTheirClipsAppear) {
   sinc::TrainParams tp = sinc::train_params_default();
   tp.focus_contents = {"run:0"};
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);  // before any data is read
+}
+
+TEST_F(ModelTest, ContentFloorRaisesRareContentsWithoutLoweringFocusedOnes) {
+  // 6 walks (focused x3 = 18 appearances), 4 kicks, 1 lie-down.
+  std::vector<sinc::Clip> storage(11);
+  for (int i = 0; i < 6; ++i) storage[i].content = "walk";
+  for (int i = 6; i < 10; ++i) storage[i].content = "kick";
+  storage[10].content = "lie";
+  std::vector<const sinc::Clip*> clips;
+  for (const auto& c : storage) clips.push_back(&c);
+  auto per_content = [&](int floor) {
+    std::map<std::string, int> n;
+    for (int i : sinc::detail::focus_epoch_order(clips, {"walk:3"}, 1, floor)) ++n[clips[i]->content];
+    return n;
+  };
+  EXPECT_EQ(per_content(0), (std::map<std::string, int>{{"walk", 18}, {"kick", 4}, {"lie", 1}}));
+  // floor 10: kicks 4 -> 3 each (12), the lie-down 10; walks already above it keep 18.
+  EXPECT_EQ(per_content(10), (std::map<std::string, int>{{"walk", 18}, {"kick", 12}, {"lie", 10}}));
+  // a floor above 100 views of one clip is capped at 100 repeats
+  EXPECT_EQ(per_content(500)["lie"], 100);
+  EXPECT_EQ(per_content(500)["walk"], 504);
+  EXPECT_THROW(sinc::detail::focus_epoch_order(clips, {}, 1, -1), sinc::Error);
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.content_floor = -3;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
 namespace {

@@ -2,7 +2,7 @@
 //
 // Usage:
 //   DatasetBuildParams p = dataset_build_default_params();
-//   p.cache_dir = "/path/to/data-cache";   // holds bandai-namco-1/, bandai-namco-2/, hdm05-subset/, cmu-subset/
+//   p.cache_dir = "/path/to/data-cache";   // holds bandai-namco-1/, bandai-namco-2/, hdm05-subset/, cmu-subset/, cmu-extra/, reactidle/
 //   DatasetSummary summary;
 //   Dataset d = build_dataset(p, &summary);
 //   dataset_save(d, "dataset-20fps.bin");
@@ -42,7 +42,7 @@ using TakeLoader = std::function<Motion(const TakeRef& take, double fps)>;
 
 struct DatasetBuildParams {
   std::string cache_dir;                 // folder with the unpacked archives (required)
-  std::vector<std::string> datasets = {"bandai1", "bandai2", "hdm05", "cmu"};
+  std::vector<std::string> datasets = {"bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle"};
   double fps = 20.0;                     // model frame rate
   double min_seconds = 0.5;              // shorter takes are dropped (the reference's 15 frames at 30 fps;
                                          // 1 s would drop most one-repetition HDM05 hops and arm circles)

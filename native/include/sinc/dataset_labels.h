@@ -49,4 +49,12 @@ std::vector<std::string> hdm05_known_classes();
 // every part (nothing can be composed with them, which is the safe choice).
 ActionLabels cmu_labels(const std::string& description, const std::vector<std::string>& kit_sentences);
 
+// --- CMU extra (Semi-Motion-Style-Transfer content clips): the file stem is the label ---
+// "jumping-jack" -> content "jumping-jack"; throws naming the stem when our table lacks it.
+ActionLabels cmu_extra_labels(const std::string& stem);
+std::vector<std::string> cmu_extra_known_stems();
+
+// --- ReActIdle: every take is a person standing idle ("acted" or "genuine" is the style) ---
+ActionLabels reactidle_labels(const std::string& style);
+
 }  // namespace sinc

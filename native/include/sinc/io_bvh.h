@@ -68,7 +68,9 @@ Mat3 bvh_local_rotation(const BvhFile& bvh, int t, int j);
 // combined as described at the top of this file).
 Vec3 bvh_local_translation(const BvhFile& bvh, int t, int j);
 // Forward kinematics of every joint: world positions in metres, Y up.
-SourceMotion bvh_to_source_motion(const BvhFile& bvh);
+// with_end_sites: each End Site also becomes a point "<joint>/end" (child of its joint), for
+// rigs whose wrists, toes or head tops exist only as End Sites (ReActIdle's forearm.L/end).
+SourceMotion bvh_to_source_motion(const BvhFile& bvh, bool with_end_sites = false);
 // read = parse + forward kinematics.
 SourceMotion read_bvh(const std::string& path);
 

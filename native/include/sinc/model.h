@@ -127,6 +127,9 @@ struct TrainParams {
   // entry "content:K" gives its clips K appearances instead (1 <= K <= 100).
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;
+  // After the focus: every content label with fewer appearances per epoch than this has its
+  // clips repeated up to it (content-balanced sampling; 0 = off).
+  int content_floor = 0;
   // Every N steps a "health" line in train.jsonl: latent spread across crop offsets against
   // sigma, and the gait figures (sinc/gait.h) of reconstructed walks/runs and of text prompts
   // decoded from their mean. 0 = never.
@@ -211,6 +214,7 @@ struct PriorTrainParams {
   std::vector<std::pair<std::string, std::string>> exclude_pairs;
   std::vector<std::string> focus_contents;
   int focus_repeat = 1;
+  int content_floor = 0;               // as TrainParams::content_floor
   bool augment_locomotion = false;
   double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
   bool straight_jogs = false;          // as TrainParams::straight_jogs

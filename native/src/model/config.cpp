@@ -163,7 +163,7 @@ void train_params_validate(const TrainParams& p) {
     throw Error("train: motion_latent must be sample or mean, got '" + p.motion_latent + "'");
   if (p.focus_repeat < 1 || p.focus_repeat > 100)
     throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
-  (void)detail::focus_epoch_order({}, p.focus_contents, p.focus_repeat);  // checks "content:K" entries
+  (void)detail::focus_epoch_order({}, p.focus_contents, p.focus_repeat, p.content_floor);  // checks entries
   if (!(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60))
     throw Error("train: loop_gaits_seconds must be in [0, 60], got " + std::to_string(p.loop_gaits_seconds));
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");

@@ -81,6 +81,7 @@ void validate_params(const PriorTrainParams& p) {
   check(p.min_crop_seconds > 0 && p.max_crop_seconds >= p.min_crop_seconds,
         "train_latent_prior: need 0 < min_crop_seconds <= max_crop_seconds");
   check(p.focus_repeat >= 1 && p.focus_repeat <= 100, "train_latent_prior: focus_repeat must be in [1, 100]");
+  check(p.content_floor >= 0 && p.content_floor <= 100000, "train_latent_prior: content_floor must be in [0, 100000]");
   check(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60, "train_latent_prior: loop_gaits_seconds must be in [0, 60]");
 }
 }  // namespace
@@ -114,7 +115,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.loop_gaits_seconds,
                                                           p.straight_jogs, p.seed, augmented);
   detail::SampleMaker train_set(train_clips, settings, labeler);
-  const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat);
+  const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat, p.content_floor);
   const auto t0 = Clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   const Pool pool = make_pool(impl, train_set, order, p.passes, p.seed);

@@ -269,6 +269,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                      << params.motion_latent << "\",\"contents\":" << json_list(params.train_contents)
                      << ",\"focus_contents\":" << json_list(params.focus_contents)
                      << ",\"focus_repeat\":" << params.focus_repeat
+                     << ",\"content_floor\":" << params.content_floor
                      << ",\"geometric_weight\":" << params.geometric_weight
                      << ",\"geometric_position_weight\":" << params.geometric_position_weight
                      << ",\"geometric_foot_weight\":" << params.geometric_foot_weight
@@ -296,7 +297,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   };
 
   const std::vector<int> epoch_clips_base =
-      detail::focus_epoch_order(train_clips, params.focus_contents, params.focus_repeat);
+      detail::focus_epoch_order(train_clips, params.focus_contents, params.focus_repeat, params.content_floor);
   const int n = static_cast<int>(epoch_clips_base.size());
   const int64_t steps_per_epoch = (n + params.batch_size - 1) / params.batch_size;
   const detail::HealthProbe probe = detail::health_probe_make(train_clips, config.fps);

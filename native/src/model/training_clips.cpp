@@ -1,5 +1,7 @@
 // Which clips a training sees, and how often (training_data.h); shared by the VAE and prior trainings.
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,19 +56,32 @@ std::vector<std::pair<std::string, int>> parse_focus(const std::vector<std::stri
 }  // namespace
 
 std::vector<int> focus_epoch_order(const std::vector<const Clip*>& clips, const std::vector<std::string>& focus,
-                                   int repeat) {
+                                   int repeat, int content_floor) {
   check(repeat >= 1 && repeat <= 100, "focus_repeat must be in [1, 100], got " + std::to_string(repeat));
+  check(content_floor >= 0 && content_floor <= 100000,
+        "content_floor must be in [0, 100000], got " + std::to_string(content_floor));
   const auto times = parse_focus(focus, repeat);
-  std::vector<int> order;
-  for (int i = 0; i < static_cast<int>(clips.size()); ++i) {
-    int k = 1;
+  std::vector<int> repeats(clips.size(), 1);
+  std::map<std::string, std::pair<int, int>> per_content;  // content -> (clips, appearances)
+  for (size_t i = 0; i < clips.size(); ++i) {
     for (const auto& [content, n] : times)
       if (content == clips[i]->content) {
-        k = n;
+        repeats[i] = n;
         break;
       }
-    for (; k > 0; --k) order.push_back(i);
+    auto& [count, seen] = per_content[clips[i]->content];
+    ++count;
+    seen += repeats[i];
   }
+  for (size_t i = 0; i < clips.size(); ++i) {
+    const auto& [count, seen] = per_content[clips[i]->content];
+    if (seen >= content_floor) continue;
+    const int raised = std::min(100, (content_floor + count - 1) / count);
+    repeats[i] = std::max(repeats[i], raised);
+  }
+  std::vector<int> order;
+  for (size_t i = 0; i < clips.size(); ++i)
+    for (int k = repeats[i]; k > 0; --k) order.push_back(static_cast<int>(i));
   return order;
 }
 

@@ -56,10 +56,12 @@ std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> 
                                                         std::vector<Clip>& storage);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
-// times for an entry written "content:K" (1 <= K <= 100); every other clip once. A malformed
-// entry throws SincError naming it.
+// times for an entry written "content:K" (1 <= K <= 100); every other clip once. Then every
+// content seen fewer than `content_floor` times is raised to it: each of its n clips appears
+// ceil(floor / n) times (at most 100), so rare actions get a share of the batches without the
+// common ones losing theirs. A malformed entry throws SincError naming it.
 std::vector<int> focus_epoch_order(const std::vector<const Clip*>& clips, const std::vector<std::string>& focus,
-                                   int repeat);
+                                   int repeat, int content_floor = 0);
 
 }  // namespace detail
 }  // namespace sinc

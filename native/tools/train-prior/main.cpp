@@ -4,7 +4,7 @@
 //                    [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256]
 //                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
 //                    [--max-crop-seconds 5] [--random-crops] [--p-synthetic 0.5]
-//                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]
+//                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]
 //                    [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs] [--max-minutes M] [--seed S]
 #include <ATen/Parallel.h>
 
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
       else if (a == "--exclude-pairs") p.exclude_pairs = sinc::content_pairs_read(args.value());
       else if (a == "--focus") p.focus_contents = sinc_tools::split_commas(args.value());
       else if (a == "--focus-repeat") p.focus_repeat = static_cast<int>(args.number());
+      else if (a == "--content-floor") p.content_floor = static_cast<int>(args.number());
       else if (a == "--augment-locomotion") p.augment_locomotion = true;
       else if (a == "--loop-gaits") p.loop_gaits_seconds = args.number();
       else if (a == "--straight-jogs") p.straight_jogs = true;
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
         std::printf("usage: sinc-train-prior --model IN.sinc --data DATASET --out OUT.sinc [--log FILE.jsonl]\n"
                     "  [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256] [--learning-rate 1e-3]\n"
                     "  [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2] [--max-crop-seconds 5] [--random-crops]\n"
-                    "  [--p-synthetic 0.5] [--random-compose] [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K]\n"
+                    "  [--p-synthetic 0.5] [--random-compose] [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]\n"
                     "  [--augment-locomotion] [--loop-gaits SECONDS] [--max-minutes M] [--seed S]\n");
         return 0;
       } else throw sinc::Error("unknown argument '" + a + "'");

@@ -5,7 +5,7 @@
 //              [--seed S] [--device cpu|cuda]
 //              [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]   (what reaches the decoder)
 //              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
-//              [--focus LABEL[:K],... --focus-repeat K]   (oversample these labels K times per epoch)
+//              [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]   (oversample these labels K times per epoch)
 //              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
 //              [--loop-gaits SECONDS]   (+ short runs extended to SECONDS by their own gait cycle)
 //              [--straight-jogs]        (+ HDM05's circling jogs straightened, content "jog")
@@ -40,7 +40,7 @@ void usage() {
                "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
                "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
                "         [--init-from MODEL.sinc] [--root-velocity world|heading] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
-               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A] [--geometric-root-path-weight R]]\n"
+               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A] [--geometric-root-path-weight R]]\n"
                "         [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs]\n"
                "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
                "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
       else if (a == "--normaliser-on-contents") params.normalizer_on_contents = true;
       else if (a == "--focus") params.focus_contents = sinc_tools::split_commas(args.value());
       else if (a == "--focus-repeat") params.focus_repeat = static_cast<int>(args.number());
+      else if (a == "--content-floor") params.content_floor = static_cast<int>(args.number());
       else if (a == "--geometric-weight") params.geometric_weight = args.number();
       else if (a == "--geometric-position-weight") params.geometric_position_weight = args.number();
       else if (a == "--geometric-foot-weight") params.geometric_foot_weight = args.number();

@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""Coverage: which of the data's actions does the model make? One row per content label.
+
+For every content: its clips and minutes; the action recogniser (sinc.coverage.Recognizer,
+trained here on the real train clips' first 5 s) on real test clips (the ceiling), on their
+reconstructions through the model's autoencoder, and on motions generated from the content's
+own text; the content family's kinematic signature (sinc.coverage.SIGNATURES) on the same three.
+A content passes when it is generated with recognition accuracy >= 0.7 x the real test accuracy
+and its signature in >= 2 of 3 samples, and its reconstructions keep the signature on >= 80 % of
+its test clips. Contents under 8 train clips are reported but not judged.
+
+    PYTHONPATH=python /usr/bin/python3 scripts/coverage.py [--model M.sinc] [--samples 3] \
+        [--markdown docs/COVERAGE-table.md] [--json docs/results/coverage/default.json]
+"""
+import argparse
+import collections
+import json
+import os
+import sys
+
+import numpy as np
+
+import sinc
+from sinc import coverage
+
+MIN_JUDGED_CLIPS = 8
+
+
+def first_seconds(motion, fps, seconds):
+    if abs(motion.fps - fps) > 1e-6:
+        motion = sinc.resample(motion, fps)
+    return motion.slice(0, min(motion.frames, int(round(seconds * fps))))
+
+
+def content_text(clips):
+    """The content's plain sentence: the first text of its clips without a style adverb
+    (Bandai's styled clips carry 'walk forward happily' first and 'walk forward' second)."""
+    plain = [c["texts"][0] for c in clips if c["style"] in ("", "normal")]
+    if plain:
+        return collections.Counter(plain).most_common(1)[0][0]
+    return clips[0]["texts"][1 if len(clips[0]["texts"]) > 1 and clips[0]["style"] else 0]
+
+
+def rate(flags):
+    return (sum(flags) / len(flags)) if flags else None
+
+
+def fmt_rate(flags):
+    return "-" if not flags else f"{sum(flags)}/{len(flags)}"
+
+
+def fmt_acc(x):
+    return "-" if x is None else f"{x:.2f}"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", default=None, help="checkpoint (default: the shipped model)")
+    ap.add_argument("--data", default=os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"),
+                                                   "dataset-20fps.bin"))
+    ap.add_argument("--samples", type=int, default=3, help="generated samples per content")
+    ap.add_argument("--seconds", type=float, default=5.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--no-foot-lock", action="store_true", help="generate without foot lock")
+    ap.add_argument("--markdown", help="write the table here")
+    ap.add_argument("--json", help="write every figure here")
+    args = ap.parse_args()
+    sinc._native.set_num_threads(1)
+    model = sinc.load_model(args.model)
+    fps = model.fps
+
+    clips = {split: sinc.dataset_clips(args.data, split=split) for split in ("train", "test")}
+    by_content = collections.defaultdict(lambda: {"train": [], "test": []})
+    for split, rows in clips.items():
+        for c in rows:
+            c["short"] = first_seconds(c["motion"], fps, args.seconds)
+            by_content[c["content"]][split].append(c)
+
+    # The recogniser: contents with at least 3 train clips.
+    trainable = sorted(k for k, v in by_content.items() if len(v["train"]) >= 3)
+    x_train, y_train = [], []
+    for k in trainable:
+        for c in by_content[k]["train"]:
+            x_train.append(coverage.clip_features(c["short"]))
+            y_train.append(k)
+    recognizer = coverage.Recognizer.fit(np.array(x_train), y_train)
+
+    def recognized(motions, content):
+        if content not in trainable or not motions:
+            return None
+        predicted = recognizer.predict(np.array([coverage.clip_features(m) for m in motions]))
+        return float(np.mean([p == content for p in predicted]))
+
+    def signatures(motions, content):
+        out = [coverage.signature(m, content) for m in motions]
+        return [s[2] for s in out if s is not None], [s[1] for s in out if s is not None]
+
+    rows = []
+    for content in sorted(by_content, key=lambda k: (-len(by_content[k]["train"]), k)):
+        v = by_content[content]
+        datasets = sorted({c["dataset"] for c in v["train"] + v["test"]})
+        minutes = sum(c["motion"].seconds for c in v["train"] + v["test"]) / 60.0
+        real = [c["short"] for c in v["test"]]
+        recon = [sinc.reconstruct(m, model) for m in real]
+        text = content_text(v["train"] or v["test"])
+        generated = sinc.generate(text, seconds=args.seconds, samples=args.samples, seed=args.seed, model=model,
+                                  foot_lock=not args.no_foot_lock, allow_unknown=True)
+        real_train_sig, _ = signatures([c["short"] for c in v["train"]], content)
+        real_sig, real_vals = signatures(real, content)
+        recon_sig, recon_vals = signatures(recon, content)
+        gen_sig, gen_vals = signatures(generated, content)
+        acc_real, acc_recon, acc_gen = recognized(real, content), recognized(recon, content), recognized(generated, content)
+        judged = len(v["train"]) >= MIN_JUDGED_CLIPS
+        family = coverage.FAMILY.get(content)
+        ok_gen = (acc_gen is not None and acc_real is not None and acc_gen >= 0.7 * acc_real
+                  and (family is None or sum(gen_sig) >= 2))
+        ok_recon = family is None or (bool(recon_sig) and rate(recon_sig) >= 0.8)
+        rows.append({
+            "content": content, "datasets": datasets, "train_clips": len(v["train"]), "test_clips": len(v["test"]),
+            "minutes": minutes, "text": text, "family": family,
+            "signature_real_train": rate(real_train_sig), "signature_real_test": rate(real_sig),
+            "signature_reconstructed": rate(recon_sig), "signature_generated": rate(gen_sig),
+            "signature_counts": {"real_train": fmt_rate(real_train_sig), "real_test": fmt_rate(real_sig),
+                                 "reconstructed": fmt_rate(recon_sig), "generated": fmt_rate(gen_sig)},
+            "figure_real_test_median": float(np.median(real_vals)) if real_vals else None,
+            "figure_reconstructed_median": float(np.median(recon_vals)) if recon_vals else None,
+            "figure_generated": gen_vals,
+            "accuracy_real": acc_real, "accuracy_reconstructed": acc_recon, "accuracy_generated": acc_gen,
+            "judged": judged, "passes": bool(judged and ok_gen and ok_recon),
+        })
+        print(f"{content:32s} train {len(v['train']):4d} test {len(v['test']):3d}  acc {fmt_acc(acc_real)}/"
+              f"{fmt_acc(acc_recon)}/{fmt_acc(acc_gen)}  sig {fmt_rate(real_sig)} {fmt_rate(recon_sig)} "
+              f"{fmt_rate(gen_sig)}  {'PASS' if rows[-1]['passes'] else ('fail' if judged else '(under 8)')}",
+              file=sys.stderr)
+
+    judged = [r for r in rows if r["judged"]]
+    summary = {"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
+               "foot_lock": not args.no_foot_lock, "judged_contents": len(judged),
+               "passing_contents": sum(r["passes"] for r in judged),
+               "recognizer_classes": len(trainable),
+               "recognizer_mean_real_test_accuracy": float(np.mean([r["accuracy_real"] for r in rows
+                                                                    if r["accuracy_real"] is not None]))}
+    lines = [
+        f"Model `{summary['model']}`, {args.samples} samples of {args.seconds:g} s per content (seed {args.seed}, "
+        f"foot lock {'on' if summary['foot_lock'] else 'off'}). Recogniser: {len(trainable)} classes, mean accuracy "
+        f"on real test clips {summary['recognizer_mean_real_test_accuracy']:.2f}. **{summary['passing_contents']} of "
+        f"{summary['judged_contents']}** contents with >= {MIN_JUDGED_CLIPS} train clips pass.",
+        "",
+        "| content | data | train / test clips | min | text generated | family | signature real train / test "
+        "| reconstructed | generated | recognised real / recon / gen | pass |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        s = r["signature_counts"]
+        verdict = "yes" if r["passes"] else ("no" if r["judged"] else "(< 8 clips)")
+        lines.append(f"| {r['content']} | {', '.join(r['datasets'])} | {r['train_clips']} / {r['test_clips']} | "
+                     f"{r['minutes']:.1f} | {r['text']} | {r['family'] or '-'} | {s['real_train']} / {s['real_test']} | "
+                     f"{s['reconstructed']} | {s['generated']} | {fmt_acc(r['accuracy_real'])} / "
+                     f"{fmt_acc(r['accuracy_reconstructed'])} / {fmt_acc(r['accuracy_generated'])} | {verdict} |")
+    table = "\n".join(lines) + "\n"
+    print(table)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(table)
+    if args.json:
+        os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
+        with open(args.json, "w") as f:
+            json.dump({"summary": summary, "rows": rows}, f, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
