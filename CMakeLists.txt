@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
 project(sinc VERSION 0.1.0 LANGUAGES CXX)
 
-# Layout: native/src (Eigen-only core, fast to compile), native/src/model (LibTorch
-# model + training), native/tools/<tool>/ (one executable each), python/bindings
+# Layout: native/src/<layer>/ (Eigen-only core, fast to compile, one library per folder),
+# native/src/model (LibTorch model + training), native/tools/<tool>/ (one executable each), python/bindings
 # (pybind11 module sinc._native), tests/native (one GoogleTest program per unit).
 # Sources are globbed so adding a file never means editing this list.
 
@@ -22,14 +22,36 @@ find_package(ZLIB REQUIRED)
 find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
 
-# --- core: motion maths, io, retargeting, labeler, compositor (no LibTorch) ---
-file(GLOB SINC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/*.cpp)
-add_library(sinc_core STATIC ${SINC_CORE_SOURCES})
-target_include_directories(sinc_core PUBLIC ${CMAKE_SOURCE_DIR}/native/include
-                                     PRIVATE ${CMAKE_SOURCE_DIR}/native/src)
-target_link_libraries(sinc_core PUBLIC Eigen3::Eigen ZLIB::ZLIB Threads::Threads)
-target_compile_options(sinc_core PRIVATE -Wall -Wextra)
-target_compile_definitions(sinc_core PRIVATE SINC_DEFAULT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+# --- core: one static library per folder of native/src, each linking only the layers below it,
+# so a call against the layering fails to link (base < motion < analysis, text, render, retarget
+# < io, compose < data < model). sinc_core is all of them (no LibTorch).
+set(SINC_CORE_LAYERS base motion analysis text render retarget io compose data)
+set(SINC_LAYER_DEPS_base "")
+set(SINC_LAYER_DEPS_motion sinc_base)
+set(SINC_LAYER_DEPS_analysis sinc_motion)
+set(SINC_LAYER_DEPS_text sinc_motion)
+set(SINC_LAYER_DEPS_render sinc_motion)
+set(SINC_LAYER_DEPS_retarget sinc_motion)
+set(SINC_LAYER_DEPS_io sinc_retarget ZLIB::ZLIB)
+set(SINC_LAYER_DEPS_compose sinc_motion)
+set(SINC_LAYER_DEPS_data sinc_io sinc_analysis sinc_text)
+foreach(layer ${SINC_CORE_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/${layer}/*.cpp)
+  add_library(sinc_${layer} STATIC ${layer_sources})
+  target_include_directories(sinc_${layer} PUBLIC ${CMAKE_SOURCE_DIR}/native/include
+                                           PRIVATE ${CMAKE_SOURCE_DIR}/native/src)
+  target_link_libraries(sinc_${layer} PUBLIC Eigen3::Eigen Threads::Threads ${SINC_LAYER_DEPS_${layer}})
+  target_compile_options(sinc_${layer} PRIVATE -Wall -Wextra)
+endforeach()
+target_compile_definitions(sinc_base PRIVATE SINC_DEFAULT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+file(GLOB SINC_STRAY_SOURCES ${CMAKE_SOURCE_DIR}/native/src/*.cpp)
+if(SINC_STRAY_SOURCES)
+  message(FATAL_ERROR "native/src/*.cpp must live in a layer folder: ${SINC_STRAY_SOURCES}")
+endif()
+add_library(sinc_core INTERFACE)
+foreach(layer ${SINC_CORE_LAYERS})
+  target_link_libraries(sinc_core INTERFACE sinc_${layer})
+endforeach()
 
 # --- model: LibTorch VAE, training, generation ---
 file(GLOB SINC_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/model/*.cpp)

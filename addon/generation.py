@@ -71,5 +71,6 @@ def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | N
             result_parts = {n: result_parts[n] or named[k][n] for n in sinc.PART_NAMES}
         result.text = text
         result.unknown_words = [w for m in singles for w in getattr(m[s], "unknown_words", [])]
+        result.outside_repertoire = [o for m in singles for o in getattr(m[s], "outside_repertoire", [])]
         motions.append(result)
     return text, motions

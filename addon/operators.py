@@ -50,9 +50,17 @@ def run_generation(settings: dict):
 
 
 def unknown_words_warning(motions):
-    """The warning for words the model skipped (sinc.generate's ``unknown_words``), or None."""
+    """The warning for words the model skipped (sinc.generate's ``unknown_words``) and for actions
+    outside its repertoire (``outside_repertoire``), or None."""
     words = getattr(motions[0], "unknown_words", None) if motions else None
-    return f"SINC: unknown words skipped: {', '.join(words)}" if words else None
+    outside = getattr(motions[0], "outside_repertoire", None) if motions else None
+    parts = []
+    if words:
+        parts.append(f"unknown words skipped: {', '.join(words)}")
+    for o in outside or []:
+        parts.append(f"'{o['text']}': {', '.join(o['outside'])} outside the model's repertoire, "
+                     f"nearest it knows: {'; '.join(o['nearest'])}")
+    return "SINC: " + " | ".join(parts) if parts else None
 
 
 def generate_to_scene(context, *, spacing=1.5, with_mesh=True, report=None, **settings):

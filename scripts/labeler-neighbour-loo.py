@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Leave-one-out check of the labeler's word-vector neighbours (docs/LABELER.md).
 
-Each single-word action/object of the lexicon (native/src/labeler_lexicon.cpp) is labelled
+Each single-word action/object of the lexicon (native/src/text/labeler_lexicon.cpp) is labelled
 from its k nearest OTHER lexicon words, exactly as the labeler labels an unknown word (unit
 mean of the inflections' vectors, similarity-weighted mean profile, majority limb mode),
 and compared with its own profile's part set. Needs numpy (Debian python3-numpy).
@@ -31,7 +31,7 @@ def load_store(path):
 
 
 def lexicon_entries():
-    src = (ROOT / "native/src/labeler_lexicon.cpp").read_text()
+    src = (ROOT / "native/src/text/labeler_lexicon.cpp").read_text()
     out = []
     for table in ("kActions", "kObjects"):
         body = src.split(table + ' = R"(')[1].split(')"')[0]

@@ -4,6 +4,7 @@
 #include "common.h"
 #include "sinc/dataset.h"
 #include "sinc/model.h"
+#include "sinc/model_repertoire.h"
 #include "sinc/threads.h"
 
 namespace sinc_py {
@@ -123,6 +124,15 @@ void bind_model(py::module_& mod) {
       .def_property_readonly("has_latent_prior", &sinc::Model::has_latent_prior)
       .def("unknown_words", &sinc::Model::unknown_words, py::arg("text"),
            "Words of text that the model's word vectors do not know (skipped when encoding).")
+      .def("repertoire_check", [](const sinc::Model& model, const std::string& text) {
+             const sinc::RepertoireCheck c = sinc::repertoire_check(model, text);
+             py::dict out;
+             out["outside"] = c.outside;
+             out["nearest"] = c.nearest;
+             return out;
+           }, py::arg("text"),
+           "{'outside': words no action of the training data uses (nor a close synonym), 'nearest': the "
+           "three known actions nearest the text}.")
       .def("sample_latents", [](const sinc::Model& model, const std::string& text, int frames, int samples,
                                 uint64_t seed, bool mean, double temperature) {
         std::vector<float> z;

@@ -1,5 +1,6 @@
 // Retargeting onto user armatures: a rig is given as arrays read off the armature (names,
 // parents, rest heads/tails/frames, the armature -> world matrix).
+#include "sinc/load.h"
 #include "sinc/rig_retarget.h"
 
 #include "common.h"

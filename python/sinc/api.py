@@ -157,6 +157,21 @@ def warn_unknown_words(texts: Iterable[str], model) -> list[str]:
     return unknown
 
 
+def warn_outside_repertoire(texts: Iterable[str], model) -> list[dict]:
+    """Warns (SincWarning) about action texts with words that no action of the model's training
+    data uses: the model cannot do them and makes the nearest action it knows instead. Returns
+    one {'text', 'outside', 'nearest'} per such text."""
+    found = []
+    for text in texts:
+        check = model.repertoire_check(text)
+        if check["outside"]:
+            found.append({"text": text, **check})
+            warnings.warn(SincWarning(
+                f"text {text!r}: {', '.join(repr(w) for w in check['outside'])} is outside the model's repertoire "
+                f"(no training clip shows it); nearest actions it knows: {'; '.join(check['nearest'])}"), stacklevel=3)
+    return found
+
+
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
              temperature: float | None = None, allow_unknown: bool = False) -> list[Motion]:
@@ -171,8 +186,9 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              ``model.config["sample_temperature"]``; 0 = the latent mean).
     allow_unknown: an action with no word the model knows raises SincError unless this is True
              (then it gives a generic motion). Partly unknown text gives a SincWarning.
-    Returns ``samples`` motions at the model's frame rate; each has ``text`` and
-    ``unknown_words`` (words that were skipped) attributes."""
+    Returns ``samples`` motions at the model's frame rate; each has ``text``, ``unknown_words``
+    (words that were skipped) and ``outside_repertoire`` (actions whose words no training clip
+    shows, each with the nearest known actions; each also a SincWarning) attributes."""
     if isinstance(actions, str):
         actions = [actions]
     actions = [a for a in actions]
@@ -185,11 +201,13 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
     motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean), bool(foot_lock),
                              -1.0 if temperature is None else float(temperature), bool(allow_unknown))
     unknown = warn_unknown_words(actions, model)
+    outside = warn_outside_repertoire(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
     for i, m in enumerate(motions):
         m.text = text
         m.sample = i
         m.unknown_words = unknown
+        m.outside_repertoire = outside
     return motions
 
 

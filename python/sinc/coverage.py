@@ -100,6 +100,11 @@ def turn_degrees(p, fps):
     return float(abs(np.degrees(heading[-1] - heading[0])))
 
 
+def turn_rate(p, fps):
+    """Mean turn of the hip line (degrees per second): real clips are 1-10 s long."""
+    return turn_degrees(p, fps) / max(1e-9, (len(p) - 1) / fps)
+
+
 def pelvis_path(p, fps):
     """Length of the pelvis' ground path (m), 3-frame smoothed."""
     g = p[:, PELVIS, :2]
@@ -111,6 +116,11 @@ def pelvis_path(p, fps):
 def pelvis_travel(p, fps):
     """Straight-line distance the pelvis travels over the ground (m)."""
     return float(np.linalg.norm(p[-1, PELVIS, :2] - p[0, PELVIS, :2]))
+
+
+def travel_speed(p, fps):
+    """Straight-line ground travel of the pelvis per second (m/s)."""
+    return pelvis_travel(p, fps) / max(1e-9, (len(p) - 1) / fps)
 
 
 def _hand_up_share(p, wrist, shoulder):
@@ -143,13 +153,13 @@ SIGNATURES = {s.family: s for s in [
     Signature("airborne", "lower foot's highest point above the floor, m", airborne_height, 0.10),
     Signature("kick", "highest ankle above the floor, m", foot_peak, 0.40),
     Signature("lie", "pelvis above the floor over the last fifth, m", pelvis_end_height, 0.40, above=False),
-    Signature("low", "pelvis drop below its start, m", pelvis_drop, 0.20),
+    Signature("low", "pelvis drop below its start, m", pelvis_drop, 0.15),
     Signature("fast_wrist", "fastest wrist, m/s", wrist_peak_speed, 2.0),
     Signature("bow", "head drop relative to the pelvis, m", head_drop, 0.12),
-    Signature("dance", "mean wrist and ankle speed, m/s", limb_speed, 0.5),
-    Signature("turn", "total turn of the hips, degrees", turn_degrees, 150.0),
+    Signature("dance", "mean wrist and ankle speed, m/s", limb_speed, 0.4),
+    Signature("turn", "turn of the hips, degrees per second", turn_rate, 25.0),
     Signature("still", "pelvis ground path, m", pelvis_path, 0.4, above=False),
-    Signature("travel", "pelvis ground travel, m", pelvis_travel, 1.0),
+    Signature("travel", "pelvis ground travel per second, m/s", travel_speed, 0.3),
     Signature("right_hand_up", "share of frames right wrist above shoulder", right_hand_up, 0.15),
     Signature("left_hand_up", "share of frames left wrist above shoulder", left_hand_up, 0.15),
     Signature("both_hands_up", "share of frames both wrists above shoulders", both_hands_up, 0.15),
@@ -159,7 +169,6 @@ SIGNATURES = {s.family: s for s in [
 # Content label -> its family (contents not listed have no signature).
 FAMILY = {
     "hopBothLegs1hops": "airborne", "hop": "airborne", "jump": "airborne", "jump-across": "airborne",
-    "jumping-jack": "airborne",
     "kickLFront1Reps": "kick", "kick": "kick",
     "lieDownFloor": "lie",
     "squat1Reps": "low", "sit": "low", "depositFloorR": "low",

@@ -76,9 +76,10 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
                       blend_seconds: float | None = None, allow_unknown: bool = False) -> list:
     """One continuous Motion per sample for the timeline. seconds: total length (None = the latest
     end). Each motion carries ``timeline`` (the entries), ``intervals`` ((start, end, [active
-    entries])), ``entry_parts`` (the parts each entry was given), ``text`` and ``unknown_words``.
+    entries])), ``entry_parts`` (the parts each entry was given), ``text``, ``unknown_words`` and
+    ``outside_repertoire`` (as sinc.generate's).
     allow_unknown: as in sinc.generate, per entry text (SincWarning for partly unknown text)."""
-    from .api import load_model, warn_unknown_words
+    from .api import load_model, warn_outside_repertoire, warn_unknown_words
     entries = normalize_entries(entries)
     if model is None:
         model = load_model()
@@ -86,6 +87,7 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
                                         bool(foot_lock), -1.0 if blend_seconds is None else float(blend_seconds),
                                         bool(allow_unknown))
     unknown = warn_unknown_words([e["text"] for e in entries], model)
+    outside = warn_outside_repertoire([e["text"] for e in entries], model)
     motions = []
     for i, r in enumerate(results):
         m = r["motion"]
@@ -95,6 +97,7 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         m.text = " | ".join(f"{e['text']} ({e['start']:g}-{e['end']:g} s)" for e in entries)
         m.sample = i
         m.unknown_words = unknown
+        m.outside_repertoire = outside
         motions.append(m)
     return motions
 

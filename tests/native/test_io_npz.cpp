@@ -13,7 +13,7 @@
 
 #include "sinc/error.h"
 #include "sinc/io_npz.h"
-#include "zip.h"
+#include "io/zip.h"
 
 namespace fs = std::filesystem;
 

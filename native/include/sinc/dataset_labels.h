@@ -54,6 +54,10 @@ ActionLabels cmu_labels(const std::string& description, const std::vector<std::s
 ActionLabels cmu_extra_labels(const std::string& stem);
 std::vector<std::string> cmu_extra_known_stems();
 
+// Every sentence the label tables give any clip (all datasets' contents, styles as adverbs) and
+// the CMU subset's contents: the actions the data shows, for sinc::Repertoire.
+std::vector<std::string> dataset_action_phrases();
+
 // --- ReActIdle: every take is a person standing idle ("acted" or "genuine" is the style) ---
 ActionLabels reactidle_labels(const std::string& style);
 

@@ -8,6 +8,7 @@
 
 #include "sinc/motion.h"
 #include "sinc/retarget.h"
+#include "sinc/rig_retarget.h"
 
 namespace sinc {
 
@@ -25,5 +26,9 @@ std::string lower_extension(const std::string& path);
 // Dispatch on the extension (case-insensitive): .bvh, .npz, .amc (rate from an HDM05-style
 // name ending in _<fps>, else 120). Throws sinc::Error for anything else.
 Motion load_motion_file(const std::string& path);
+// A skeleton file as a rig (rig_from_source_skeleton), by extension (case-insensitive): .bvh,
+// .asf (its rest pose; frame is ignored), .amc (with the .asf that find_asf_for_amc finds).
+// Throws Error naming the file.
+Rig rig_from_skeleton_file(const std::string& path, int frame = 0);
 
 }  // namespace sinc

@@ -42,10 +42,10 @@ struct PartExample {
 // which the rule features make harmless). Deterministic.
 PartClassifier train_part_classifier(const std::vector<PartExample>& examples, double lambda, int store_words);
 
-// The shipped weights (native/src/part_classifier_weights.inc, written by part_classifier_source).
+// The shipped weights (native/src/text/part_classifier_weights.inc, written by part_classifier_source).
 const PartClassifier& shipped_part_classifier();
 
-// C++ source holding the weights, for native/src/part_classifier_weights.inc.
+// C++ source holding the weights, for native/src/text/part_classifier_weights.inc.
 std::string part_classifier_source(const PartClassifier& c, const std::string& provenance);
 
 }  // namespace sinc

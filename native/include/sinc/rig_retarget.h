@@ -52,9 +52,7 @@ struct Rig {
 // named after it, head at the joint, tail at its first child (leaves: 5 cm on along the
 // parent's direction), rest frame Y along the bone; to_world = y_up_to_z_up() (files are Y up).
 Rig rig_from_source_skeleton(const SourceMotion& sm, int frame = 0);
-// The same for a file, by extension (case-insensitive): .bvh, .asf (its rest pose; frame is
-// ignored), .amc (with the .asf that find_asf_for_amc finds). Throws Error naming the file.
-Rig rig_from_skeleton_file(const std::string& path, int frame = 0);
+// (rig_from_skeleton_file, the same for a file, is io's: sinc/load.h.)
 
 // Which rig bone stands for each SMPL-22 joint (empty: none; the bone follows its parent).
 struct RigMap {

@@ -29,15 +29,6 @@ int usage(const char* why) {
   return 2;
 }
 
-std::string lower_extension(const std::string& path) {
-  const size_t dot = path.find_last_of('.');
-  const size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string e = path.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::string stem(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   std::string s = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -97,13 +88,13 @@ int main(int argc, char** argv) {
   if (!title_set) params.title = stem(input) + (raw ? " (source skeleton)" : "");
 
   try {
-    const std::string ext = lower_extension(input);
+    const std::string ext = sinc::lower_extension(input);
     if (raw) {
       if (acclaim) {
         sinc::write_png_strip_source(sinc::read_asf_amc(asf, amc), output, params);
-      } else if (ext == "amc") {
+      } else if (ext == ".amc") {
         sinc::write_png_strip_source(sinc::read_asf_amc(sinc::find_asf_for_amc(input), input), output, params);
-      } else if (ext == "bvh") {
+      } else if (ext == ".bvh") {
         sinc::write_png_strip_source(sinc::read_bvh(input), output, params);
       } else {
         return usage("--raw needs a .bvh or ASF/AMC input");

@@ -102,4 +102,12 @@ Motion load_motion_file(const std::string& path) {
   throw Error(path + ": unknown motion file type '" + ext + "' (expected .bvh, .npz or .amc)");
 }
 
+Rig rig_from_skeleton_file(const std::string& path, int frame) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".bvh") return rig_from_source_skeleton(read_bvh(path), frame);
+  if (ext == ".asf") return rig_from_source_skeleton(asf_rest_pose(read_asf(path)), 0);
+  if (ext == ".amc") return rig_from_source_skeleton(read_asf_amc(find_asf_for_amc(path), path), frame);
+  throw Error(path + ": not a skeleton file (expected .bvh, .asf or .amc)");
+}
+
 }  // namespace sinc

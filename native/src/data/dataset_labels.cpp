@@ -380,7 +380,10 @@ const std::map<std::string, ContentEntry>& cmu_extra_contents() {
   static const std::map<std::string, ContentEntry> table = {
       {"walk", {{"walk forward", "walk", "walk straight ahead"}, kLocomotion}},
       {"female-walk", {{"walk forward", "walk in a feminine way", "walk ahead"}, kLocomotion}},
-      {"jumping-jack", {{"do jumping jacks", "jumping jacks", "jump spreading the arms and legs", "do star jumps"}, kAllParts}},
+      // Named "jumping-jack" in the archive, but the feet never leave the floor (under 6 cm in all
+      // 5 chunks): side bends with the arms overhead and knee raises, a warm-up routine.
+      {"jumping-jack", {{"do warm-up exercises", "stretch with the arms over the head and bend to the sides",
+                         "do calisthenics", "warm up with stretches and knee raises"}, kAllParts}},
       {"hop", {{"hop forward", "hop on one foot", "jump forward in small hops"}, kLocomotion}},
       {"jump-across", {{"jump across", "jump forward over something", "leap forward"}, kLocomotion}},
       {"box-1", {{"box", "throw punches like a boxer", "punch with both fists"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
@@ -389,13 +392,16 @@ const std::map<std::string, ContentEntry>& cmu_extra_contents() {
       {"kick", {{"kick", "kick forward", "do a kick"}, kLocomotion}},
       {"dance", {{"dance", "do a dance", "dance around"}, kAllParts}},
       {"wipe", {{"wipe a surface", "wipe a table with the hand", "clean a surface"}, parts_of({PART_TORSO, PART_RIGHT_ARM})}},
-      {"swim", {{"swim", "make swimming strokes", "move the arms as if swimming"}, kAllParts}},
+      // Standing, the arms mime breaststrokes.
+      {"swim", {{"mime swimming strokes with the arms", "make swimming strokes standing", "move the arms as if swimming"},
+                parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
   };
   return table;
 }
 // The shared content label of each cmu-extra stem (boxing takes are one content).
 std::string cmu_extra_content(const std::string& stem) {
   if (stem.rfind("box-", 0) == 0) return "box";
+  if (stem == "jumping-jack") return "warm-up";
   if (stem == "female-walk") return "walk";
   return stem;
 }
@@ -427,6 +433,24 @@ ActionLabels reactidle_labels(const std::string& style) {
   out.parts = kAllParts;
   out.texts = {"stand still", "stand idle", "stand in place", "stand and wait", "stand still and look around",
                "stand idle shifting the weight", "stand", "wait", "do nothing", "idle"};
+  return out;
+}
+
+std::vector<std::string> dataset_action_phrases() {
+  std::vector<std::string> out;
+  for (const auto& kv : bandai_contents()) out.insert(out.end(), kv.second.phrases.begin(), kv.second.phrases.end());
+  for (const auto& kv : bandai_styles()) out.insert(out.end(), kv.second.begin(), kv.second.end());
+  for (const auto& kv : hdm05_classes()) out.insert(out.end(), kv.second.phrases.begin(), kv.second.phrases.end());
+  for (const auto& kv : cmu_extra_contents()) out.insert(out.end(), kv.second.phrases.begin(), kv.second.phrases.end());
+  // The CMU subset's contents as its descriptions name them (cmu_labels reads them from the
+  // archive's index; the keyword table also lists actions no clip of the subset shows, e.g. "sit").
+  for (const char* p : {"climb", "dance", "dribble a basketball", "fight with a sword", "wash yourself", "bend over",
+                        "scoop up", "jump", "balance", "punch", "run", "walk"})
+    out.push_back(p);
+  const auto idle = reactidle_labels("acted").texts;
+  out.insert(out.end(), idle.begin(), idle.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

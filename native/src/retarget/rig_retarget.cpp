@@ -7,10 +7,7 @@
 #include <limits>
 
 #include "sinc/error.h"
-#include "sinc/io_amc.h"
-#include "sinc/io_bvh.h"
 #include "sinc/kinematics.h"
-#include "sinc/load.h"
 
 namespace sinc {
 namespace {
@@ -235,14 +232,6 @@ Rig rig_from_source_skeleton(const SourceMotion& sm, int frame) {
     rig.bones.push_back(std::move(b));
   }
   return rig;
-}
-
-Rig rig_from_skeleton_file(const std::string& path, int frame) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".bvh") return rig_from_source_skeleton(read_bvh(path), frame);
-  if (ext == ".asf") return rig_from_source_skeleton(asf_rest_pose(read_asf(path)), 0);
-  if (ext == ".amc") return rig_from_source_skeleton(read_asf_amc(find_asf_for_amc(path), path), frame);
-  throw Error(path + ": not a skeleton file (expected .bvh, .asf or .amc)");
 }
 
 bool rig_joint_required(int j) {

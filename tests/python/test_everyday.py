@@ -1,0 +1,77 @@
+"""Everyday prompts (sinc.everyday) and the signatures that judge them (sinc.coverage): each
+signature first on real clips, then the shipped model's pass rate, and the repertoire warning
+for actions no clip shows."""
+import collections
+import os
+import warnings
+
+import pytest
+
+import sinc
+from sinc import coverage, everyday
+
+# The shipped model's rate on everyday.PROMPTS (scripts/everyday.py; docs/COVERAGE.md). A guard
+# against regressions: the issue's target is 80 %.
+SHIPPED_MIN_PASSING = 9
+
+
+@pytest.fixture(scope="module")
+def real_clips(tmp_path_factory):
+    """Train clips of HDM05 and cmu-extra, from the built dataset or built here from the archives."""
+    data = os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"), "dataset-20fps.bin")
+    if not os.path.exists(data):
+        from sinc import cli
+        data = str(tmp_path_factory.mktemp("data") / "hdm05-cmuextra-20fps.bin")
+        assert cli.main(["data", "build", "--datasets", "hdm05,cmuextra", "--out", data, "--quiet"]) == 0
+    clips = collections.defaultdict(list)
+    for c in sinc.dataset_clips(data, split="train"):
+        if c["dataset"] in ("hdm05", "cmuextra"):
+            clips[c["content"]].append(c["motion"].slice(0, min(c["motion"].frames, 100)))
+    return clips
+
+
+def test_signatures_pass_on_real_clips_of_their_family_and_fail_on_others(real_clips):
+    checked = 0
+    for content, motions in real_clips.items():
+        family = coverage.FAMILY.get(content)
+        if family is None or len(motions) < 5:
+            continue
+        passed = [coverage.signature(m, content)[2] for m in motions]
+        assert sum(passed) >= 0.55 * len(passed), (content, family, sum(passed), len(passed))
+        checked += 1
+    assert checked >= 8
+    # ... and they tell families apart: real squats do not lie, real kicks do not leave the floor
+    # with both feet, real lie-downs do not kick.
+    sig = coverage.SIGNATURES
+    for content, family in [("squat1Reps", "lie"), ("kickLFront1Reps", "airborne"), ("lieDownFloor", "kick"),
+                            ("squat1Reps", "fast_wrist")]:
+        motions = real_clips[content]
+        rate = sum(sig[family].passes(sig[family].measure(coverage.positions(m), m.fps)) for m in motions) / len(motions)
+        assert rate < 0.2, (content, family, rate)
+
+
+def test_everyday_prompts_are_inside_the_repertoire_and_the_others_warn(model):
+    for actions, _families in everyday.PROMPTS:
+        for a in actions:
+            assert model.repertoire_check(a)["outside"] == [], a
+    named = everyday.outside_warnings(model)
+    assert named["do a cartwheel"] == ["cartwheel"]
+    assert named["sit down on a chair"] == ["sit", "chair"]
+    assert all(named.values()), named
+
+
+def test_repertoire_warning_names_the_nearest_known_actions(model):
+    with pytest.warns(sinc.SincWarning, match="outside the model's repertoire.*nearest actions it knows"):
+        m = sinc.generate(["walk forward", "do a backflip"], seconds=2, model=model)[0]
+    (o,) = m.outside_repertoire
+    assert o["text"] == "do a backflip" and o["outside"] == ["backflip"] and len(o["nearest"]) == 3
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a known action warns of nothing
+        sinc.generate(["jump"], seconds=2, model=model)
+
+
+def test_shipped_model_passes_its_share_of_everyday_prompts(model):
+    rows = everyday.run(samples=3, seed=0, model=model)
+    passed = [" + ".join(r["actions"]) for r in rows if r["passes"]]
+    assert len(rows) >= 20
+    assert len(passed) >= SHIPPED_MIN_PASSING, passed
