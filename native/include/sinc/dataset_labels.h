@@ -58,6 +58,10 @@ std::vector<std::string> cmu_extra_known_stems();
 // the CMU subset's contents: the actions the data shows, for sinc::Repertoire.
 std::vector<std::string> dataset_action_phrases();
 
+// --- DeepMimic: humanoid3d_<stem>.txt, the stem names the action ("spinkick") ---
+ActionLabels deepmimic_labels(const std::string& stem);
+std::vector<std::string> deepmimic_known_stems();
+
 // --- ReActIdle: every take is a person standing idle ("acted" or "genuine" is the style) ---
 ActionLabels reactidle_labels(const std::string& style);
 

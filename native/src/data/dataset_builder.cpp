@@ -281,6 +281,30 @@ void find_reactidle(const fs::path& dir, std::vector<TakeRef>& out) {
   }
 }
 
+// DeepMimic: data/motions/humanoid3d_<stem>.txt on data/characters/humanoid3d.txt.
+void find_deepmimic(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::string>& skipped) {
+  const fs::path motions = find_folder(dir, "motions", "DeepMimic");
+  const fs::path character = motions.parent_path() / "characters" / "humanoid3d.txt";
+  check(fs::exists(character), "DeepMimic: character file '" + character.string() + "' not found");
+  for (const fs::path& txt : sorted_files(motions, ".txt")) {
+    const std::string stem = txt.stem().string();
+    const std::string prefix = "humanoid3d_";
+    if (stem.rfind(prefix, 0) != 0) continue;
+    try {
+      TakeRef t;
+      t.dataset = "deepmimic";
+      t.id = "deepmimic/" + stem.substr(prefix.size());
+      t.path = txt.string();
+      t.skeleton_path = character.string();
+      t.source = fs::relative(txt, dir).string();
+      t.labels = deepmimic_labels(stem.substr(prefix.size()));
+      out.push_back(std::move(t));
+    } catch (const Error& e) {
+      skipped.push_back(txt.string() + ": " + e.what());
+    }
+  }
+}
+
 // FNV-1a: a hash that is the same on every platform (std::hash is not).
 uint64_t stable_hash(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
@@ -292,6 +316,7 @@ uint64_t stable_hash(const std::string& s) {
 }
 
 Motion load_take_default(const TakeRef& take, double fps) {
+  if (take.dataset == "deepmimic") return load_deepmimic_smpl(take.path, take.skeleton_path, fps);
   if (take.skeleton_path.empty()) return load_bvh_smpl(take.path, fps);
   // HDM_<actor>_<class>_<n>_<fps>.amc carries its rate in the name.
   double source_fps = 120.0;
@@ -322,7 +347,8 @@ std::string dataset_archive_name(const std::string& dataset) {
   if (dataset == "cmu") return "cmu-subset";
   if (dataset == "cmuextra") return "cmu-extra";
   if (dataset == "reactidle") return "reactidle";
-  throw Error("unknown dataset '" + dataset + "' (known: bandai1, bandai2, hdm05, cmu, cmuextra, reactidle)");
+  if (dataset == "deepmimic") return "deepmimic";
+  throw Error("unknown dataset '" + dataset + "' (known: bandai1, bandai2, hdm05, cmu, cmuextra, reactidle, deepmimic)");
 }
 
 DatasetBuildParams dataset_build_default_params() { return DatasetBuildParams(); }
@@ -340,6 +366,7 @@ std::vector<TakeRef> find_takes(const DatasetBuildParams& params, std::vector<st
     else if (dataset == "hdm05") find_hdm05(dir, takes, skipped);
     else if (dataset == "cmuextra") find_cmu_extra(dir, takes, skipped);
     else if (dataset == "reactidle") find_reactidle(dir, takes);
+    else if (dataset == "deepmimic") find_deepmimic(dir, takes, skipped);
     else find_cmu(dir, takes, skipped);
     if (params.limit_per_dataset > 0 && static_cast<int>(takes.size()) > params.limit_per_dataset) {
       // Evenly spaced takes, so a quick build still sees every content (files sort by content).

@@ -423,6 +423,56 @@ std::vector<std::string> cmu_extra_known_stems() {
   return v;
 }
 
+namespace {
+// DeepMimic clips: (content, sentences, parts) per file stem.
+struct DeepMimicEntry {
+  const char* content;
+  std::vector<std::string> phrases;
+  PartSet parts;
+};
+const std::map<std::string, DeepMimicEntry>& deepmimic_contents() {
+  static const std::map<std::string, DeepMimicEntry> table = {
+      {"backflip", {"backflip", {"do a backflip", "flip backwards", "do a back somersault"}, kAllParts}},
+      {"cartwheel", {"cartwheel", {"do a cartwheel", "cartwheel sideways", "turn a cartwheel"}, kAllParts}},
+      {"crawl", {"crawl", {"crawl on all fours", "crawl forward", "crawl on hands and knees"}, kAllParts}},
+      {"dance_a", {"dance", {"dance", "do a dance", "dance in place"}, kAllParts}},
+      {"dance_b", {"dance", {"dance", "do a dance", "dance energetically"}, kAllParts}},
+      {"dance_spin", {"dance", {"dance and spin", "spin while dancing", "do a dance spin"}, kAllParts}},
+      {"getup_facedown", {"get-up", {"get up from lying face down", "stand up from the floor", "get up off the ground"}, kAllParts}},
+      {"getup_faceup", {"get-up", {"get up from lying on the back", "stand up from lying down", "get up off the floor"}, kAllParts}},
+      {"jog", {"run", {"jog forward", "jog", "run slowly forward"}, kLocomotion}},
+      {"jump", {"jump", {"jump forward", "jump", "leap forward"}, kLocomotion}},
+      {"kick", {"kick", {"kick", "kick forward", "do a kick"}, kLocomotion}},
+      {"punch", {"punch", {"punch", "throw a punch", "punch forward"}, parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM})}},
+      {"roll", {"roll", {"roll forward on the ground", "do a forward roll", "tumble forward"}, kAllParts}},
+      {"run", {"run", {"run forward", "run", "run straight ahead"}, kLocomotion}},
+      {"sideflip", {"sideflip", {"do a side flip", "flip sideways", "do an aerial"}, kAllParts}},
+      {"spin", {"spin", {"spin around", "turn around on the spot", "spin in place"}, kLocomotion}},
+      {"spinkick", {"kick", {"do a spinning kick", "spin and kick", "do a roundhouse kick"}, kLocomotion}},
+      {"stealthy_walk", {"sneak2StepsLStart", {"sneak forward", "walk stealthily", "creep forward"}, kLocomotion}},
+      {"walk", {"walk", {"walk forward", "walk", "walk straight ahead"}, kLocomotion}},
+      {"zombie_walk", {"zombie-walk", {"walk like a zombie", "shamble forward like a zombie", "zombie walk"}, kAllParts}},
+  };
+  return table;
+}
+}  // namespace
+
+ActionLabels deepmimic_labels(const std::string& stem) {
+  auto it = deepmimic_contents().find(stem);
+  check(it != deepmimic_contents().end(), "DeepMimic: unknown clip '" + stem + "'");
+  ActionLabels out;
+  out.content = it->second.content;
+  out.texts = it->second.phrases;
+  out.parts = it->second.parts;
+  return out;
+}
+
+std::vector<std::string> deepmimic_known_stems() {
+  std::vector<std::string> v;
+  for (const auto& kv : deepmimic_contents()) v.push_back(kv.first);
+  return v;
+}
+
 ActionLabels reactidle_labels(const std::string& style) {
   check(style == "acted" || style == "genuine", "ReActIdle: unknown take kind '" + style + "' (acted or genuine)");
   ActionLabels out;

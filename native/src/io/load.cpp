@@ -7,6 +7,7 @@
 #include "sinc/error.h"
 #include "sinc/io_amc.h"
 #include "sinc/io_bvh.h"
+#include "sinc/io_deepmimic.h"
 #include "sinc/io_npz.h"
 #include "sinc/resample.h"
 
@@ -63,6 +64,17 @@ Motion load_amc_smpl(const std::string& asf_path, const std::string& amc_path, d
     map = &detect_joint_map(sm.skeleton);
   } catch (const Error& e) {
     throw Error(amc_path + ": " + e.what());
+  }
+  return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+}
+
+Motion load_deepmimic_smpl(const std::string& motion_path, const std::string& character_path, double target_fps) {
+  const SourceMotion sm = read_deepmimic(motion_path, read_deepmimic_character(character_path));
+  const JointMap* map = nullptr;
+  try {
+    map = &detect_joint_map(sm.skeleton);
+  } catch (const Error& e) {
+    throw Error(motion_path + ": " + e.what());
   }
   return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
 }

@@ -192,10 +192,43 @@ JointMap reactidle_bvh() {
   return m;
 }
 
+// DeepMimic's humanoid3d (sinc/io_deepmimic.h): root at the hips' height, chest 24 cm above it,
+// neck 46 cm, shoulders level with the neck; the reader adds ankle toes and a head point.
+JointMap deepmimic_humanoid() {
+  JointMap m;
+  m.name = "deepmimic";
+  m.joints = {{
+      between("root", "chest", 0.35),                       // pelvis: SMPL's sits ~8 cm above the hips
+      joint("left_hip"),                                    // left_hip
+      joint("right_hip"),                                   // right_hip
+      between("root", "chest", 0.89, -10.0),                // spine1
+      joint("left_knee"),                                   // left_knee
+      joint("right_knee"),                                  // right_knee
+      between("chest", "neck", 0.3),                        // spine2
+      joint("left_ankle"),                                  // left_ankle
+      joint("right_ankle"),                                 // right_ankle
+      between("chest", "neck", 0.55),                       // spine3
+      joint("left_ankle/toe"),                              // left_foot
+      joint("right_ankle/toe"),                             // right_foot
+      joint("neck"),                                        // neck
+      between("neck", "left_shoulder", 0.4),                // left_collar
+      between("neck", "right_shoulder", 0.4),               // right_collar
+      joint("neck/head", 37.7),                             // head: straight above the neck, as Bandai's
+      joint("left_shoulder"),                               // left_shoulder
+      joint("right_shoulder"),                              // right_shoulder
+      joint("left_elbow"),                                  // left_elbow
+      joint("right_elbow"),                                 // right_elbow
+      joint("left_wrist"),                                  // left_wrist
+      joint("right_wrist"),                                 // right_wrist
+  }};
+  return m;
+}
+
 }  // namespace
 
 const std::vector<JointMap>& builtin_joint_maps() {
-  static const std::vector<JointMap> maps = {bandai_namco(), cmu_cc_base(), hdm05_asf(), cmu_bvh(), reactidle_bvh()};
+  static const std::vector<JointMap> maps = {bandai_namco(), cmu_cc_base(), hdm05_asf(), cmu_bvh(), reactidle_bvh(),
+                                             deepmimic_humanoid()};
   return maps;
 }
 
