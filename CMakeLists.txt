@@ -21,6 +21,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 # --- core: one static library per folder of native/src, each linking only the layers below it,
 # so a call against the layering fails to link (base < motion < analysis, text, render, retarget
@@ -32,7 +34,7 @@ set(SINC_LAYER_DEPS_analysis sinc_motion)
 set(SINC_LAYER_DEPS_text sinc_motion)
 set(SINC_LAYER_DEPS_render sinc_motion)
 set(SINC_LAYER_DEPS_retarget sinc_motion)
-set(SINC_LAYER_DEPS_io sinc_retarget ZLIB::ZLIB)
+set(SINC_LAYER_DEPS_io sinc_retarget ZLIB::ZLIB nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 set(SINC_LAYER_DEPS_compose sinc_motion)
 set(SINC_LAYER_DEPS_data sinc_io sinc_analysis sinc_text)
 foreach(layer ${SINC_CORE_LAYERS})

@@ -317,7 +317,7 @@ def build_parser() -> argparse.ArgumentParser:
     db.add_argument("--fps", type=float, default=20.0)
     db.add_argument("--limit", type=int, default=0, help="first N takes per dataset (quick builds)")
     db.add_argument("--threads", type=int, default=2)
-    db.add_argument("--datasets", help="comma list of bandai1,bandai2,hdm05,cmu,cmuextra,reactidle (default) and deepmimic")
+    db.add_argument("--datasets", help="comma list of bandai1,bandai2,hdm05,cmu,cmuextra,reactidle (default), deepmimic, quaternius")
     db.add_argument("--seed", type=int, default=2023)
     db.add_argument("--quiet", action="store_true")
     ds = dsub.add_parser("summary", help="counts per dataset, split and label")

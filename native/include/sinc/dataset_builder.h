@@ -42,7 +42,8 @@ using TakeLoader = std::function<Motion(const TakeRef& take, double fps)>;
 
 struct DatasetBuildParams {
   std::string cache_dir;                 // folder with the unpacked archives (required)
-  // "deepmimic" is read too but left out of the default set until a model is trained on it:
+  // "deepmimic" and "quaternius" are read too but left out of the default set until a model is
+  // trained on them:
   // the repertoire check (dataset_action_phrases) follows this set.
   std::vector<std::string> datasets = {"bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle"};
   double fps = 20.0;                     // model frame rate

@@ -62,6 +62,12 @@ std::vector<std::string> dataset_action_phrases();
 ActionLabels deepmimic_labels(const std::string& stem);
 std::vector<std::string> deepmimic_known_stems();
 
+// --- Quaternius Universal Animation Library (glTF): one clip per animation name ---
+// Throws for names our table lacks; `quaternius_included` is false for the T-pose and for
+// locomotion loops played in place (a walk that does not travel would teach the model to glide).
+ActionLabels quaternius_labels(const std::string& animation);
+bool quaternius_included(const std::string& animation);
+
 // --- ReActIdle: every take is a person standing idle ("acted" or "genuine" is the style) ---
 ActionLabels reactidle_labels(const std::string& style);
 

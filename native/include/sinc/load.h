@@ -20,6 +20,8 @@ Motion load_amc_smpl(const std::string& asf_path, const std::string& amc_path, d
                      double source_fps = 120.0);
 // A DeepMimic clip on its character file (sinc/io_deepmimic.h) -> SMPL.
 Motion load_deepmimic_smpl(const std::string& motion_path, const std::string& character_path, double target_fps = 0.0);
+// One animation of a glTF file (sinc/io_gltf.h) -> SMPL.
+Motion load_gltf_smpl(const std::string& path, const std::string& animation, double target_fps = 0.0);
 // The Acclaim skeleton for an AMC file: <dir>/HDM_<actor>.asf for HDM05 names
 // (HDM_<actor>_..._<fps>.amc), else the only .asf in the AMC's folder. Throws if none.
 std::string find_asf_for_amc(const std::string& amc_path);

@@ -58,7 +58,7 @@ struct JointMap {
   bool drop_leading_tpose = false;                // the rig's converted takes may start in a T-pose
 };
 
-// The built-in tables (Bandai-Namco, CMU CC_Base, HDM05 ASF, CMU-style BVH, ReActIdle, DeepMimic).
+// The built-in tables (Bandai-Namco, CMU CC_Base, HDM05 ASF, CMU-style BVH, ReActIdle, DeepMimic, Rigify DEF-).
 const std::vector<JointMap>& builtin_joint_maps();
 // Source joints the table needs that the skeleton lacks (empty: the table applies).
 std::vector<std::string> joint_map_missing(const JointMap& map, const SourceSkeleton& skeleton);

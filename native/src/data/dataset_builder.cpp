@@ -16,6 +16,7 @@
 
 #include "dataset_json.h"
 #include "sinc/error.h"
+#include "sinc/io_gltf.h"
 #include "sinc/load.h"
 #include "sinc/log.h"
 
@@ -305,6 +306,30 @@ void find_deepmimic(const fs::path& dir, std::vector<TakeRef>& out, std::vector<
   }
 }
 
+// Quaternius: glTF/<file>.gltf, one take per animation our table includes.
+void find_quaternius(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::string>& skipped) {
+  const fs::path folder = find_folder(dir, "glTF", "Quaternius");
+  for (const fs::path& gltf : sorted_files(folder, ".gltf")) {
+    for (const std::string& anim : gltf_animation_names(gltf.string())) {
+      try {
+        if (!quaternius_included(anim)) {
+          (void)quaternius_labels(anim);  // unknown names are reported, not silently dropped
+          continue;
+        }
+        TakeRef t;
+        t.dataset = "quaternius";
+        t.id = "quaternius/" + anim;
+        t.path = gltf.string();
+        t.source = fs::relative(gltf, dir).string() + "#" + anim;
+        t.labels = quaternius_labels(anim);
+        out.push_back(std::move(t));
+      } catch (const Error& e) {
+        skipped.push_back(gltf.string() + "#" + anim + ": " + e.what());
+      }
+    }
+  }
+}
+
 // FNV-1a: a hash that is the same on every platform (std::hash is not).
 uint64_t stable_hash(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
@@ -317,6 +342,7 @@ uint64_t stable_hash(const std::string& s) {
 
 Motion load_take_default(const TakeRef& take, double fps) {
   if (take.dataset == "deepmimic") return load_deepmimic_smpl(take.path, take.skeleton_path, fps);
+  if (take.dataset == "quaternius") return load_gltf_smpl(take.path, take.id.substr(take.id.find('/') + 1), fps);
   if (take.skeleton_path.empty()) return load_bvh_smpl(take.path, fps);
   // HDM_<actor>_<class>_<n>_<fps>.amc carries its rate in the name.
   double source_fps = 120.0;
@@ -348,7 +374,9 @@ std::string dataset_archive_name(const std::string& dataset) {
   if (dataset == "cmuextra") return "cmu-extra";
   if (dataset == "reactidle") return "reactidle";
   if (dataset == "deepmimic") return "deepmimic";
-  throw Error("unknown dataset '" + dataset + "' (known: bandai1, bandai2, hdm05, cmu, cmuextra, reactidle, deepmimic)");
+  if (dataset == "quaternius") return "quaternius-ual";
+  throw Error("unknown dataset '" + dataset +
+              "' (known: bandai1, bandai2, hdm05, cmu, cmuextra, reactidle, deepmimic, quaternius)");
 }
 
 DatasetBuildParams dataset_build_default_params() { return DatasetBuildParams(); }
@@ -367,6 +395,7 @@ std::vector<TakeRef> find_takes(const DatasetBuildParams& params, std::vector<st
     else if (dataset == "cmuextra") find_cmu_extra(dir, takes, skipped);
     else if (dataset == "reactidle") find_reactidle(dir, takes);
     else if (dataset == "deepmimic") find_deepmimic(dir, takes, skipped);
+    else if (dataset == "quaternius") find_quaternius(dir, takes, skipped);
     else find_cmu(dir, takes, skipped);
     if (params.limit_per_dataset > 0 && static_cast<int>(takes.size()) > params.limit_per_dataset) {
       // Evenly spaced takes, so a quick build still sees every content (files sort by content).

@@ -424,14 +424,14 @@ std::vector<std::string> cmu_extra_known_stems() {
 }
 
 namespace {
-// DeepMimic clips: (content, sentences, parts) per file stem.
-struct DeepMimicEntry {
+// Clips named by their file or animation (DeepMimic, Quaternius): content, sentences, parts.
+struct NamedClipEntry {
   const char* content;
   std::vector<std::string> phrases;
   PartSet parts;
 };
-const std::map<std::string, DeepMimicEntry>& deepmimic_contents() {
-  static const std::map<std::string, DeepMimicEntry> table = {
+const std::map<std::string, NamedClipEntry>& deepmimic_contents() {
+  static const std::map<std::string, NamedClipEntry> table = {
       {"backflip", {"backflip", {"do a backflip", "flip backwards", "do a back somersault"}, kAllParts}},
       {"cartwheel", {"cartwheel", {"do a cartwheel", "cartwheel sideways", "turn a cartwheel"}, kAllParts}},
       {"crawl", {"crawl", {"crawl on all fours", "crawl forward", "crawl on hands and knees"}, kAllParts}},
@@ -471,6 +471,77 @@ std::vector<std::string> deepmimic_known_stems() {
   std::vector<std::string> v;
   for (const auto& kv : deepmimic_contents()) v.push_back(kv.first);
   return v;
+}
+
+namespace {
+const PartSet kArmsTorso = parts_of({PART_TORSO, PART_LEFT_ARM, PART_RIGHT_ARM});
+const std::map<std::string, NamedClipEntry>& quaternius_contents() {
+  static const std::map<std::string, NamedClipEntry> table = {
+      {"Crouch_Idle_Loop", {"crouch", {"crouch", "stay crouched down", "crouch and wait"}, kLocomotion}},
+      {"Dance_Loop", {"dance", {"dance", "dance in place", "do a dance"}, kAllParts}},
+      {"Death01", {"fall-down", {"fall down and lie on the ground", "collapse to the floor", "fall over backwards"}, kAllParts}},
+      {"Driving_Loop", {"drive", {"sit and drive a car", "steer a car while sitting", "drive"}, kAllParts}},
+      {"Fixing_Kneeling", {"kneel", {"kneel and fix something", "kneel down and work with the hands", "kneel on one knee"}, kAllParts}},
+      {"Hit_Chest", {"hit", {"get hit in the chest", "recoil from a blow to the chest", "flinch back"}, kAllParts}},
+      {"Hit_Head", {"hit", {"get hit on the head", "recoil from a blow to the head", "flinch from a blow"}, kAllParts}},
+      {"Idle_Loop", {"idle", {"stand still", "stand idle", "stand and wait"}, kAllParts}},
+      {"Idle_Talking_Loop", {"talk", {"stand and talk with the hands", "talk while gesturing", "chat with gestures"}, kArmsTorso}},
+      {"Idle_Torch_Loop", {"hold-torch", {"stand holding up a torch", "hold up a torch", "stand with a torch"}, kArmsTorso}},
+      {"Interact", {"interact", {"reach out and press something", "reach forward with the hand", "interact with something"}, kArmsTorso}},
+      {"Jump_Start", {"jump", {"crouch and jump up", "take off for a jump", "jump up"}, kLocomotion}},
+      {"Jump_Land", {"jump", {"land from a jump", "land on both feet", "come down from a jump"}, kLocomotion}},
+      {"PickUp_Table", {"pick-up", {"pick something up from a table", "pick up an object", "lift something off a table"}, kArmsTorso}},
+      {"Pistol_Aim_Down", {"pistol", {"aim a pistol down", "point a gun downwards", "aim low with a pistol"}, kArmsTorso}},
+      {"Pistol_Aim_Neutral", {"pistol", {"aim a pistol", "point a gun forward", "aim with a pistol"}, kArmsTorso}},
+      {"Pistol_Aim_Up", {"pistol", {"aim a pistol up", "point a gun upwards", "aim high with a pistol"}, kArmsTorso}},
+      {"Pistol_Idle_Loop", {"pistol", {"stand holding a pistol", "hold a gun", "wait with a pistol"}, kArmsTorso}},
+      {"Pistol_Reload", {"pistol", {"reload a pistol", "reload a gun", "put a new magazine in a pistol"}, kArmsTorso}},
+      {"Pistol_Shoot", {"pistol", {"shoot a pistol", "fire a gun", "shoot with a pistol"}, kArmsTorso}},
+      {"Punch_Cross", {"punch", {"throw a cross punch", "punch", "punch with the rear hand"}, kArmsTorso}},
+      {"Punch_Jab", {"punch", {"throw a jab", "punch", "jab with the lead hand"}, kArmsTorso}},
+      {"Punch_Enter", {"fight-stance", {"raise the fists to fight", "get into a boxing stance", "put up the fists"}, kArmsTorso}},
+      {"Push_Loop", {"push", {"push something heavy", "push forward with both hands", "push a heavy object"}, kAllParts}},
+      {"Roll_RM", {"roll", {"roll forward on the ground", "do a forward roll", "tumble forward"}, kAllParts}},
+      {"Sitting_Enter", {"sit-down", {"sit down", "sit down on a chair", "take a seat"}, kAllParts}},
+      {"Sitting_Exit", {"stand-up", {"stand up from sitting", "get up from a chair", "rise from a seat"}, kAllParts}},
+      {"Sitting_Idle_Loop", {"sit", {"sit still", "sit on a chair", "stay seated"}, kAllParts}},
+      {"Sitting_Talking_Loop", {"sit", {"sit and talk", "talk while sitting", "sit and gesture with the hands"}, kAllParts}},
+      {"Spell_Simple_Enter", {"spell", {"raise the hands to cast a spell", "get ready to cast a spell", "start a spell"}, kArmsTorso}},
+      {"Spell_Simple_Exit", {"spell", {"lower the hands after a spell", "finish casting a spell", "end a spell"}, kArmsTorso}},
+      {"Spell_Simple_Idle_Loop", {"spell", {"hold a spell in the hands", "channel a spell", "keep casting a spell"}, kArmsTorso}},
+      {"Spell_Simple_Shoot", {"spell", {"cast a spell", "throw a spell forward", "shoot a spell"}, kArmsTorso}},
+      {"Sword_Attack_RM", {"slash", {"attack with a sword", "slash with a sword", "swing a sword"}, kAllParts}},
+      {"Sword_Idle", {"sword", {"stand holding a sword", "hold a sword ready", "wait with a sword"}, kArmsTorso}},
+      // Left out (quaternius_included): the T-pose, and loops played in place.
+      {"A_TPose", {"", {"stand in a t-pose"}, kAllParts}},
+      {"Crouch_Fwd_Loop", {"", {"walk crouched"}, kLocomotion}},
+      {"Jog_Fwd_Loop", {"", {"jog forward"}, kLocomotion}},
+      {"Jump_Loop", {"", {"fly through the air"}, kLocomotion}},
+      {"Roll", {"", {"roll forward"}, kAllParts}},
+      {"Sprint_Loop", {"", {"sprint forward"}, kLocomotion}},
+      {"Swim_Fwd_Loop", {"", {"swim forward"}, kAllParts}},
+      {"Swim_Idle_Loop", {"", {"tread water"}, kAllParts}},
+      {"Sword_Attack", {"", {"attack with a sword"}, kAllParts}},
+      {"Walk_Formal_Loop", {"", {"walk formally"}, kLocomotion}},
+      {"Walk_Loop", {"", {"walk"}, kLocomotion}},
+  };
+  return table;
+}
+}  // namespace
+
+ActionLabels quaternius_labels(const std::string& animation) {
+  auto it = quaternius_contents().find(animation);
+  check(it != quaternius_contents().end(), "Quaternius: unknown animation '" + animation + "'");
+  ActionLabels out;
+  out.content = it->second.content;
+  out.texts = it->second.phrases;
+  out.parts = it->second.parts;
+  return out;
+}
+
+bool quaternius_included(const std::string& animation) {
+  auto it = quaternius_contents().find(animation);
+  return it != quaternius_contents().end() && *it->second.content != '\0';
 }
 
 ActionLabels reactidle_labels(const std::string& style) {

@@ -8,6 +8,7 @@
 #include "sinc/io_amc.h"
 #include "sinc/io_bvh.h"
 #include "sinc/io_deepmimic.h"
+#include "sinc/io_gltf.h"
 #include "sinc/io_npz.h"
 #include "sinc/resample.h"
 
@@ -75,6 +76,17 @@ Motion load_deepmimic_smpl(const std::string& motion_path, const std::string& ch
     map = &detect_joint_map(sm.skeleton);
   } catch (const Error& e) {
     throw Error(motion_path + ": " + e.what());
+  }
+  return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+}
+
+Motion load_gltf_smpl(const std::string& path, const std::string& animation, double target_fps) {
+  const SourceMotion sm = read_gltf_animation(path, animation);
+  const JointMap* map = nullptr;
+  try {
+    map = &detect_joint_map(sm.skeleton);
+  } catch (const Error& e) {
+    throw Error(sm.path + ": " + e.what());
   }
   return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
 }

@@ -224,11 +224,44 @@ JointMap deepmimic_humanoid() {
   return m;
 }
 
+// Rigify's deform skeleton (DEF-hips, DEF-spine.001-.003, DEF-neck, DEF-head, ...; Quaternius'
+// library). DEF-hips sits 2 cm below the thighs, spine.001 14 cm above it; heights from the
+// library's Idle_Loop (metres, Y up).
+JointMap rigify_deform() {
+  JointMap m;
+  m.name = "rigify-deform";
+  m.joints = {{
+      between("DEF-hips", "DEF-spine.001", 0.7),            // pelvis: ~8 cm above the thighs
+      joint("DEF-thigh.L"),                                 // left_hip
+      joint("DEF-thigh.R"),                                 // right_hip
+      between("DEF-spine.001", "DEF-spine.002", 0.75, -10.0),  // spine1
+      joint("DEF-shin.L"),                                  // left_knee
+      joint("DEF-shin.R"),                                  // right_knee
+      between("DEF-spine.002", "DEF-spine.003", 0.77),      // spine2
+      joint("DEF-foot.L"),                                  // left_ankle
+      joint("DEF-foot.R"),                                  // right_ankle
+      between("DEF-spine.003", "DEF-neck", 0.13),           // spine3
+      joint("DEF-toe.L"),                                   // left_foot
+      joint("DEF-toe.R"),                                   // right_foot
+      joint("DEF-neck"),                                    // neck
+      between("DEF-shoulder.L", "DEF-upper_arm.L", 0.4),    // left_collar (DEF-shoulder starts at the sternum)
+      between("DEF-shoulder.R", "DEF-upper_arm.R", 0.4),    // right_collar
+      joint("DEF-head", 37.7),                              // head: straight above the neck, as Bandai's
+      joint("DEF-upper_arm.L"),                             // left_shoulder
+      joint("DEF-upper_arm.R"),                             // right_shoulder
+      joint("DEF-forearm.L"),                               // left_elbow
+      joint("DEF-forearm.R"),                               // right_elbow
+      joint("DEF-hand.L"),                                  // left_wrist
+      joint("DEF-hand.R"),                                  // right_wrist
+  }};
+  return m;
+}
+
 }  // namespace
 
 const std::vector<JointMap>& builtin_joint_maps() {
   static const std::vector<JointMap> maps = {bandai_namco(), cmu_cc_base(), hdm05_asf(), cmu_bvh(), reactidle_bvh(),
-                                             deepmimic_humanoid()};
+                                             deepmimic_humanoid(), rigify_deform()};
   return maps;
 }
 
