@@ -9,6 +9,7 @@
 """
 from __future__ import annotations
 
+import operator
 import os
 import threading
 import warnings
@@ -157,6 +158,29 @@ def warn_unknown_words(texts: Iterable[str], model) -> list[str]:
     return unknown
 
 
+def check_seed(seed) -> int:
+    """The seed as an int in [0, 2**64), else SincError naming it (the core's seeds are unsigned 64-bit)."""
+    if isinstance(seed, bool) or not hasattr(seed, "__index__"):  # ints and numpy integers
+        raise SincError(f"seed: must be an integer in [0, 2**64), got {seed!r}")
+    seed = operator.index(seed)
+    if not 0 <= seed < 2 ** 64:
+        raise SincError(f"seed: must be in [0, 2**64), got {seed}")
+    return seed
+
+
+def check_temperature(temperature) -> float:
+    """-1 (the model's default) for None, else the temperature if it is a number in [0, 10]."""
+    if temperature is None:
+        return -1.0
+    try:
+        t = float(temperature)
+    except (TypeError, ValueError):
+        raise SincError(f"temperature: must be a number in [0, 10] or None, got {temperature!r}") from None
+    if not (0.0 <= t <= 10.0):  # NaN fails too
+        raise SincError(f"temperature: must be in [0, 10] (None: the model's default), got {temperature!r}")
+    return t
+
+
 def warn_outside_repertoire(texts: Iterable[str], model) -> list[dict]:
     """Warns (SincWarning) about action texts with words that no action of the model's training
     data uses: the model cannot do them and makes the nearest action it knows instead. Returns
@@ -198,8 +222,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         raise SincError(f"method: must be one of {', '.join(METHODS)}, got {method!r}")
     if model is None:
         model = load_model()
-    motions = model.generate(actions, float(seconds), int(samples), int(seed), method, bool(mean), bool(foot_lock),
-                             -1.0 if temperature is None else float(temperature), bool(allow_unknown))
+    motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
+                             bool(foot_lock), check_temperature(temperature), bool(allow_unknown))
     unknown = warn_unknown_words(actions, model)
     outside = warn_outside_repertoire(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]

@@ -188,7 +188,7 @@ def cmd_data(args) -> int:
         print(sinc._native.dataset_summary(args.file, args.labels), end="")
         return EXIT_OK
     cache = Path(args.cache or os.environ.get("SINC_DATA_CACHE") or "build/data-cache")
-    datasets = [d for d in args.datasets.split(",") if d] if args.datasets else ["bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle"]
+    datasets = [d for d in args.datasets.split(",") if d] if args.datasets else ["bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle", "deepmimic", "quaternius"]
     cache.mkdir(parents=True, exist_ok=True)
     for d in datasets:
         _unpack(Path(args.shared), cache, sinc._native.dataset_archive_name(d), args.quiet)
@@ -317,7 +317,7 @@ def build_parser() -> argparse.ArgumentParser:
     db.add_argument("--fps", type=float, default=20.0)
     db.add_argument("--limit", type=int, default=0, help="first N takes per dataset (quick builds)")
     db.add_argument("--threads", type=int, default=2)
-    db.add_argument("--datasets", help="comma list of bandai1,bandai2,hdm05,cmu,cmuextra,reactidle (default), deepmimic, quaternius")
+    db.add_argument("--datasets", help="comma list of bandai1,bandai2,hdm05,cmu,cmuextra,reactidle,deepmimic,quaternius (default: all)")
     db.add_argument("--seed", type=int, default=2023)
     db.add_argument("--quiet", action="store_true")
     ds = dsub.add_parser("summary", help="counts per dataset, split and label")

@@ -77,6 +77,28 @@ def pelvis_drop(p, fps):
     return float(p[:3, PELVIS, 2].mean() - p[:, PELVIS, 2].min())
 
 
+def pelvis_median_height(p, fps):
+    """The pelvis above the floor, median over the clip (m): seated, crouched, kneeling, crawling."""
+    return float(np.median(p[:, PELVIS, 2]) - _floor(p))
+
+
+def seated_end(p, fps):
+    """1 when the pelvis ends 0.3-0.75 m above the floor after sinking > 0.2 m (seated), else 0."""
+    end = pelvis_end_height(p, fps)
+    return float(0.3 < end < 0.75 and pelvis_drop(p, fps) > 0.2)
+
+
+def pelvis_rise(p, fps):
+    """How far the pelvis rises from its start to the end of the clip (m): getting up."""
+    tail = p[-max(1, len(p) // 5):, PELVIS, 2]
+    return float(np.median(tail) - p[:3, PELVIS, 2].mean())
+
+
+def head_below_pelvis(p, fps):
+    """The deepest the head gets below the pelvis (m; > 0 when upside down at some frame)."""
+    return float((p[:, PELVIS, 2] - p[:, HEAD, 2]).max())
+
+
 def wrist_peak_speed(p, fps):
     """The fastest wrist (m/s, 3-frame smoothed)."""
     return float(_smooth_speed(p[:, [L_WRIST, R_WRIST]], fps).max()) if len(p) > 1 else 0.0
@@ -164,6 +186,10 @@ SIGNATURES = {s.family: s for s in [
     Signature("left_hand_up", "share of frames left wrist above shoulder", left_hand_up, 0.15),
     Signature("both_hands_up", "share of frames both wrists above shoulders", both_hands_up, 0.15),
     Signature("elbow_knee", "closest elbow to the opposite knee, m", elbow_knee_gap, 0.25, above=False),
+    Signature("low_pelvis", "pelvis above the floor, median, m", pelvis_median_height, 0.7, above=False),
+    Signature("seated", "ends seated (1) or not (0)", seated_end, 0.5),
+    Signature("rise", "pelvis rise from start to end, m", pelvis_rise, 0.3),
+    Signature("inverted", "head below the pelvis at its deepest, m", head_below_pelvis, 0.0),
 ]}
 
 # Content label -> its family (contents not listed have no signature).
@@ -184,6 +210,11 @@ FAMILY = {
     "wave-both-hands": "both_hands_up", "raise-up-both-hands": "both_hands_up", "byebye": "both_hands_up",
     "rotateArmsBothBackward1Reps": "both_hands_up",
     "elbowToKnee1RepsLelbowStart": "elbow_knee",
+    # DeepMimic and Quaternius
+    "sit-down": "seated", "sit": "low_pelvis", "drive": "low_pelvis", "kneel": "low_pelvis", "crouch": "low_pelvis",
+    "crawl": "low_pelvis", "fall-down": "lie", "get-up": "rise", "stand-up": "rise",
+    "cartwheel": "inverted", "backflip": "inverted", "sideflip": "inverted", "roll": "inverted",
+    "spin": "turn", "zombie-walk": "travel",
 }
 
 

@@ -39,7 +39,7 @@ PROMPTS = [
 ]
 
 # Actions no clip of the training data shows: the model must say so (SincWarning).
-OUTSIDE = ["do a cartwheel", "sit down on a chair", "do a backflip", "crawl on the floor", "do a somersault"]
+OUTSIDE = ["do a handstand", "ride a bicycle", "play the guitar", "juggle three balls", "skateboard down the street"]
 
 
 def run(samples: int = 3, seed: int = 0, model=None, foot_lock: bool = True) -> list[dict]:

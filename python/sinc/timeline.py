@@ -79,11 +79,11 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
     entries])), ``entry_parts`` (the parts each entry was given), ``text``, ``unknown_words`` and
     ``outside_repertoire`` (as sinc.generate's).
     allow_unknown: as in sinc.generate, per entry text (SincWarning for partly unknown text)."""
-    from .api import load_model, warn_outside_repertoire, warn_unknown_words
+    from .api import check_seed, load_model, warn_outside_repertoire, warn_unknown_words
     entries = normalize_entries(entries)
     if model is None:
         model = load_model()
-    results = _native.generate_timeline(model, entries, float(seconds or 0.0), int(samples), int(seed), bool(mean),
+    results = _native.generate_timeline(model, entries, float(seconds or 0.0), int(samples), check_seed(seed), bool(mean),
                                         bool(foot_lock), -1.0 if blend_seconds is None else float(blend_seconds),
                                         bool(allow_unknown))
     unknown = warn_unknown_words([e["text"] for e in entries], model)

@@ -432,6 +432,8 @@ TEST(DatasetBuilderReal, EveryTakeIsFoundAndLabelled) {
   EXPECT_EQ(per_dataset["cmu"], 61);
   EXPECT_EQ(per_dataset["cmuextra"], 12);   // 13 files, jump.bvh repeats hop.bvh
   EXPECT_EQ(per_dataset["reactidle"], 22);  // 25 takes, 3 acted ones missing upstream
+  EXPECT_EQ(per_dataset["deepmimic"], 20);
+  EXPECT_EQ(per_dataset["quaternius"], 35);  // 46 animations less the T-pose and in-place loops
 }
 
 TEST(DatasetBuilderReal, SmallRealBuild) {

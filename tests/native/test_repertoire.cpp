@@ -49,13 +49,15 @@ TEST(Repertoire, KnownActionsPassAndUnseenOnesAreNamed) {
                             "bow", "throw a ball", "dance happily", "run forward while waving both hands",
                             "hop forward", "sidestep to the left", "stroll", "leap forward", "jumping", "jog in place", "spin around", "toss a ball"})
     EXPECT_TRUE(r->check(known).outside.empty()) << known << ": " << (r->check(known).outside.empty() ? "" : r->check(known).outside[0]);
-  EXPECT_EQ(r->check("do a cartwheel").outside, std::vector<std::string>{"cartwheel"});
-  EXPECT_EQ(r->check("do a backflip").outside, std::vector<std::string>{"backflip"});
-  EXPECT_EQ(r->check("sit down on a chair").outside, (std::vector<std::string>{"sit", "chair"}));
-  EXPECT_EQ(r->check("crawl on all fours").outside.front(), "crawl");
+  EXPECT_EQ(r->check("do a handstand").outside, std::vector<std::string>{"handstand"});
+  EXPECT_EQ(r->check("ride a bicycle").outside, (std::vector<std::string>{"ride", "bicycle"}));
+  EXPECT_EQ(r->check("play the guitar").outside, (std::vector<std::string>{"play", "guitar"}));
+  // the data since DeepMimic and Quaternius: cartwheels, crawling, sitting down
+  for (const char* now_known : {"do a cartwheel", "crawl on all fours", "sit down on a chair", "do a backflip"})
+    EXPECT_TRUE(r->check(now_known).outside.empty()) << now_known;
   // Words the vectors lack are WordVectors::unknown_words' to report, not the repertoire's.
   EXPECT_TRUE(r->check("walk blorfly").outside.empty());
-  const auto c = r->check("do a cartwheel");
+  const auto c = r->check("do a handstand");
   ASSERT_EQ(c.nearest.size(), 3u);
   for (const auto& n : c.nearest) EXPECT_FALSE(n.empty());
 }

@@ -57,3 +57,27 @@ def test_invalid_utf8_is_escaped_not_dropped(tmp_path):
     with pytest.raises(sinc.SincError) as info:
         sinc.load_bvh(p)
     assert "\\xFF\\xFEabc" in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"seed": -1}, r"seed: must be in \[0, 2\*\*64\), got -1"),
+    ({"seed": 2 ** 70}, r"seed: must be in \[0, 2\*\*64\)"),
+    ({"seed": 1.5}, r"seed: must be an integer"),
+    ({"seed": True}, r"seed: must be an integer"),
+    ({"temperature": -5}, r"temperature: must be in \[0, 10\]"),
+    ({"temperature": float("nan")}, r"temperature: must be in \[0, 10\]"),
+    ({"temperature": "hot"}, r"temperature: must be a number"),
+])
+def test_generate_names_the_bad_seed_or_temperature(model, kwargs, message):
+    with pytest.raises(sinc.SincError, match=message):
+        sinc.generate("walk forward", seconds=1, model=model, **kwargs)
+
+
+def test_seed_extremes_and_numpy_seeds_are_accepted(model):
+    import numpy as np
+    a = sinc.generate("walk forward", seconds=1, seed=np.int64(3), model=model)[0]
+    b = sinc.generate("walk forward", seconds=1, seed=3, model=model)[0]
+    assert np.array_equal(np.asarray(a.poses), np.asarray(b.poses))
+    assert sinc.generate("walk forward", seconds=1, seed=2 ** 64 - 1, model=model)
+    with pytest.raises(sinc.SincError, match="seed"):
+        sinc.generate_timeline([{"text": "walk forward", "start": 0, "end": 1}], seed=-3, model=model)

@@ -55,16 +55,16 @@ def test_everyday_prompts_are_inside_the_repertoire_and_the_others_warn(model):
         for a in actions:
             assert model.repertoire_check(a)["outside"] == [], a
     named = everyday.outside_warnings(model)
-    assert named["do a cartwheel"] == ["cartwheel"]
-    assert named["sit down on a chair"] == ["sit", "chair"]
+    assert named["do a handstand"] == ["handstand"]
+    assert named["ride a bicycle"] == ["ride", "bicycle"]
     assert all(named.values()), named
 
 
 def test_repertoire_warning_names_the_nearest_known_actions(model):
     with pytest.warns(sinc.SincWarning, match="outside the model's repertoire.*nearest actions it knows"):
-        m = sinc.generate(["walk forward", "do a backflip"], seconds=2, model=model)[0]
+        m = sinc.generate(["walk forward", "do a handstand"], seconds=2, model=model)[0]
     (o,) = m.outside_repertoire
-    assert o["text"] == "do a backflip" and o["outside"] == ["backflip"] and len(o["nearest"]) == 3
+    assert o["text"] == "do a handstand" and o["outside"] == ["handstand"] and len(o["nearest"]) == 3
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a known action warns of nothing
         sinc.generate(["jump"], seconds=2, model=model)

@@ -42,10 +42,8 @@ using TakeLoader = std::function<Motion(const TakeRef& take, double fps)>;
 
 struct DatasetBuildParams {
   std::string cache_dir;                 // folder with the unpacked archives (required)
-  // "deepmimic" and "quaternius" are read too but left out of the default set until a model is
-  // trained on them:
-  // the repertoire check (dataset_action_phrases) follows this set.
-  std::vector<std::string> datasets = {"bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle"};
+  // The repertoire check (dataset_action_phrases) follows this set.
+  std::vector<std::string> datasets = {"bandai1", "bandai2", "hdm05", "cmu", "cmuextra", "reactidle", "deepmimic", "quaternius"};
   double fps = 20.0;                     // model frame rate
   double min_seconds = 0.5;              // shorter takes are dropped (the reference's 15 frames at 30 fps;
                                          // 1 s would drop most one-repetition HDM05 hops and arm circles)

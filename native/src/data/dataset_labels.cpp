@@ -568,6 +568,9 @@ std::vector<std::string> dataset_action_phrases() {
   for (const char* p : {"climb", "dance", "dribble a basketball", "fight with a sword", "wash yourself", "bend over",
                         "scoop up", "jump", "balance", "punch", "run", "walk"})
     out.push_back(p);
+  for (const auto& kv : deepmimic_contents()) out.insert(out.end(), kv.second.phrases.begin(), kv.second.phrases.end());
+  for (const auto& kv : quaternius_contents())
+    if (quaternius_included(kv.first)) out.insert(out.end(), kv.second.phrases.begin(), kv.second.phrases.end());
   const auto idle = reactidle_labels("acted").texts;
   out.insert(out.end(), idle.begin(), idle.end());
   std::sort(out.begin(), out.end());

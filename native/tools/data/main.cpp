@@ -1,7 +1,7 @@
 // sinc-data: unpack the mocap archives and build the training dataset.
 //
 //   sinc-data build [--shared DIR] [--cache DIR] [--out FILE] [--fps 20] [--limit N]
-//                   [--min-seconds 0.5] [--max-seconds 10] [--threads 2] [--datasets bandai1,bandai2,hdm05,cmu,cmuextra,reactidle] [--seed 2023] [--quiet]
+//                   [--min-seconds 0.5] [--max-seconds 10] [--threads 2] [--datasets bandai1,bandai2,hdm05,cmu,cmuextra,reactidle,deepmimic,quaternius] [--seed 2023] [--quiet]
 //   sinc-data summary FILE [--labels]
 //
 // Defaults: --shared ../shared/data, --cache $SINC_DATA_CACHE (else build/data-cache),
@@ -29,7 +29,7 @@ namespace {
 int usage() {
   std::cerr << "usage:\n"
                "  sinc-data build [--shared DIR] [--cache DIR] [--out FILE] [--fps 20] [--limit N]\n"
-               "                  [--min-seconds 0.5] [--max-seconds 10] [--threads 2] [--datasets bandai1,bandai2,hdm05,cmu,cmuextra,reactidle] [--seed 2023] [--quiet]\n"
+               "                  [--min-seconds 0.5] [--max-seconds 10] [--threads 2] [--datasets bandai1,bandai2,hdm05,cmu,cmuextra,reactidle,deepmimic,quaternius] [--seed 2023] [--quiet]\n"
                "  sinc-data summary FILE [--labels]\n";
   return 2;
 }
