@@ -1,4 +1,4 @@
-"""The SMPL armature and its mannequin mesh (SPEC §6).
+"""The SMPL armature and its mannequin mesh (DESIGN §6).
 
 24 bones with SMPL names; every bone points along +Z with roll 0 and its head at the SMPL
 rest joint turned Z up, so SMPL local rotations apply directly as rotation_quaternion

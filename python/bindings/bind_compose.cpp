@@ -1,4 +1,4 @@
-// Spatial composition of two motions by body parts (SPEC §2).
+// Spatial composition of two motions by body parts (DESIGN §2).
 #include "common.h"
 #include "parts_convert.h"
 #include "sinc/compose.h"

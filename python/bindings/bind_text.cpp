@@ -1,4 +1,4 @@
-// Several actions as one text (SPEC §3): the templates and the gerund step.
+// Several actions as one text (DESIGN §3): the templates and the gerund step.
 #include "common.h"
 #include "sinc/text.h"
 

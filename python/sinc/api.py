@@ -140,7 +140,7 @@ def load_model(path: PathLike | None = None):
     with _model_lock:
         model = _default_models.get(key)
         if model is None:
-            if not _default_models:  # one intra-op thread is fastest on small CPUs (SPEC §7)
+            if not _default_models:  # one intra-op thread is fastest on small CPUs (DESIGN §4)
                 _native.set_num_threads(int(os.environ.get("SINC_THREADS", "1")))
             model = _native.Model.load(key)
             _default_models[key] = model

@@ -36,6 +36,11 @@ PROMPTS = [
     (["reach up with the right hand"], ["right_hand_up"]),
     (["touch the left elbow to the right knee"], ["elbow_knee"]),
     (["rotate both arms backwards"], ["both_hands_up"]),
+    (["sit down"], ["seated"]),
+    (["do a cartwheel"], ["inverted"]),
+    (["crawl on all fours"], ["low_pelvis"]),
+    (["fall down"], ["lie"]),
+    (["get up off the floor"], ["rise"]),
 ]
 
 # Actions no clip of the training data shows: the model must say so (SincWarning).

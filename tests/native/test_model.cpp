@@ -14,6 +14,8 @@
 #include <map>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "model/model_impl.h"
 #include "model/training_data.h"
 #include "sinc/error.h"
@@ -735,6 +737,25 @@ TEST_F(ModelTest, HealthLinesGoToTheTrainingLog) {
   }
   EXPECT_TRUE(config_names_options);
   EXPECT_EQ(health, 2);  // 4 train clips at batch 2: two steps
+}
+
+TEST_F(ModelTest, TrainingLogLinesAreJsonEvenWithQuotesAndBackslashes) {
+  sinc::TrainParams tp = quick_train_params(temp_dir("json log"), 1);
+  const std::string odd = "wa\"lk\\ \t\u00e9";  // a quote, a backslash, a tab, non-ASCII
+  tp.focus_contents = {odd};
+  sinc::train_model(tiny_dataset(), tiny_config(), tp, tiny_vectors());
+  std::ifstream log(tp.out_dir + "/train.jsonl");
+  int lines = 0;
+  bool config_seen = false;
+  for (std::string line; std::getline(log, line); ++lines) {
+    const auto j = nlohmann::json::parse(line);  // throws on a malformed line
+    if (j["type"] == "config") {
+      config_seen = true;
+      EXPECT_EQ(j["focus_contents"][0].get<std::string>(), odd);
+    }
+  }
+  EXPECT_TRUE(config_seen);
+  EXPECT_GE(lines, 2);
 }
 
 // The geometric loss's forward kinematics agrees with the core's (sinc/kinematics.h), and the

@@ -1,4 +1,4 @@
-// The Blender SMPL armature convention (SPEC §6) and the per-frame channels an armature needs.
+// The Blender SMPL armature convention (DESIGN §6) and the per-frame channels an armature needs.
 // Every bone points along the world +Z axis with roll 0, its head at the SMPL rest joint
 // converted to Z up ((x, y, z) -> (x, -z, y)), pelvis head at the origin. A bone's rest frame
 // is then exactly y_up_to_z_up(), so the raw SMPL local rotation of every non-root joint is

@@ -1,4 +1,4 @@
-// Spatial composition of two motions by body parts (SPEC §2, the reference algorithm).
+// Spatial composition of two motions by body parts (DESIGN §2, the reference algorithm).
 #pragma once
 #include <cstdint>
 #include <functional>

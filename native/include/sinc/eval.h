@@ -1,4 +1,4 @@
-// Evaluation of a text-to-motion model on fixed test sets (SPEC §5, the paper's Tables 2-3).
+// Evaluation of a text-to-motion model on fixed test sets (DESIGN §5, the paper's Tables 2-3).
 //
 // Usage:
 //   sinc::Dataset data = sinc::dataset_load(path);
@@ -17,7 +17,7 @@
 // A drawn set of N items is the first N of any larger draw with the same seed (--limit is a
 // prefix), so limited runs compare like with like.
 //
-// The evaluator (SPEC §5) is a model trained on real single actions only; its motion encoder's
+// The evaluator (DESIGN §5) is a model trained on real single actions only; its motion encoder's
 // mean gives the TEMOS score, its text and motion encoders the retrieval ranks. Without one
 // (evaluator == nullptr) those two are not computed; the positional and animator metrics are.
 #pragma once

@@ -1,8 +1,8 @@
-// The 135-d model features (SPEC §1, "global velocity and y" layout) and their inverse.
+// The 135-d model features (DESIGN §1, "global velocity and y" layout) and their inverse.
 // Per frame: [0] root height (trans z); [1:3] ground-plane velocity of trans (x, y), frame
 // difference, first frame 0; [3:135] 22 joints x 6D rotation (first two rows).
 // Features are computed on the canonicalised motion. The velocity is in the canonical world
-// frame (SPEC §1) or, RootVelocityFrame::Heading, in the frame's own heading frame (as
+// frame (DESIGN §1) or, RootVelocityFrame::Heading, in the frame's own heading frame (as
 // HumanML3D): a walk in a circle then has a constant velocity instead of one that turns
 // through every direction, and a heading error turns the path, not the body against it.
 #pragma once

@@ -1,4 +1,4 @@
-// Foot contacts and foot lock (issue "Motion that steps").
+// Foot contacts and foot lock.
 //
 //   auto labels = sinc::foot_contact_labels(sinc::joint_track_from_motion(real));  // training targets
 //   sinc::Motion planted = sinc::foot_lock(generated, contact_probabilities);     // clean-up

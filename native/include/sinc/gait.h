@@ -1,4 +1,4 @@
-// Gait figures of a motion (issue "Motion that steps"): do the legs step, or does the body glide?
+// Gait figures of a motion: do the legs step, or does the body glide?
 //
 //   sinc::GaitFigures g = sinc::gait_figures(sinc::joint_track_from_motion(m));
 //

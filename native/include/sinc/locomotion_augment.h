@@ -1,4 +1,4 @@
-// Locomotion the data lacks, made from the walks it has (issue "Motion that steps"):
+// Locomotion the data lacks, made from the walks it has:
 //  - a walk played backwards is a walk backwards (same facing, feet stepping back): the data has
 //    15 training walk-back takes against 209 walks, and a model trained on them walked forwards;
 //  - a walk bent onto a circle: the whole body turns at a constant yaw rate about the stance

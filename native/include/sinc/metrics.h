@@ -1,4 +1,4 @@
-// Motion-quality metrics on 22 world joint positions (SPEC §5), no LibTorch.
+// Motion-quality metrics on 22 world joint positions (DESIGN §5), no LibTorch.
 //
 // Usage:
 //   sinc::JointTrack gen = sinc::joint_track_from_motion(generated);
@@ -51,7 +51,7 @@ JointTrack joint_track_head(const JointTrack& t, int frames);
 double joint_track_heading(const JointTrack& t, int frame);
 // Lowest foot-joint (ankles and feet) height over all frames.
 double joint_track_floor(const JointTrack& t);
-// SPEC §5 alignment: floor at 0, frame-0 heading along +Y, frame-0 root over the origin.
+// DESIGN §5 alignment: floor at 0, frame-0 heading along +Y, frame-0 root over the origin.
 JointTrack joint_track_align(const JointTrack& t);
 
 // APE / AVE of one generated sequence against its reference, metres.

@@ -1,4 +1,4 @@
-// The SINC / TEMOS text-to-motion VAE (SPEC §4) in LibTorch: configs, training, checkpoints,
+// The SINC / TEMOS text-to-motion VAE (DESIGN §4) in LibTorch: configs, training, checkpoints,
 // generation.
 //
 // Usage:
@@ -12,7 +12,7 @@
 // gives a generic motion).
 //
 // Threads: the library never changes LibTorch's thread count; tools call
-// at::set_num_threads(1) (SPEC §7: one thread is fastest on this machine).
+// at::set_num_threads(1) (DESIGN §4: one thread is fastest on this machine).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -86,7 +86,7 @@ struct TrainParams {
   std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels never paired
   int epochs = 1000;                   // upper bound; max_minutes usually stops first
   double max_minutes = 0.0;            // wall-clock budget (0 = none); stops cleanly and saves
-  int batch_size = 32;                 // SPEC §4: 32-64
+  int batch_size = 32;                 // DESIGN §4: 32-64
   double learning_rate = 3e-4;         // AdamW (SINC code)
   double weight_decay = 0.01;          // AdamW default
   double min_crop_seconds = 1.5;       // one crop length per batch, uniform in [min, max] seconds
@@ -105,7 +105,7 @@ struct TrainParams {
                                        //   ignored when resuming
   std::string device = "cpu";          // "cpu" or "cuda" (only when torch::cuda::is_available())
   int max_val_clips = 256;             // validation subset (deterministic) per epoch
-  // How the objective reaches the decoder (issue "Motion that steps"). With random crop
+  // How the objective reaches the decoder. With random crop
   // phases a text cannot know the gait's phase, so its reconstruction through the shared
   // decoder teaches the decoder to output the phase average (straight legs):
   //   "full"    text-branch reconstruction trains text encoder and decoder (the reference);
@@ -141,20 +141,20 @@ struct TrainParams {
   // planted-foot terms: an L1 on positions pulls an uncertain leg toward its median pose).
   double geometric_position_weight = 1.0;
   // Weight of the planted-foot term inside them (the speed of a foot the real motion has planted;
-  // 0.1 = as the world-velocity term, what models before 2026-12-18 were trained with).
+  // 0.1 = as the world-velocity term).
   double geometric_foot_weight = 0.1;
   // Weight of a term on every joint's height above the floor (root height + the joint's
   // root-relative z) inside them: the position term is root-relative, so without it a squat
   // can bend its knees like the data while the pelvis stays high and the feet leave the floor.
-  // 0 = off (models before 2026-12-20).
+  // 0 = off.
   double geometric_height_weight = 0.0;
   // Weight of a term on the root's world acceleration (1 m/s^2 of error weighs as 1 cm at 1):
-  // without it a squat's pelvis drops by lurches. 0 = off (models before 2026-12-20).
+  // without it a squat's pelvis drops by lurches. 0 = off.
   double geometric_root_acceleration_weight = 0.0;
   // Weight of a term on the root's ground path (its displacement integrated from the crop's first
   // frame, metres): a steady speed deficit costs little per frame in the velocity terms but adds
   // up along the path, and it is what makes a generated jog's stance foot slide backwards.
-  // 0 = off (models before 2026-12-21).
+  // 0 = off.
   double geometric_root_path_weight = 0.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
@@ -170,7 +170,7 @@ struct TrainParams {
 void train_params_validate(const TrainParams& p);
 TrainParams train_params_default();
 
-// Loss terms of one step (SPEC §4 weights applied in `total`).
+// Loss terms of one step (DESIGN §4 weights applied in `total`).
 struct LossTerms {
   double total = 0, recons_text = 0, recons_motion = 0;
   double kl_text = 0, kl_motion = 0, kl_text_motion = 0, kl_motion_text = 0, latent = 0;

@@ -1,4 +1,4 @@
-// Text for several simultaneous actions (SPEC §3): the five templates and the gerund step.
+// Text for several simultaneous actions (DESIGN §3): the five templates and the gerund step.
 #pragma once
 #include <cstdint>
 #include <random>

@@ -1,4 +1,4 @@
-// Body-part compositor, the reference algorithm of SPEC §2:
+// Body-part compositor, the reference algorithm of DESIGN §2:
 //  1. both motions canonicalised (B first resampled to A's fps);
 //  2. swapped when A has fewer parts than B, so the overlay B has fewer (ties: no swap);
 //  3. trimmed to the shorter length, from the start or centred;

@@ -14,7 +14,8 @@
 #include <sstream>
 #include <thread>
 
-#include "dataset_json.h"
+#include <nlohmann/json.hpp>
+
 #include "sinc/error.h"
 #include "sinc/io_gltf.h"
 #include "sinc/load.h"
@@ -71,13 +72,22 @@ fs::path find_bandai_root(const fs::path& dir) {
   throw Error("Bandai-Namco: no cfg/content_label.txt under '" + dir.string() + "'");
 }
 
-int json_index(const JsonValue& v, const char* key, const std::string& path, size_t count) {
-  const JsonValue* x = v.find(key);
-  check(x && x->kind == JsonValue::NUMBER, path + ": field '" + key + "' missing or not a number");
-  check(x->number >= 0 && x->number < static_cast<double>(count) && x->number == std::floor(x->number),
-        path + ": field '" + key + "' = " + std::to_string(x->number) + " is not a label index (0.." +
+nlohmann::ordered_json json_parse_file(const std::string& path) {
+  const std::string text = read_text(path);
+  try {
+    return nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::ordered_json::exception& e) {
+    throw Error(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+int json_index(const nlohmann::ordered_json& v, const char* key, const std::string& path, size_t count) {
+  check(v.is_object() && v.contains(key) && v[key].is_number(), path + ": field '" + key + "' missing or not a number");
+  const double x = v[key].get<double>();
+  check(x >= 0 && x < static_cast<double>(count) && x == std::floor(x),
+        path + ": field '" + key + "' = " + std::to_string(x) + " is not a label index (0.." +
             std::to_string(count - 1) + ")");
-  return static_cast<int>(x->number);
+  return static_cast<int>(x);
 }
 
 void find_bandai(const std::string& dataset, const fs::path& dir, std::vector<TakeRef>& out,
@@ -90,7 +100,7 @@ void find_bandai(const std::string& dataset, const fs::path& dir, std::vector<Ta
     fs::path json = bvh;
     json.replace_extension(".json");
     try {
-      JsonValue j = json_parse_file(json.string());
+      const nlohmann::ordered_json j = json_parse_file(json.string());
       const std::string content = contents[json_index(j, "content", json.string(), contents.size())];
       const std::string style = styles[json_index(j, "style", json.string(), styles.size())];
       TakeRef t;
@@ -185,14 +195,15 @@ void find_cmu(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::s
   std::map<std::string, std::vector<std::string>> kit;
   const fs::path kit_path = root / "kitml-sentences-cmu-subjects-1-7.json";
   if (fs::exists(kit_path)) {
-    JsonValue j = json_parse_file(kit_path.string());
-    for (const auto& kv : j.object) {
-      if (!kv.first.empty() && kv.first[0] == 'M') continue;  // "M..." = mirrored copies
-      const JsonValue* path = kv.second.find("path");
-      const JsonValue* ann = kv.second.find("annotations");
-      if (!path || path->kind != JsonValue::STRING || !ann || ann->kind != JsonValue::ARRAY) continue;
+    const nlohmann::ordered_json j = json_parse_file(kit_path.string());
+    check(j.is_object(), kit_path.string() + ": expected an object of takes");
+    for (const auto& [id, entry] : j.items()) {
+      if (!id.empty() && id[0] == 'M') continue;  // "M..." = mirrored copies
+      if (!entry.is_object() || !entry.contains("path") || !entry["path"].is_string() || !entry.contains("annotations") ||
+          !entry["annotations"].is_array())
+        continue;
       // "CMU/07/07_03_poses" -> 7, 3
-      const std::string& p = path->string;
+      const std::string p = entry["path"].get<std::string>();
       size_t us = p.rfind('_');
       size_t slash = p.rfind('/');
       if (us == std::string::npos || slash == std::string::npos || us < slash) continue;
@@ -201,10 +212,8 @@ void find_cmu(const fs::path& dir, std::vector<TakeRef>& out, std::vector<std::s
       if (mid == std::string::npos) continue;
       try {
         std::string key = take_key(std::stoi(take.substr(0, mid)), std::stoi(take.substr(mid + 1)));
-        for (const JsonValue& a : ann->array) {
-          const JsonValue* text = a.find("text");
-          if (text && text->kind == JsonValue::STRING) kit[key].push_back(text->string);
-        }
+        for (const auto& a : entry["annotations"])
+          if (a.is_object() && a.contains("text") && a["text"].is_string()) kit[key].push_back(a["text"].get<std::string>());
       } catch (const std::exception&) {
         continue;
       }

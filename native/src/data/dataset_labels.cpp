@@ -455,16 +455,21 @@ const std::map<std::string, NamedClipEntry>& deepmimic_contents() {
   };
   return table;
 }
-}  // namespace
 
-ActionLabels deepmimic_labels(const std::string& stem) {
-  auto it = deepmimic_contents().find(stem);
-  check(it != deepmimic_contents().end(), "DeepMimic: unknown clip '" + stem + "'");
+ActionLabels named_clip_labels(const std::map<std::string, NamedClipEntry>& table, const std::string& name,
+                               const std::string& unknown) {
+  auto it = table.find(name);
+  check(it != table.end(), unknown + " '" + name + "'");
   ActionLabels out;
   out.content = it->second.content;
   out.texts = it->second.phrases;
   out.parts = it->second.parts;
   return out;
+}
+}  // namespace
+
+ActionLabels deepmimic_labels(const std::string& stem) {
+  return named_clip_labels(deepmimic_contents(), stem, "DeepMimic: unknown clip");
 }
 
 std::vector<std::string> deepmimic_known_stems() {
@@ -530,13 +535,7 @@ const std::map<std::string, NamedClipEntry>& quaternius_contents() {
 }  // namespace
 
 ActionLabels quaternius_labels(const std::string& animation) {
-  auto it = quaternius_contents().find(animation);
-  check(it != quaternius_contents().end(), "Quaternius: unknown animation '" + animation + "'");
-  ActionLabels out;
-  out.content = it->second.content;
-  out.texts = it->second.phrases;
-  out.parts = it->second.parts;
-  return out;
+  return named_clip_labels(quaternius_contents(), animation, "Quaternius: unknown animation");
 }
 
 bool quaternius_included(const std::string& animation) {

@@ -44,51 +44,37 @@ double amc_fps_from_name(const std::string& path) {
 
 }  // namespace
 
-Motion load_bvh_smpl(const std::string& path, double target_fps) {
-  const BvhFile bvh = bvh_parse(path);
-  if (bvh_is_smpl(bvh)) return at_rate(bvh_to_smpl_motion(bvh).with_joints(kNumBodyJoints), target_fps);
-  const SourceMotion sm = bvh_to_source_motion(bvh, /*with_end_sites=*/true);
+namespace {
+// A source motion through the joint map its skeleton matches, to SMPL at target_fps (0: its own).
+Motion retargeted(const SourceMotion& sm, const std::string& where, double target_fps) {
   const JointMap* map = nullptr;
   try {
     map = &detect_joint_map(sm.skeleton);
   } catch (const Error& e) {
-    throw Error(path + ": " + e.what());
+    throw Error(where + ": " + e.what());
   }
   return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+}
+}  // namespace
+
+Motion load_bvh_smpl(const std::string& path, double target_fps) {
+  const BvhFile bvh = bvh_parse(path);
+  if (bvh_is_smpl(bvh)) return at_rate(bvh_to_smpl_motion(bvh).with_joints(kNumBodyJoints), target_fps);
+  return retargeted(bvh_to_source_motion(bvh, /*with_end_sites=*/true), path, target_fps);
 }
 
 Motion load_amc_smpl(const std::string& asf_path, const std::string& amc_path, double target_fps,
                      double source_fps) {
-  const SourceMotion sm = read_asf_amc(asf_path, amc_path, source_fps);
-  const JointMap* map = nullptr;
-  try {
-    map = &detect_joint_map(sm.skeleton);
-  } catch (const Error& e) {
-    throw Error(amc_path + ": " + e.what());
-  }
-  return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+  return retargeted(read_asf_amc(asf_path, amc_path, source_fps), amc_path, target_fps);
 }
 
 Motion load_deepmimic_smpl(const std::string& motion_path, const std::string& character_path, double target_fps) {
-  const SourceMotion sm = read_deepmimic(motion_path, read_deepmimic_character(character_path));
-  const JointMap* map = nullptr;
-  try {
-    map = &detect_joint_map(sm.skeleton);
-  } catch (const Error& e) {
-    throw Error(motion_path + ": " + e.what());
-  }
-  return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+  return retargeted(read_deepmimic(motion_path, read_deepmimic_character(character_path)), motion_path, target_fps);
 }
 
 Motion load_gltf_smpl(const std::string& path, const std::string& animation, double target_fps) {
   const SourceMotion sm = read_gltf_animation(path, animation);
-  const JointMap* map = nullptr;
-  try {
-    map = &detect_joint_map(sm.skeleton);
-  } catch (const Error& e) {
-    throw Error(sm.path + ": " + e.what());
-  }
-  return at_rate(retarget_to_smpl(sm, *map).motion, target_fps);
+  return retargeted(sm, sm.path, target_fps);
 }
 
 std::string find_asf_for_amc(const std::string& amc_path) {

@@ -27,7 +27,7 @@ ModelConfig model_config_reference() {
   c.name = "reference";
   c.latent_dim = 256;
   c.ff_size = 1024;
-  c.num_heads = 4;  // the reference configs say 6, the code used 4 (SPEC §4)
+  c.num_heads = 4;  // the reference configs say 6, the code used 4 (DESIGN §4)
   c.text_layers = 6;
   c.motion_layers = 6;
   c.decoder_layers = 6;

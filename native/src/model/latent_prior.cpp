@@ -1,4 +1,4 @@
-// Latent diffusion prior (issue "Motion that steps"; the idea of MLD, Chen et al. CVPR 2023):
+// Latent diffusion prior (the idea of MLD, Chen et al. CVPR 2023):
 // a small denoiser over the VAE's latent z, conditioned on the text encoder's Gaussian and the
 // motion's length. The text's single Gaussian spans every gait phase and style of its clips,
 // and its centre decodes to the phase average (straight legs); samples of this prior land on

@@ -1,4 +1,4 @@
-// Training losses of the SINC code (SPEC §4): reconstruction from the text and the motion
+// Training losses of the SINC code (DESIGN §4): reconstruction from the text and the motion
 // branch, four KL terms and the latent agreement term.
 #include "model_impl.h"
 

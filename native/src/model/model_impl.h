@@ -258,7 +258,7 @@ struct LossSettings {
   const Geometry* geometry = nullptr;
 };
 LossSettings loss_settings_from(const TrainParams& p);
-// SPEC §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,
+// DESIGN §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,
 // latent smooth-L1 at 1e-5. generator may be undefined (global RNG). The default settings are
 // the reference objective.
 LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> generator,

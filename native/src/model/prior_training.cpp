@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sinc/error.h"
 #include "sinc/log.h"
 #include "training_data.h"
@@ -144,14 +146,15 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   if (!p.log_path.empty()) {
     log.open(p.log_path, std::ios::trunc);
     if (!log) throw Error(p.log_path + ": cannot write prior training log");
-    log << "{\"type\":\"prior_config\",\"hidden\":" << p.hidden << ",\"blocks\":" << p.blocks
-        << ",\"passes\":" << p.passes << ",\"pool\":" << pool.size() << ",\"val_pool\":" << val_pool.size()
-        << ",\"steps\":" << p.steps << ",\"batch_size\":" << p.batch_size << ",\"learning_rate\":" << p.learning_rate
-        << ",\"p_unconditional\":" << p.p_unconditional << ",\"p_synthetic\":" << p.p_synthetic
-        << ",\"random_compose\":" << (p.random_compose ? "true" : "false")
-        << ",\"straight_jogs\":" << (p.straight_jogs ? "true" : "false")
-        << ",\"crop_from_start\":" << (p.crop_from_start ? "true" : "false") << ",\"seed\":" << p.seed
-        << ",\"pool_s\":" << elapsed() << "}\n";
+    log << nlohmann::ordered_json{{"type", "prior_config"}, {"hidden", p.hidden}, {"blocks", p.blocks},
+                                  {"passes", p.passes}, {"pool", pool.size()}, {"val_pool", val_pool.size()},
+                                  {"steps", p.steps}, {"batch_size", p.batch_size}, {"learning_rate", p.learning_rate},
+                                  {"p_unconditional", p.p_unconditional}, {"p_synthetic", p.p_synthetic},
+                                  {"random_compose", p.random_compose}, {"straight_jogs", p.straight_jogs},
+                                  {"crop_from_start", p.crop_from_start}, {"focus_contents", p.focus_contents},
+                                  {"content_floor", p.content_floor}, {"seed", p.seed}, {"pool_s", elapsed()}}
+               .dump()
+        << "\n";
   }
   at::Generator gen = at::detail::createCPUGenerator(p.seed + 2);
   prior->train();
@@ -173,10 +176,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
     running = step ? 0.98 * running + 0.02 * loss.item<double>() : loss.item<double>();
     const bool report = (step + 1) % 500 == 0 || step + 1 == p.steps;
     if (report && log.is_open()) {
-      log << "{\"type\":\"prior_step\",\"step\":" << step + 1 << ",\"elapsed_s\":" << elapsed()
-          << ",\"loss\":" << running;
-      if (val_pool.size()) log << ",\"val\":" << pool_loss(*prior, val_pool, 0.0, p.seed + 3);
-      log << "}\n" << std::flush;
+      nlohmann::ordered_json line = {{"type", "prior_step"}, {"step", step + 1}, {"elapsed_s", elapsed()},
+                                     {"loss", running}};
+      if (val_pool.size()) line["val"] = pool_loss(*prior, val_pool, 0.0, p.seed + 3);
+      log << line.dump() << "\n" << std::flush;
     }
     if (progress && !progress(step + 1, running)) { ++step; break; }
   }
@@ -188,8 +191,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
     impl.prior = prior;
   }
   if (log.is_open())
-    log << "{\"type\":\"prior_end\",\"steps\":" << step << ",\"elapsed_s\":" << elapsed()
-        << ",\"val\":" << (val_pool.size() ? pool_loss(*prior, val_pool, 0.0, p.seed + 3) : 0.0) << "}\n";
+    log << nlohmann::ordered_json{{"type", "prior_end"}, {"steps", step}, {"elapsed_s", elapsed()},
+                                  {"val", val_pool.size() ? pool_loss(*prior, val_pool, 0.0, p.seed + 3) : 0.0}}
+               .dump()
+        << "\n";
 }
 
 }  // namespace sinc

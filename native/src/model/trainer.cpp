@@ -7,6 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "sinc/error.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
@@ -25,16 +27,11 @@ uint64_t mix(uint64_t a, uint64_t b) {  // splitmix64 of a combined key: indepen
   return z ^ (z >> 31);
 }
 
-std::string terms_json(const LossTerms& t) {
-  std::ostringstream s;
-  s.precision(7);
-  s << "{\"total\":" << t.total << ",\"recons_text\":" << t.recons_text
-    << ",\"recons_motion\":" << t.recons_motion << ",\"kl_text\":" << t.kl_text
-    << ",\"kl_motion\":" << t.kl_motion << ",\"kl_text_motion\":" << t.kl_text_motion
-    << ",\"kl_motion_text\":" << t.kl_motion_text << ",\"latent\":" << t.latent
-    << ",\"contacts\":" << t.contacts << ",\"geometric\":" << t.geometric << ",\"text_latent\":" << t.text_latent
-    << "}";
-  return s.str();
+nlohmann::ordered_json terms_json(const LossTerms& t) {
+  return {{"total", t.total}, {"recons_text", t.recons_text}, {"recons_motion", t.recons_motion},
+          {"kl_text", t.kl_text}, {"kl_motion", t.kl_motion}, {"kl_text_motion", t.kl_text_motion},
+          {"kl_motion_text", t.kl_motion_text}, {"latent", t.latent}, {"contacts", t.contacts},
+          {"geometric", t.geometric}, {"text_latent", t.text_latent}};
 }
 
 void accumulate(LossTerms& sum, const LossTerms& t, double w) {
@@ -110,12 +107,6 @@ bool contains(const std::vector<std::string>& list, const std::string& x) {
   return std::find(list.begin(), list.end(), x) != list.end();
 }
 
-std::string json_list(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ",\"" : "\"") + v[i] + "\"";
-  return s + "]";
-}
-
 // Normaliser statistics over whole clips at the model's frame rate.
 Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps, RootVelocityFrame frame) {
   std::vector<std::vector<float>> features;
@@ -167,7 +158,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     train_clips.erase(std::remove_if(train_clips.begin(), train_clips.end(), other), train_clips.end());
     val_clips.erase(std::remove_if(val_clips.begin(), val_clips.end(), other), val_clips.end());
     check(!train_clips.empty(), "train: no 'train' clip has one of the --contents labels " +
-                                    json_list(params.train_contents));
+                                    nlohmann::ordered_json(params.train_contents).dump());
   }
   std::vector<Clip> augmented;
   train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion,
@@ -256,31 +247,26 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
   if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
   if (resuming)
-    log << "{\"type\":\"resume\",\"step\":" << state.global_step << ",\"learning_rate\":" << params.learning_rate
-        << "}\n";
+    log << nlohmann::ordered_json{{"type", "resume"}, {"step", state.global_step}, {"learning_rate", params.learning_rate}}.dump()
+        << "\n";
   // Also on resume: a continued run may change its flags (focus, losses, augmentation), and the
   // log must say which a stretch of steps was trained with.
-  log << "{\"type\":\"config\",\"parameters\":" << model.parameter_count() << ",\"train_clips\":"
-                     << train_set.size() << ",\"val_clips\":" << val_clips.size() << ",\"p_synthetic\":"
-                     << settings.p_synthetic << ",\"random_compose\":" << (params.random_compose ? "true" : "false")
-                     << ",\"crop_from_start\":" << (params.crop_from_start ? "true" : "false")
-                     << ",\"init_from\":\"" << (initialising ? params.init_from : "") << "\""
-                     << ",\"text_recon\":\"" << params.text_recon << "\",\"motion_latent\":\""
-                     << params.motion_latent << "\",\"contents\":" << json_list(params.train_contents)
-                     << ",\"focus_contents\":" << json_list(params.focus_contents)
-                     << ",\"focus_repeat\":" << params.focus_repeat
-                     << ",\"content_floor\":" << params.content_floor
-                     << ",\"geometric_weight\":" << params.geometric_weight
-                     << ",\"geometric_position_weight\":" << params.geometric_position_weight
-                     << ",\"geometric_foot_weight\":" << params.geometric_foot_weight
-                     << ",\"geometric_height_weight\":" << params.geometric_height_weight
-                     << ",\"geometric_root_acceleration_weight\":" << params.geometric_root_acceleration_weight
-                     << ",\"geometric_root_path_weight\":" << params.geometric_root_path_weight
-                     << ",\"augment_locomotion\":" << (params.augment_locomotion ? "true" : "false")
-                     << ",\"loop_gaits_seconds\":" << params.loop_gaits_seconds
-                     << ",\"straight_jogs\":" << (params.straight_jogs ? "true" : "false")
-                     << ",\"normalizer_on_contents\":" << (params.normalizer_on_contents ? "true" : "false")
-                     << ",\"batch_size\":" << params.batch_size << ",\"seed\":" << params.seed << "}\n";
+  const nlohmann::ordered_json config_line = {
+      {"type", "config"}, {"parameters", model.parameter_count()}, {"train_clips", train_set.size()},
+      {"val_clips", val_clips.size()}, {"p_synthetic", settings.p_synthetic}, {"random_compose", params.random_compose},
+      {"crop_from_start", params.crop_from_start}, {"init_from", initialising ? params.init_from : ""},
+      {"text_recon", params.text_recon}, {"motion_latent", params.motion_latent}, {"contents", params.train_contents},
+      {"focus_contents", params.focus_contents}, {"focus_repeat", params.focus_repeat},
+      {"content_floor", params.content_floor}, {"geometric_weight", params.geometric_weight},
+      {"geometric_position_weight", params.geometric_position_weight},
+      {"geometric_foot_weight", params.geometric_foot_weight},
+      {"geometric_height_weight", params.geometric_height_weight},
+      {"geometric_root_acceleration_weight", params.geometric_root_acceleration_weight},
+      {"geometric_root_path_weight", params.geometric_root_path_weight},
+      {"augment_locomotion", params.augment_locomotion}, {"loop_gaits_seconds", params.loop_gaits_seconds},
+      {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
+      {"batch_size", params.batch_size}, {"seed", params.seed}};
+  log << config_line.dump() << "\n";
 
   auto save_all = [&]() {
     impl.vae->eval();
@@ -347,9 +333,10 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       pr.loss = scaled(epoch_sum, 1.0 / epoch_clips);
       if (callback && !callback(pr)) stop = true;
       if (params.log_every_steps > 0 && state.global_step % params.log_every_steps == 0)
-        log << "{\"type\":\"step\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
-            << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
-            << ",\"loss\":" << terms_json(out.terms) << "}\n" << std::flush;
+        log << nlohmann::ordered_json{{"type", "step"}, {"epoch", state.epoch}, {"step", state.global_step},
+                              {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s},
+                              {"loss", terms_json(out.terms)}}.dump()
+            << "\n" << std::flush;
       if (params.health_every_steps > 0 && (state.global_step + 1) % params.health_every_steps == 0)
         log << detail::health_json(model, probe, state.global_step + 1) << "\n" << std::flush;
       if (params.checkpoint_minutes > 0 && session_s() - last_checkpoint >= params.checkpoint_minutes * 60.0) {
@@ -369,11 +356,11 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     pr.loss = scaled(epoch_sum, epoch_clips ? 1.0 / epoch_clips : 0.0);
     if (val_set) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
                                         params.max_val_clips, params.seed, device, loss_settings);
-    log << "{\"type\":\"epoch\",\"epoch\":" << state.epoch << ",\"step\":" << state.global_step
-        << ",\"elapsed_s\":" << state.elapsed_s << ",\"clips_per_s\":" << pr.clips_per_s
-        << ",\"train\":" << terms_json(pr.loss);
-    if (val_set) log << ",\"val\":" << terms_json(pr.val_loss);
-    log << "}\n" << std::flush;
+    nlohmann::ordered_json epoch_line = {{"type", "epoch"}, {"epoch", state.epoch}, {"step", state.global_step},
+                                 {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s},
+                                 {"train", terms_json(pr.loss)}};
+    if (val_set) epoch_line["val"] = terms_json(pr.val_loss);
+    log << epoch_line.dump() << "\n" << std::flush;
     state.step_in_epoch = 0;
     const int finished = state.epoch;
     ++state.epoch;  // the saved state starts the next epoch

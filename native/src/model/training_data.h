@@ -1,5 +1,5 @@
-// Training samples: real clips, random crops, on-the-fly synthetic pairs (SPEC §2 training
-// mix) and their texts (SPEC §3 templates). Everything drawn from a caller's RNG, so a fixed
+// Training samples: real clips, random crops, on-the-fly synthetic pairs (DESIGN §2 training
+// mix) and their texts (DESIGN §3 templates). Everything drawn from a caller's RNG, so a fixed
 // seed gives the same samples.
 #pragma once
 #include <random>

@@ -1,6 +1,8 @@
-// Training health (issue "Motion that steps"): figures that show at once whether the model is
+// Training health: figures that show at once whether the model is
 // learning gait, logged every N steps as one JSON line.
 #include "training_health.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -15,10 +17,10 @@ constexpr double kProbeCropSeconds = 3.0;
 constexpr int kProbeOffsets = 6;
 constexpr double kTextSeconds = 5.0;
 
-void gait_json(std::ostringstream& s, const GaitFigures& g) {
-  s << "{\"thigh_swing_deg\":" << g.thigh_swing_deg << ",\"cadence\":" << g.cadence
-    << ",\"stance_slip\":" << (std::isfinite(g.stance_slip) ? g.stance_slip : -1.0)
-    << ",\"travel_along_facing_m\":" << g.travel_along_facing_m << ",\"turn_deg\":" << g.turn_deg << "}";
+nlohmann::ordered_json gait_json(const GaitFigures& g) {
+  return {{"thigh_swing_deg", g.thigh_swing_deg}, {"cadence", g.cadence},
+          {"stance_slip", std::isfinite(g.stance_slip) ? g.stance_slip : -1.0},
+          {"travel_along_facing_m", g.travel_along_facing_m}, {"turn_deg", g.turn_deg}};
 }
 
 GaitFigures mean_figures(const std::vector<GaitFigures>& v) {
@@ -57,9 +59,7 @@ HealthProbe health_probe_make(const std::vector<const Clip*>& clips, double fps)
 std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
   auto& impl = model.impl();
   const double fps = model.config().fps;
-  std::ostringstream s;
-  s.precision(5);
-  s << "{\"type\":\"health\",\"step\":" << step;
+  nlohmann::ordered_json line = {{"type", "health"}, {"step", step}};
   if (!probe.clips.empty()) {
     // Crops of each probe clip at several offsets: does mu follow the gait's phase (spread)
     // or drown in the posterior noise (sigma)? And does the decoder step from mu?
@@ -93,25 +93,23 @@ std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
         recon.push_back(gait_figures(joint_track_from_motion(m)));
       for (const Motion& m : crops) real.push_back(gait_figures(joint_track_from_motion(m)));
     }
-    s << ",\"mu_spread\":" << spread << ",\"sigma\":" << sigma << ",\"real\":";
-    gait_json(s, mean_figures(real));
-    s << ",\"reconstructed\":";
-    gait_json(s, mean_figures(recon));
+    line["mu_spread"] = spread;
+    line["sigma"] = sigma;
+    line["real"] = gait_json(mean_figures(real));
+    line["reconstructed"] = gait_json(mean_figures(recon));
   }
   // Prompts as users get them (a seeded sample of the text's latent), and from the latent mean.
   const int frames = std::min(model.config().max_frames, static_cast<int>(std::lround(kTextSeconds * fps)));
   for (bool mean : {false, true}) {
-    s << (mean ? ",\"text_mean\":{" : ",\"text\":{");
-    for (size_t i = 0; i < probe.prompts.size(); ++i) {
-      const Motion m = model.generate_frames(probe.prompts[i], frames, 1, 0, mean, false)[0];
-      s << (i ? "," : "") << "\"" << probe.prompts[i] << "\":";
-      gait_json(s, gait_figures(joint_track_from_motion(m)));
+    nlohmann::ordered_json& prompts = line[mean ? "text_mean" : "text"];
+    prompts = nlohmann::ordered_json::object();
+    for (const std::string& prompt : probe.prompts) {
+      const Motion m = model.generate_frames(prompt, frames, 1, 0, mean, false)[0];
+      prompts[prompt] = gait_json(gait_figures(joint_track_from_motion(m)));
     }
-    s << "}";
   }
-  s << "}";
   impl.vae->train();
-  return s.str();
+  return line.dump();
 }
 
 }  // namespace detail

@@ -1,5 +1,5 @@
 // Attention and post-LN transformer layers (GELU), written out so the decoder can apply the
-// exact inference speed-ups of SPEC §4 (single-key cross-attention, cached first block).
+// exact inference speed-ups of DESIGN §4 (single-key cross-attention, cached first block).
 #include <cmath>
 
 #include "model_impl.h"

@@ -1,4 +1,4 @@
-// Joining several action phrases into one sentence (SPEC §3), with a real gerund step.
+// Joining several action phrases into one sentence (DESIGN §3), with a real gerund step.
 #include "sinc/text.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// sinc-eval: the paper's evaluation (SPEC §5) on our fixed test sets.
+// sinc-eval: the paper's evaluation (DESIGN §5) on our fixed test sets.
 //   sinc-eval --model M [--evaluator E] [--data DATASET] [--set single|pairs|unseen|all]
 //             [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]
 //             [--unseen-pairs FILE] [--sample] [--json out.json] [--strips DIR]
@@ -156,7 +156,7 @@ void write_strips(const std::string& dir, const sinc::EvalResult& r, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  sinc::set_compute_threads(1);  // SPEC §7
+  sinc::set_compute_threads(1);  // DESIGN §4
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_WARN) std::fprintf(stderr, "%s\n", msg.c_str());
   });

@@ -1,5 +1,5 @@
 // sinc-train-prior: trains the latent diffusion prior of a trained model (its VAE frozen) and
-// writes the model with the prior (issue "Motion that steps", model/latent_prior.cpp).
+// writes the model with the prior (model/latent_prior.cpp).
 //   sinc-train-prior --model IN.sinc --data DATASET --out OUT.sinc [--log FILE.jsonl]
 //                    [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256]
 //                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
@@ -19,7 +19,7 @@
 #include "../tool_args.h"
 
 int main(int argc, char** argv) {
-  sinc::set_compute_threads(1);  // SPEC §7: one intra-op thread is fastest on this machine
+  sinc::set_compute_threads(1);  // DESIGN §4: one intra-op thread is fastest on this machine
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
   });

@@ -6,17 +6,22 @@
 #include <fstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "sinc/error.h"
 #include "sinc/render.h"
 
 namespace sinc_tools {
 
 namespace {
-// Number after `"key":` in a JSON line (our own log format), NaN when absent.
-double json_number(const std::string& line, const std::string& key, size_t from = 0) {
-  auto k = line.find("\"" + key + "\":", from);
-  if (k == std::string::npos) return NAN;
-  return std::atof(line.c_str() + k + key.size() + 3);
+// A number at a path of keys in a parsed log line, NaN when absent or not a number.
+double number_at(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* at = &j;
+  for (const char* key : path) {
+    if (!at->is_object() || !at->contains(key)) return NAN;
+    at = &(*at)[key];
+  }
+  return at->is_number() ? at->get<double>() : NAN;
 }
 
 std::string short_number(double v) {
@@ -126,26 +131,24 @@ void write_loss_curve(const std::string& jsonl_path, const std::string& png_path
   std::vector<std::pair<double, double>> train, val, swing_real, swing_recon, swing_text;
   std::string line;
   while (std::getline(f, line)) {
-    const double s = json_number(line, "step");
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) continue;  // a torn last line
+    const double s = number_at(j, {"step"});
     if (!std::isfinite(s)) continue;
-    if (line.find("\"type\":\"step\"") != std::string::npos) {
-      double l = json_number(line, "total", line.find("\"loss\""));
+    const std::string type = j["type"].get<std::string>();
+    if (type == "step") {
+      const double l = number_at(j, {"loss", "total"});
       if (std::isfinite(l) && l > 0) train.emplace_back(s, l);
-    } else if (line.find("\"type\":\"epoch\"") != std::string::npos) {
-      auto v = line.find("\"val\"");
-      if (v == std::string::npos) continue;
-      double l = json_number(line, "total", v);
+    } else if (type == "epoch") {
+      const double l = number_at(j, {"val", "total"});
       if (std::isfinite(l) && l > 0) val.emplace_back(s, l);
-    } else if (line.find("\"type\":\"health\"") != std::string::npos) {
-      auto add = [&](std::vector<std::pair<double, double>>& to, const char* section) {
-        const auto at = line.find(section);
-        if (at == std::string::npos) return;
-        const double v = json_number(line, "thigh_swing_deg", at);
+    } else if (type == "health") {
+      auto add = [&](std::vector<std::pair<double, double>>& to, double v) {
         if (std::isfinite(v)) to.emplace_back(s, v);
       };
-      add(swing_real, "\"real\"");
-      add(swing_recon, "\"reconstructed\"");
-      add(swing_text, "\"walk forward\"");
+      add(swing_real, number_at(j, {"real", "thigh_swing_deg"}));
+      add(swing_recon, number_at(j, {"reconstructed", "thigh_swing_deg"}));
+      add(swing_text, number_at(j, {"text", "walk forward", "thigh_swing_deg"}));
     }
   }
   const int W = 900, H = 860;

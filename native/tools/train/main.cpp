@@ -58,7 +58,7 @@ std::string format_duration(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  sinc::set_compute_threads(1);  // SPEC §7: one intra-op thread is fastest on this machine
+  sinc::set_compute_threads(1);  // DESIGN §4: one intra-op thread is fastest on this machine
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
   });
