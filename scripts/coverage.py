@@ -10,7 +10,7 @@ and its signature in >= 2 of 3 samples, and its reconstructions keep the signatu
 its test clips. Contents under 8 train clips are reported but not judged.
 
     PYTHONPATH=python /usr/bin/python3 scripts/coverage.py [--model M.sinc] [--samples 3] \
-        [--markdown docs/COVERAGE-table.md] [--json docs/results/coverage/default.json]
+        [--label NAME --update docs/COVERAGE.md] [--json docs/results/coverage/NAME.json]
 """
 import argparse
 import collections
@@ -63,6 +63,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-foot-lock", action="store_true", help="generate without foot lock")
     ap.add_argument("--markdown", help="write the table here")
+    ap.add_argument("--update", help="replace the table between the coverage markers of this file (docs/COVERAGE.md)")
+    ap.add_argument("--label", default=None, help="the model's name in the table (default: its path)")
     ap.add_argument("--json", help="write every figure here")
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
@@ -134,7 +136,7 @@ def main() -> int:
               file=sys.stderr)
 
     judged = [r for r in rows if r["judged"]]
-    summary = {"model": args.model or "default", "samples": args.samples, "seconds": args.seconds,
+    summary = {"model": args.label or args.model or "default", "samples": args.samples, "seconds": args.seconds,
                "foot_lock": not args.no_foot_lock, "judged_contents": len(judged),
                "passing_contents": sum(r["passes"] for r in judged),
                "recognizer_classes": len(trainable),
@@ -162,6 +164,15 @@ def main() -> int:
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(table)
+    if args.update:
+        with open(args.update) as f:
+            doc = f.read()
+        begin, end = f"<!-- coverage: {summary['model']} -->", f"<!-- end coverage: {summary['model']} -->"
+        if begin not in doc or end not in doc:
+            sys.exit(f"coverage: {args.update} has no '{begin}' ... '{end}' markers")
+        head, rest = doc.split(begin, 1)
+        with open(args.update, "w") as f:
+            f.write(head + begin + "\n" + table + rest[rest.index(end):])
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:

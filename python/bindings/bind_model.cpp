@@ -3,6 +3,7 @@
 
 #include "common.h"
 #include "sinc/dataset.h"
+#include "sinc/eval.h"
 #include "sinc/model.h"
 #include "sinc/model_repertoire.h"
 #include "sinc/threads.h"
@@ -154,38 +155,56 @@ void bind_model(py::module_& mod) {
                std::to_string(m.parameter_count()) + " parameters>";
       });
 
-  mod.def("train", [](const std::string& dataset_path, const std::string& out_dir, const std::string& config,
-                      double max_minutes, int epochs, int batch_size, double p_synthetic, bool single_only,
-                      bool random_compose, uint64_t seed, bool resume, const py::object& progress,
-                      bool crop_from_start, const std::string& init_from, const std::string& text_recon,
-                      const std::string& motion_latent, const std::vector<std::string>& contents,
-                      const std::vector<std::string>& focus, int focus_repeat, int health_every,
-                      double geometric_weight, bool augment_locomotion, double loop_gaits_seconds,
-                      bool straight_jogs) {
-    if (out_dir.empty()) throw sinc::Error("out_dir: required");
-    sinc::TrainParams p = sinc::train_params_default();
-    p.out_dir = out_dir;
-    if (max_minutes >= 0) p.max_minutes = max_minutes;
-    if (epochs > 0) p.epochs = epochs;
-    if (batch_size > 0) p.batch_size = batch_size;
-    if (p_synthetic >= 0) p.p_synthetic = p_synthetic;
-    p.single_only = single_only;
-    p.random_compose = random_compose;
-    p.crop_from_start = crop_from_start;
-    p.init_from = init_from;
-    p.text_recon = text_recon;
-    p.motion_latent = motion_latent;
-    p.train_contents = contents;
-    p.focus_contents = focus;
-    p.focus_repeat = focus_repeat;
-    if (health_every >= 0) p.health_every_steps = health_every;
-    p.geometric_weight = geometric_weight;
-    p.augment_locomotion = augment_locomotion;
-    p.loop_gaits_seconds = loop_gaits_seconds;
-    p.straight_jogs = straight_jogs;
+  // TrainParams as one class: the Python `sinc train` fills it from the same option names as
+  // sinc-train, so every option exists in both (tests/python/test_cli.py checks).
+  py::class_<sinc::TrainParams>(mod, "TrainParams")
+      .def(py::init(&sinc::train_params_default))
+      .def_readwrite("out_dir", &sinc::TrainParams::out_dir)
+      .def_readwrite("epochs", &sinc::TrainParams::epochs)
+      .def_readwrite("max_minutes", &sinc::TrainParams::max_minutes)
+      .def_readwrite("batch_size", &sinc::TrainParams::batch_size)
+      .def_readwrite("learning_rate", &sinc::TrainParams::learning_rate)
+      .def_readwrite("weight_decay", &sinc::TrainParams::weight_decay)
+      .def_readwrite("min_crop_seconds", &sinc::TrainParams::min_crop_seconds)
+      .def_readwrite("save_best", &sinc::TrainParams::save_best)
+      .def_readwrite("log_every_steps", &sinc::TrainParams::log_every_steps)
+      .def_readwrite("max_val_clips", &sinc::TrainParams::max_val_clips)
+      .def_readwrite("p_synthetic", &sinc::TrainParams::p_synthetic)
+      .def_readwrite("single_only", &sinc::TrainParams::single_only)
+      .def_readwrite("random_compose", &sinc::TrainParams::random_compose)
+      .def_readwrite("exclude_pairs", &sinc::TrainParams::exclude_pairs)
+      .def_readwrite("max_crop_seconds", &sinc::TrainParams::max_crop_seconds)
+      .def_readwrite("crop_from_start", &sinc::TrainParams::crop_from_start)
+      .def_readwrite("checkpoint_minutes", &sinc::TrainParams::checkpoint_minutes)
+      .def_readwrite("seed", &sinc::TrainParams::seed)
+      .def_readwrite("resume", &sinc::TrainParams::resume)
+      .def_readwrite("init_from", &sinc::TrainParams::init_from)
+      .def_readwrite("device", &sinc::TrainParams::device)
+      .def_readwrite("text_recon", &sinc::TrainParams::text_recon)
+      .def_readwrite("motion_latent", &sinc::TrainParams::motion_latent)
+      .def_readwrite("train_contents", &sinc::TrainParams::train_contents)
+      .def_readwrite("normalizer_on_contents", &sinc::TrainParams::normalizer_on_contents)
+      .def_readwrite("focus_contents", &sinc::TrainParams::focus_contents)
+      .def_readwrite("focus_repeat", &sinc::TrainParams::focus_repeat)
+      .def_readwrite("content_floor", &sinc::TrainParams::content_floor)
+      .def_readwrite("health_every_steps", &sinc::TrainParams::health_every_steps)
+      .def_readwrite("geometric_weight", &sinc::TrainParams::geometric_weight)
+      .def_readwrite("geometric_position_weight", &sinc::TrainParams::geometric_position_weight)
+      .def_readwrite("geometric_foot_weight", &sinc::TrainParams::geometric_foot_weight)
+      .def_readwrite("geometric_height_weight", &sinc::TrainParams::geometric_height_weight)
+      .def_readwrite("geometric_root_acceleration_weight", &sinc::TrainParams::geometric_root_acceleration_weight)
+      .def_readwrite("geometric_root_path_weight", &sinc::TrainParams::geometric_root_path_weight)
+      .def_readwrite("augment_locomotion", &sinc::TrainParams::augment_locomotion)
+      .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
+      .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)
+      .def("validate", &sinc::train_params_validate, "Raises SincError naming the first field out of range.");
+  mod.def("read_content_pairs", &sinc::content_pairs_read, py::arg("path"),
+          "Content pairs of a file (one 'a,b' per line), as sinc-train --exclude-pairs reads it.");
+
+  mod.def("train", [](const std::string& dataset_path, sinc::TrainParams p, const std::string& config,
+                      const std::string& root_velocity, const py::object& progress) {
+    if (p.out_dir.empty()) throw sinc::Error("out_dir: required");
     sinc::train_params_validate(p);
-    p.seed = seed;
-    p.resume = resume;
     sinc::TrainCallback callback;
     // A Python error (or Ctrl-C) inside the callback stops training; it is re-raised afterwards.
     std::shared_ptr<py::error_already_set> failure;
@@ -214,22 +233,17 @@ void bind_model(py::module_& mod) {
       };
     {
       py::gil_scoped_release release;
-      const sinc::ModelConfig cfg = sinc::model_config_by_name(config);
+      sinc::ModelConfig cfg = sinc::model_config_by_name(config);
+      if (!root_velocity.empty()) cfg.root_velocity = sinc::root_velocity_frame_from_name(root_velocity, "root_velocity");
       const sinc::Dataset data = sinc::dataset_load(dataset_path);
       auto vectors = sinc::WordVectors::load(sinc::WordVectors::default_path());
       sinc::train_model(data, cfg, p, vectors, callback);
     }
     if (failure) throw *failure;
-  }, py::arg("dataset"), py::arg("out_dir"), py::arg("config") = "default", py::arg("max_minutes") = -1.0,
-     py::arg("epochs") = 0, py::arg("batch_size") = 0, py::arg("p_synthetic") = -1.0, py::arg("single_only") = false,
-     py::arg("random_compose") = false, py::arg("seed") = 0, py::arg("resume") = false, py::arg("progress") = py::none(),
-     py::arg("crop_from_start") = false, py::arg("init_from") = "", py::arg("text_recon") = "full",
-     py::arg("motion_latent") = "sample", py::arg("contents") = std::vector<std::string>(),
-     py::arg("focus") = std::vector<std::string>(), py::arg("focus_repeat") = 1, py::arg("health_every") = -1,
-     py::arg("geometric_weight") = 0.0, py::arg("augment_locomotion") = false, py::arg("loop_gaits_seconds") = 0.0,
-     py::arg("straight_jogs") = false,
-     "Trains on a dataset file; checkpoints go to out_dir. progress(dict) is called during training;\n"
-     "return False to stop (a checkpoint is still written). Negative/zero numbers keep the native defaults.");
+  }, py::arg("dataset"), py::arg("params"), py::arg("config") = "default", py::arg("root_velocity") = "",
+     py::arg("progress") = py::none(),
+     "Trains a model (TrainParams: out_dir required) on a dataset file; progress(dict) is called during training "
+     "and may return False to stop (a checkpoint is still written).");
 }
 
 }  // namespace sinc_py

@@ -219,8 +219,73 @@ def _split_commas(text: str | None) -> list[str]:
     return [t.strip() for t in (text or "").split(",") if t.strip()]
 
 
+# sinc-train's options, each onto its TrainParams field (sinc._native.TrainParams): the same names
+# as the native tool, so every option exists in both (tests/python/test_cli.py compares the two
+# --help texts). kind: flag, int, float, str, list (comma-separated), pairs (a content-pairs file).
+TRAIN_OPTIONS = [
+    ("--epochs", "epochs", "int", "epochs (the run ends at the first of --epochs and --max-minutes)"),
+    ("--max-minutes", "max_minutes", "float", "wall-clock budget of this run"),
+    ("--batch-size", "batch_size", "int", "clips per step"),
+    ("--learning-rate", "learning_rate", "float", "AdamW learning rate"),
+    ("--p-synthetic", "p_synthetic", "float", "probability of a synthetic pair (default 0.5)"),
+    ("--single-only", "single_only", "flag", "no synthetic pairs"),
+    ("--random-compose", "random_compose", "flag", "random part sets (ablation)"),
+    ("--exclude-pairs", "exclude_pairs", "pairs", "file of content pairs never composed (held out)"),
+    ("--max-crop-seconds", "max_crop_seconds", "float", "longest training crop"),
+    ("--crop-from-start", "crop_from_start", "flag", "crops begin at each clip's first frame"),
+    ("--checkpoint-minutes", "checkpoint_minutes", "float", "checkpoint with resume state this often"),
+    ("--text-recon", "text_recon", "str", "full, encoder, off or latent (how the text reaches the decoder)"),
+    ("--motion-latent", "motion_latent", "str", "the motion branch decodes a posterior sample or its mean"),
+    ("--contents", "train_contents", "list", "train only on these content labels"),
+    ("--normaliser-on-contents", "normalizer_on_contents", "flag", "fit the normaliser on --contents only"),
+    ("--focus", "focus_contents", "list", "oversample these content labels (LABEL or LABEL:K)"),
+    ("--focus-repeat", "focus_repeat", "int", "... this many times per epoch"),
+    ("--content-floor", "content_floor", "int", "every content at least this many times per epoch"),
+    ("--health-every", "health_every_steps", "int", "gait health line in train.jsonl every N steps (0: never)"),
+    ("--geometric-weight", "geometric_weight", "float", "weight of the losses through forward kinematics"),
+    ("--geometric-position-weight", "geometric_position_weight", "float", "joint-position term inside them"),
+    ("--geometric-foot-weight", "geometric_foot_weight", "float", "planted-foot term inside them"),
+    ("--geometric-height-weight", "geometric_height_weight", "float", "joint-height term inside them"),
+    ("--geometric-root-acceleration-weight", "geometric_root_acceleration_weight", "float",
+     "root-acceleration term inside them"),
+    ("--geometric-root-path-weight", "geometric_root_path_weight", "float", "root-path term inside them"),
+    ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
+    ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
+    ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
+    ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),
+    ("--resume", "resume", "flag", "continue from the checkpoint folder's resume state"),
+    ("--seed", "seed", "int", "data order, crops, pairing, templates, initial weights"),
+    ("--device", "device", "str", "cpu or cuda"),
+]
+
+
+def train_params_from_args(args):
+    """A sinc._native.TrainParams from the parsed TRAIN_OPTIONS (unset options keep the defaults)."""
+    import sinc
+    p = sinc._native.TrainParams()
+    p.out_dir = args.out
+    for flag, field, kind, _help in TRAIN_OPTIONS:
+        value = getattr(args, field)
+        if value is None or value is False:
+            continue
+        if kind == "list":
+            value = _split_commas(value)
+        elif kind == "pairs":
+            value = sinc._native.read_content_pairs(value)
+        setattr(p, field, value)
+    return p
+
+
 def cmd_train(args) -> int:
     import sinc
+    if args.plot_only:  # redraw the loss curve of a (running) training, as sinc-train does
+        tool = _native_tool("sinc-train")
+        if tool is None:
+            raise sinc.SincError("--plot-only needs the native sinc-train tool")
+        return subprocess.call([tool, "--plot-only", "--out", args.out])
+    if not args.data:
+        raise sinc.SincError("--data: required (a dataset file from `sinc data build`)")
+    params = train_params_from_args(args)
     sinc._native.set_num_threads(args.threads)
     bar = Progress("training", enabled=not args.quiet)
 
@@ -234,15 +299,7 @@ def cmd_train(args) -> int:
             print(f"epoch {p['epoch']}: val loss {p['val_loss']['total']:.4f}", file=sys.stderr)
         return True
 
-    sinc._native.train(args.data, args.out, args.config, -1.0 if args.max_minutes is None else args.max_minutes,
-                       args.epochs or 0, args.batch_size or 0, -1.0 if args.p_synthetic is None else args.p_synthetic,
-                       args.single_only, args.random_compose, args.seed, args.resume, progress,
-                       crop_from_start=args.crop_from_start, init_from=args.init_from or "",
-                       text_recon=args.text_recon, motion_latent=args.motion_latent,
-                       contents=_split_commas(args.contents), focus=_split_commas(args.focus),
-                       focus_repeat=args.focus_repeat, health_every=-1 if args.health_every is None else args.health_every,
-                       geometric_weight=args.geometric_weight, augment_locomotion=args.augment_locomotion,
-                       loop_gaits_seconds=args.loop_gaits, straight_jogs=args.straight_jogs)
+    sinc._native.train(args.data, params, args.config, args.root_velocity or "", progress)
     print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
@@ -325,38 +382,17 @@ def build_parser() -> argparse.ArgumentParser:
     ds.add_argument("--labels", action="store_true")
     d.set_defaults(run=cmd_data)
 
-    t = sub.add_parser("train", help="train a model on a dataset")
-    t.add_argument("--data", required=True, help="dataset file from `sinc data build`")
+    t = sub.add_parser("train", help="train a model on a dataset (the options of sinc-train)")
+    t.add_argument("--data", help="dataset file from `sinc data build`")
     t.add_argument("--out", required=True, help="checkpoint folder")
     t.add_argument("--config", default="default", help="default, reference or a config file")
-    t.add_argument("--max-minutes", type=float, help="wall-clock budget")
-    t.add_argument("--epochs", type=int)
-    t.add_argument("--batch-size", type=int)
-    t.add_argument("--p-synthetic", type=float, help="probability of a synthetic pair (default 0.5)")
-    t.add_argument("--single-only", action="store_true", help="no synthetic pairs")
-    t.add_argument("--random-compose", action="store_true", help="random part sets (ablation)")
-    t.add_argument("--crop-from-start", action="store_true",
-                   help="crops begin at each clip's first frame (anchors the gait phase)")
-    t.add_argument("--init-from", help="start from this checkpoint's weights (fresh optimiser)")
-    t.add_argument("--text-recon", choices=("full", "encoder", "off", "latent"), default="full",
-                   help="text-branch reconstruction trains encoder+decoder (full), the text encoder only, is off, "
-                        "or the text fits the motion latents' distribution (latent)")
-    t.add_argument("--motion-latent", choices=("sample", "mean"), default="sample",
-                   help="the motion branch decodes a posterior sample or its mean")
-    t.add_argument("--contents", help="train only on these content labels (comma-separated)")
-    t.add_argument("--focus", help="oversample these content labels (comma-separated) ...")
-    t.add_argument("--focus-repeat", type=int, default=1, help="... this many times per epoch")
-    t.add_argument("--geometric-weight", type=float, default=0.0,
-                   help="weight of joint position/velocity/planted-foot losses through forward kinematics")
-    t.add_argument("--augment-locomotion", action="store_true",
-                   help="add a walk backwards and a walk in a circle made from every training walk")
-    t.add_argument("--loop-gaits", type=float, default=0.0, metavar="SECONDS",
-                   help="also show short runs and walks extended to SECONDS by repeating their own gait cycle")
-    t.add_argument("--straight-jogs", action="store_true",
-                   help="add the data's jogs in a circle straightened (content 'jog')")
-    t.add_argument("--health-every", type=int, help="gait health line in train.jsonl every N steps (0: never)")
-    t.add_argument("--seed", type=int, default=0)
-    t.add_argument("--resume", action="store_true")
+    t.add_argument("--root-velocity", help="world or heading: the frame of the root's ground velocity")
+    t.add_argument("--plot-only", action="store_true", help="redraw OUT/loss-curve.png from OUT/train.jsonl")
+    for flag, field, kind, help_text in TRAIN_OPTIONS:
+        if kind == "flag":
+            t.add_argument(flag, dest=field, action="store_true", help=help_text)
+        else:
+            t.add_argument(flag, dest=field, type={"int": int, "float": float}.get(kind, str), help=help_text)
     t.add_argument("--threads", type=int, default=1)
     t.add_argument("--quiet", action="store_true")
     t.set_defaults(run=cmd_train)

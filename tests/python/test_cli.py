@@ -112,3 +112,40 @@ def test_generate_named_outputs(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.npz", "b.bvh", "c.png"]
     r = run("generate", "walk", "--samples", "2", "--out", str(tmp_path / "s"), "--format", "npz,mp4")
     assert r.returncode == 1 and "mp4" in r.stderr
+
+
+def test_sinc_train_has_every_option_of_the_native_sinc_train():
+    """One source of truth: `sinc train` is built from sinc-train's option names (cli.TRAIN_OPTIONS
+    onto sinc._native.TrainParams); no option of the native tool is missing."""
+    import re
+    import shutil
+    from sinc import cli
+    tool = cli._native_tool("sinc-train")
+    if tool is None:
+        pytest.skip("native sinc-train not built")
+    native = subprocess.run([tool, "--help"], capture_output=True, text=True)
+    native_options = set(re.findall(r"--[a-z][a-z-]+", native.stdout + native.stderr)) - {"--help"}
+    ours = run("train", "--help")
+    assert ours.returncode == 0, ours.stderr
+    python_options = set(re.findall(r"--[a-z][a-z-]+", ours.stdout))
+    assert len(native_options) >= 30
+    assert native_options <= python_options, sorted(native_options - python_options)
+
+
+def test_sinc_train_passes_its_options_to_the_trainer(tmp_path):
+    import json
+    data = tmp_path / "hdm05.bin"
+    r = run("data", "build", "--datasets", "hdm05", "--limit", "6", "--out", str(data), "--quiet")
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "m"
+    r = run("train", "--data", str(data), "--out", str(out), "--epochs", "1", "--batch-size", "4",
+            "--focus", "kickLFront1Reps:2", "--content-floor", "3", "--geometric-weight", "0.25",
+            "--learning-rate", "0.0001", "--quiet")
+    assert r.returncode == 0, r.stderr
+    config = next(json.loads(line) for line in open(out / "train.jsonl") if '"config"' in line)
+    assert config["focus_contents"] == ["kickLFront1Reps:2"] and config["content_floor"] == 3
+    assert config["geometric_weight"] == 0.25
+    resume = [json.loads(line) for line in open(out / "train.jsonl") if '"resume"' in line]
+    assert resume == []
+    r = run("train", "--data", str(data), "--out", str(out), "--content-floor", "-1", "--quiet")
+    assert r.returncode == 1 and "content_floor" in r.stderr
