@@ -53,24 +53,10 @@ def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | N
     if threads and hasattr(sinc._native, "set_num_threads"):
         sinc._native.set_num_threads(int(threads))
     text = sinc.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
-    if method != "compose" or parts is None or len(actions) == 1:
-        return text, sinc.generate(actions, seconds, samples, seed, method, model=model, mean=mean,
-                                   foot_lock=foot_lock)
-    named = [{n: bool(v) for n, v in zip(sinc.PART_NAMES, p)} for p in parts]
-    for action, p in zip(actions, named):
-        if not any(p.values()):
-            raise sinc.SincError(f"parts: '{action}' has no body part selected")
-    singles = [sinc.generate([a], seconds, samples, seed + 7919 * k, "sinc", model=model, mean=mean,
-                             foot_lock=foot_lock)
-               for k, a in enumerate(actions)]
-    motions = []
-    for s in range(samples):
-        result, result_parts = singles[0][s], named[0]
-        for k in range(1, len(actions)):
-            result = sinc.compose(result, singles[k][s], result_parts, named[k])
-            result_parts = {n: result_parts[n] or named[k][n] for n in sinc.PART_NAMES}
-        result.text = text
-        result.unknown_words = [w for m in singles for w in getattr(m[s], "unknown_words", [])]
-        result.outside_repertoire = [o for m in singles for o in getattr(m[s], "outside_repertoire", [])]
-        motions.append(result)
-    return text, motions
+    named = None
+    if method == "compose" and parts is not None and len(actions) > 1:
+        named = [{n: bool(v) for n, v in zip(sinc.PART_NAMES, p)} for p in parts]
+    # One compose implementation (the core's): the same actions, seed and parts give the same
+    # motion here as through the API and the command line.
+    return text, sinc.generate(actions, seconds, samples, seed, method, model=model, mean=mean,
+                               foot_lock=foot_lock, parts=named)

@@ -67,7 +67,7 @@ void bind_model(py::module_& mod) {
       }, py::arg("path"), "Loads a checkpoint (model.sinc); the word-vector store is found beside it or in the models dir.")
       .def("generate", [](const sinc::Model& model, const std::vector<std::string>& actions, double seconds, int samples,
                           uint64_t seed, const std::string& method, bool mean, bool foot_lock, double temperature,
-                          bool allow_unknown) {
+                          bool allow_unknown, const std::vector<std::vector<std::string>>& parts) {
         sinc::GenerateParams p = sinc::generate_params_default();
         p.actions = actions;
         p.seconds = seconds;
@@ -78,6 +78,7 @@ void bind_model(py::module_& mod) {
         p.temperature = temperature;
         p.allow_unknown = allow_unknown;
         p.method = sinc::generate_method_from_name(method);
+        for (const auto& names : parts) p.parts.push_back(sinc::part_set_from_names(names));
         if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
         if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
           throw sinc::Error("seconds: must be in (0, " + std::to_string(int(sinc::kMaxGenerateSeconds)) + "], got " + std::to_string(seconds));
@@ -87,9 +88,10 @@ void bind_model(py::module_& mod) {
         return model.generate(p);
       }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
          py::arg("method") = "sinc", py::arg("mean") = false, py::arg("foot_lock") = true, py::arg("temperature") = -1.0,
-         py::arg("allow_unknown") = false,
+         py::arg("allow_unknown") = false, py::arg("parts") = std::vector<std::vector<std::string>>(),
          "Motions for simultaneous actions: method 'sinc' (one joint text), 'compose' (each action alone, then\n"
-         "composited by the labeler's parts) or 'single' (actions joined with 'while'). foot_lock pins the\n"
+         "composited by its parts: `parts`, one list of part names per action, else the labeler's) or 'single'\n"
+         "(actions joined with 'while'). foot_lock pins the\n"
          "feet where the model predicts contact (two-bone leg IK).")
       .def("encode_text", [](const sinc::Model& model, const std::vector<std::string>& texts) {
         std::vector<float> z;

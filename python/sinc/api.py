@@ -198,7 +198,8 @@ def warn_outside_repertoire(texts: Iterable[str], model) -> list[dict]:
 
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
-             temperature: float | None = None, allow_unknown: bool = False) -> list[Motion]:
+             temperature: float | None = None, allow_unknown: bool = False,
+             parts: Sequence[Parts] | None = None) -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -210,6 +211,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              ``model.config["sample_temperature"]``; 0 = the latent mean).
     allow_unknown: an action with no word the model knows raises SincError unless this is True
              (then it gives a generic motion). Partly unknown text gives a SincWarning.
+    parts:   method "compose": each action's body parts (a dict, a list of names or an action text
+             per action) instead of the labeler's; the add-on's part toggles use this.
     Returns ``samples`` motions at the model's frame rate; each has ``text``, ``unknown_words``
     (words that were skipped) and ``outside_repertoire`` (actions whose words no training clip
     shows, each with the nearest known actions; each also a SincWarning) attributes."""
@@ -222,8 +225,13 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         raise SincError(f"method: must be one of {', '.join(METHODS)}, got {method!r}")
     if model is None:
         model = load_model()
+    part_names = []
+    if parts is not None:
+        if isinstance(parts, (str, dict)) or len(parts) != len(actions):
+            raise SincError(f"parts: give one part set per action ({len(actions)})")
+        part_names = [involved_parts(p) for p in parts]
     motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
-                             bool(foot_lock), check_temperature(temperature), bool(allow_unknown))
+                             bool(foot_lock), check_temperature(temperature), bool(allow_unknown), part_names)
     unknown = warn_unknown_words(actions, model)
     outside = warn_outside_repertoire(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]

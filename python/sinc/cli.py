@@ -90,7 +90,8 @@ def cmd_generate(args) -> int:
     t0 = time.perf_counter()
     motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
                             method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock,
-                            temperature=args.temperature, allow_unknown=args.allow_unknown)
+                            temperature=args.temperature, allow_unknown=args.allow_unknown,
+                            parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None)
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -332,6 +333,8 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--samples", type=int, default=1, help="how many motions (default 1)")
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--method", choices=("sinc", "compose", "single"), default="sinc")
+    g.add_argument("--parts", help='with --method compose: each action\'s parts, ";" between actions, e.g. '
+                                   '"global,left_leg,right_leg;right_arm" (default: the labeler\'s)')
     g.add_argument("--mean", action="store_true", help="use the latent mean (deterministic)")
     g.add_argument("--temperature", type=float, help="sampling noise scale (default: the model's)")
     g.add_argument("--no-foot-lock", action="store_true",

@@ -233,8 +233,14 @@ def test_compose_method_uses_the_rows_body_parts(addon, model_path):
     import importlib
     keyframes = importlib.import_module(addon.__name__ + ".keyframes")
     composite = keyframes.read_motion(obj, obj["sinc_fps"])
-    # the add-on generates each action alone (seed + 7919 * row) and lays the wave's right arm over
-    wave_alone = sinc.generate(["wave with the right hand"], seconds=2.0, seed=3 + 7919)[0]
+    # the core's compose (the add-on hands it the rows' parts) generates each action alone, action
+    # i from seed + 1000003 * i, and lays the wave's right arm over the walk; the same seed and parts
+    # through sinc.generate give the same motion
+    wave_alone = sinc.generate(["wave with the right hand"], seconds=2.0, seed=3 + 1000003)[0]
+    api = sinc.generate(["walk forwards", "wave with the right hand"], seconds=2.0, seed=3, method="compose",
+                        parts=[["global", "torso", "left_leg", "right_leg"], ["right_arm"]])[0]
+    np.testing.assert_allclose(sinc.axis_angle_to_matrix(composite.poses[:, :22]),
+                               sinc.axis_angle_to_matrix(api.poses), atol=1e-5)
     frames = composite.frames
     for j in sinc.part_joints("right_arm"):
         np.testing.assert_allclose(sinc.axis_angle_to_matrix(composite.poses[:, j]),

@@ -149,3 +149,30 @@ def test_sinc_train_passes_its_options_to_the_trainer(tmp_path):
     assert resume == []
     r = run("train", "--data", str(data), "--out", str(out), "--content-floor", "-1", "--quiet")
     assert r.returncode == 1 and "content_floor" in r.stderr
+
+
+def test_one_compose_seed_and_parts_give_the_same_motion_in_api_cli_and_add_on(tmp_path):
+    """The same actions, seed and parts: bit-identical motion through sinc.generate, `sinc generate`
+    and the add-on's generation (which hands its part toggles to the same core compose)."""
+    import importlib.util
+    from conftest import ROOT
+    actions = ["walk forward", "wave with the right hand"]
+    parts = [["global", "left_leg", "right_leg"], ["torso", "right_arm"]]  # the wave brings its torso
+    api = sinc.generate(actions, seconds=2, seed=11, method="compose", parts=parts)[0]
+    r = run("generate", *actions, "--seconds", "2", "--seed", "11", "--method", "compose",
+            "--parts", ";".join(",".join(p) for p in parts), "--out", str(tmp_path / "c.npz"), "--format", "npz")
+    assert r.returncode == 0, r.stderr
+    cli_motion = sinc.load_npz(tmp_path / "c.npz")
+    spec = importlib.util.spec_from_file_location("sinc_addon_generation", os.path.join(ROOT, "addon", "generation.py"))
+    generation = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(generation)
+    toggles = [[name in p for name in sinc.PART_NAMES] for p in parts]
+    _, addon = generation.generate_motions(actions, toggles, seconds=2, seed=11, method="compose")
+    for other in (cli_motion, addon[0]):
+        assert np.array_equal(np.asarray(api.poses), np.asarray(other.poses))
+        assert np.array_equal(np.asarray(api.trans), np.asarray(other.trans))
+    # the parts matter: the labeler's give another motion
+    labeler = sinc.generate(actions, seconds=2, seed=11, method="compose")[0]
+    assert not np.array_equal(np.asarray(api.poses), np.asarray(labeler.poses))
+    with pytest.raises(sinc.SincError, match="has no body part selected"):
+        sinc.generate(actions, seconds=2, method="compose", parts=[parts[0], []])

@@ -23,6 +23,7 @@
 #include "sinc/dataset.h"
 #include "sinc/features.h"
 #include "sinc/motion.h"
+#include "sinc/parts.h"
 #include "sinc/text.h"
 #include "sinc/word_vectors.h"
 
@@ -252,6 +253,9 @@ struct GenerateParams {
   // generic motion); true accepts it and gives the generic motion. Partly unknown text is
   // never an error: Model::unknown_words lets callers warn about it.
   bool allow_unknown = false;
+  // GENERATE_COMPOSE: each action's body parts, one set per action (empty: the labeler's). The
+  // add-on's part toggles come here, so every surface composes the same way from the same seed.
+  std::vector<PartSet> parts;
 };
 GenerateParams generate_params_default();
 

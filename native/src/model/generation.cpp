@@ -76,13 +76,21 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
   check(frames <= impl_->config.max_frames, "generate: " + std::to_string(frames) +
                                                 " frames exceed the model's max_frames");
 
+  check(p.parts.empty() || p.parts.size() == p.actions.size(),
+        "parts: give one part set per action (" + std::to_string(p.actions.size()) + "), got " +
+            std::to_string(p.parts.size()));
+  for (size_t i = 0; i < p.parts.size(); ++i)
+    check(!p.parts[i].empty(), "parts: '" + p.actions[i] + "' has no body part selected");
   if (p.method == GENERATE_COMPOSE && p.actions.size() > 1) {
-    // Paper baseline: each action alone (own seed stream), then composed by labeler parts.
+    // Paper baseline: each action alone (own seed stream), then composed by its parts (the
+    // caller's, else the labeler's).
     const Labeler& labeler = default_labeler();
+    auto parts_of = [&](size_t i) { return p.parts.empty() ? labeler.parts(p.actions[i]) : p.parts[i]; };
     std::vector<std::vector<Motion>> per_action;
     for (size_t i = 0; i < p.actions.size(); ++i) {
       GenerateParams q = p;
       q.actions = {p.actions[i]};
+      q.parts.clear();
       q.method = GENERATE_SINC;
       q.seed = p.seed + 1000003ull * i;
       per_action.push_back(generate(q));
@@ -90,9 +98,9 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
     std::vector<Motion> out;
     for (int s = 0; s < p.samples; ++s) {
       Motion acc = per_action[0][s];
-      PartSet acc_parts = labeler.parts(p.actions[0]);
+      PartSet acc_parts = parts_of(0);
       for (size_t i = 1; i < p.actions.size(); ++i) {
-        PartSet parts = labeler.parts(p.actions[i]);
+        const PartSet parts = parts_of(i);
         acc = compose_motions(acc, acc_parts, per_action[i][s], parts, TRIM_FROM_START).motion;
         acc_parts.bits = static_cast<uint8_t>(acc_parts.bits | parts.bits);
       }
