@@ -49,12 +49,14 @@ class Model:
     def load(path: _Path) -> Model: ...
     def generate(self, actions: Sequence[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
                  method: str = "sinc", mean: bool = False, foot_lock: bool = True,
-                 temperature: float = -1.0, allow_unknown: bool = False) -> list[Motion]: ...
+                 temperature: float = -1.0, allow_unknown: bool = False,
+                 parts: Sequence[Sequence[str]] = ()) -> list[Motion]: ...
     def set_sample_temperature(self, temperature: float) -> None: ...
     def set_prior_sampling(self, steps: int, guidance: float) -> None: ...
     @property
     def has_latent_prior(self) -> bool: ...
     def unknown_words(self, text: str) -> list[str]: ...
+    def repertoire_check(self, text: str) -> dict[str, list[str]]: ...
     def sample_latents(self, text: str, frames: int, samples: int = 1, seed: int = 0, mean: bool = False,
                        temperature: float = -1.0) -> npt.NDArray[np.float32]: ...
     def encode_text(self, texts: Sequence[str]) -> npt.NDArray[np.float32]: ...
@@ -128,14 +130,51 @@ def build_dataset(cache_dir: str, out: str, fps: float = 0.0, datasets: Sequence
 def dataset_summary(path: str, per_label: bool = False) -> str: ...
 def dataset_archive_name(dataset: str) -> str: ...
 def set_num_threads(threads: int) -> None: ...
-def train(dataset: str, out_dir: str, config: str = "default", max_minutes: float = -1.0, epochs: int = 0,
-          batch_size: int = 0, p_synthetic: float = -1.0, single_only: bool = False, random_compose: bool = False,
-          seed: int = 0, resume: bool = False,
-          progress: Callable[[dict[str, Any]], bool | None] | None = None, crop_from_start: bool = False,
-          init_from: str = "", text_recon: str = "full", motion_latent: str = "sample",
-          contents: Sequence[str] = (), focus: Sequence[str] = (), focus_repeat: int = 1,
-          health_every: int = -1, geometric_weight: float = 0.0, augment_locomotion: bool = False,
-          loop_gaits_seconds: float = 0.0, straight_jogs: bool = False) -> None: ...
+class TrainParams:
+    """Every field of the native TrainParams (sinc/model.h), read and write."""
+    out_dir: str
+    epochs: int
+    max_minutes: float
+    batch_size: int
+    learning_rate: float
+    weight_decay: float
+    p_synthetic: float
+    single_only: bool
+    random_compose: bool
+    exclude_pairs: list[tuple[str, str]]
+    min_crop_seconds: float
+    max_crop_seconds: float
+    crop_from_start: bool
+    checkpoint_minutes: float
+    save_best: bool
+    log_every_steps: int
+    seed: int
+    resume: bool
+    init_from: str
+    device: str
+    max_val_clips: int
+    text_recon: str
+    motion_latent: str
+    train_contents: list[str]
+    normalizer_on_contents: bool
+    focus_contents: list[str]
+    focus_repeat: int
+    content_floor: int
+    health_every_steps: int
+    geometric_weight: float
+    geometric_position_weight: float
+    geometric_foot_weight: float
+    geometric_height_weight: float
+    geometric_root_acceleration_weight: float
+    geometric_root_path_weight: float
+    augment_locomotion: bool
+    loop_gaits_seconds: float
+    straight_jogs: bool
+    def __init__(self) -> None: ...
+    def validate(self) -> None: ...
+def read_content_pairs(path: str) -> list[tuple[str, str]]: ...
+def train(dataset: str, params: TrainParams, config: str = "default", root_velocity: str = "",
+          progress: Callable[[dict[str, Any]], bool | None] | None = None) -> None: ...
 def retarget_to_rig(motion: Motion, names: Sequence[str], parents: Sequence[int], heads: npt.ArrayLike,
                     tails: npt.ArrayLike, rests: npt.ArrayLike, to_world: npt.ArrayLike,
                     overrides: dict[str, str] = ..., quality: bool = True) -> dict[str, Any]: ...
