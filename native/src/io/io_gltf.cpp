@@ -6,8 +6,15 @@
 #include <cstring>
 #include <memory>
 
+#ifdef SINC_TINYGLTF_HEADER_ONLY  // no tinygltf library on this system: its implementation here
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#else
 #define TINYGLTF_NO_INCLUDE_STB_IMAGE
 #define TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE
+#endif
 #include <tiny_gltf.h>
 
 #include "sinc/error.h"
