@@ -22,7 +22,7 @@ const std::unordered_set<std::string>& filler_words() {
       "very", "really", "just", "person", "man", "woman", "he", "she", "they", "it", "also", "both", "one",
       "two", "three", "times", "once", "twice", "around", "into", "over", "down", "back", "off", "out",
       "your", "my", "own", "like", "way", "go", "goes", "keep", "keeps", "start", "starts", "being", "be",
-      "are", "at", "this", "that", "there", "here", "other", "each", "all", "few", "more", "then", "now",
+      "are", "this", "that", "there", "here", "other", "each", "all", "few", "more", "now",
       "place", "spot", "ahead", "about"};
   return words;
 }
