@@ -144,6 +144,19 @@ def _error_text(exc: Exception) -> str:
     return str(exc) or exc.__class__.__name__
 
 
+def _reported(op, work, done):
+    """Runs work() for an operator: the errors a user can cause (bad input, files, the core's
+    SincError) become an ERROR report and CANCELLED; otherwise done(result) is the INFO report."""
+    import sinc
+    try:
+        result = work()
+    except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
+        op.report({'ERROR'}, _error_text(exc))
+        return {'CANCELLED'}
+    op.report({'INFO'}, done(result))
+    return {'FINISHED'}
+
+
 # ---- operators ----------------------------------------------------------------------------
 
 class SINC_OT_action_add(bpy.types.Operator):
@@ -208,17 +221,10 @@ class SINC_OT_generate(bpy.types.Operator):
     _timer = None
 
     def execute(self, context):
-        import sinc
-        try:
-            settings = generate_settings(context)
-            s = context.scene.sinc
-            armatures = generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin, report=self.report,
-                                          **settings)
-        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
-            self.report({'ERROR'}, _error_text(exc))
-            return {'CANCELLED'}
-        self.report({'INFO'}, f"SINC: {len(armatures)} motion(s) generated")
-        return {'FINISHED'}
+        s = context.scene.sinc
+        return _reported(self, lambda: generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin,
+                                                         report=self.report, **generate_settings(context)),
+                         lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
 
     def invoke(self, context, event):
         # The UI stays responsive: the native work (GIL released) runs in a thread; scene
@@ -293,15 +299,9 @@ class SINC_OT_import_motion(bpy.types.Operator, ImportHelper):
                        default=0.0, min=0.0, max=240.0)
 
     def execute(self, context):
-        import sinc
-        try:
-            obj = import_to_scene(context, self.filepath, fps=self.fps,
-                                  with_mesh=context.scene.sinc.use_mannequin)
-        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
-            self.report({'ERROR'}, _error_text(exc))
-            return {'CANCELLED'}
-        self.report({'INFO'}, f"SINC: imported '{obj.name}'")
-        return {'FINISHED'}
+        return _reported(self, lambda: import_to_scene(context, self.filepath, fps=self.fps,
+                                                       with_mesh=context.scene.sinc.use_mannequin),
+                         lambda obj: f"SINC: imported '{obj.name}'")
 
 
 class SINC_OT_compose(bpy.types.Operator):
@@ -311,16 +311,10 @@ class SINC_OT_compose(bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
 
     def execute(self, context):
-        import sinc
         s = context.scene.sinc
-        try:
-            obj = compose_to_scene(context, s.armature_a, s.armature_b, tuple(s.parts_a), tuple(s.parts_b),
-                                   with_mesh=s.use_mannequin)
-        except (sinc.SincError, ValueError, RuntimeError) as exc:
-            self.report({'ERROR'}, _error_text(exc))
-            return {'CANCELLED'}
-        self.report({'INFO'}, f"SINC: composed '{obj.name}'")
-        return {'FINISHED'}
+        return _reported(self, lambda: compose_to_scene(context, s.armature_a, s.armature_b, tuple(s.parts_a),
+                                                        tuple(s.parts_b), with_mesh=s.use_mannequin),
+                         lambda obj: f"SINC: composed '{obj.name}'")
 
 
 class SINC_OT_export(bpy.types.Operator):
@@ -348,14 +342,8 @@ class SINC_OT_export(bpy.types.Operator):
         return {'RUNNING_MODAL'}
 
     def execute(self, context):
-        import sinc
-        try:
-            path = export_armature(context, context.active_object, self.filepath, self.file_format)
-        except (sinc.SincError, ValueError, RuntimeError, OSError) as exc:
-            self.report({'ERROR'}, _error_text(exc))
-            return {'CANCELLED'}
-        self.report({'INFO'}, f"SINC: wrote {path}")
-        return {'FINISHED'}
+        return _reported(self, lambda: export_armature(context, context.active_object, self.filepath, self.file_format),
+                         lambda path: f"SINC: wrote {path}")
 
 
 class SINC_OT_retarget(bpy.types.Operator):

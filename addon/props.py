@@ -45,10 +45,11 @@ class SINC_PG_action(bpy.types.PropertyGroup):
     use_auto_parts: BoolProperty(name="Auto parts", description="Let the labeler pick the body parts from the text",
                                  default=True, update=_on_auto_changed)
     # Timeline (used when the settings' use_timeline is on)
+    # Slider ranges only: the timeline's limits are the core's (sinc.MAX_TIMELINE_SECONDS).
     start: FloatProperty(name="Start", description="When the action starts on the timeline", default=0.0,
-                         min=0.0, max=120.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+                         min=0.0, soft_max=60.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
     end: FloatProperty(name="End", description="When the action ends on the timeline", default=5.0,
-                       min=0.05, max=120.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+                       min=0.05, soft_max=60.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
     track: IntProperty(name="Track", description="Timeline track (actions on one track must not overlap)",
                        default=0, min=0, max=15)
 
@@ -96,10 +97,12 @@ class SINC_PG_bone_pick(bpy.types.PropertyGroup):
 class SINC_PG_settings(bpy.types.PropertyGroup):
     actions: CollectionProperty(type=SINC_PG_action)
     active_action: IntProperty(name="Active action", default=0, min=0)
+    # Slider ranges only: the limits themselves are the core's (sinc.MAX_GENERATE_SECONDS,
+    # MAX_GENERATE_SAMPLES), checked when generating, with an error naming them.
     seconds: FloatProperty(name="Duration", description="Length of the generated motion", default=5.0,
-                           min=0.5, max=20.0, soft_max=10.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
+                           min=0.05, soft_min=0.5, soft_max=10.0, unit='TIME_ABSOLUTE', subtype='TIME_ABSOLUTE')
     samples: IntProperty(name="Samples", description="How many different motions to generate (side by side)",
-                         default=1, min=1, max=16, soft_max=8)
+                         default=1, min=1, soft_max=8)
     seed: IntProperty(name="Seed", description="Sampling seed (same seed, same motions)", default=0, min=0)
     method: EnumProperty(name="Method", items=METHOD_ITEMS, default='SINC')
     use_timeline: BoolProperty(name="Timeline",

@@ -79,11 +79,6 @@ void bind_model(py::module_& mod) {
         p.allow_unknown = allow_unknown;
         p.method = sinc::generate_method_from_name(method);
         for (const auto& names : parts) p.parts.push_back(sinc::part_set_from_names(names));
-        if (p.actions.empty()) throw sinc::Error("actions: give at least one action text");
-        if (!(seconds > 0) || seconds > sinc::kMaxGenerateSeconds)
-          throw sinc::Error("seconds: must be in (0, " + std::to_string(int(sinc::kMaxGenerateSeconds)) + "], got " + std::to_string(seconds));
-        if (samples < 1 || samples > sinc::kMaxGenerateSamples)
-          throw sinc::Error("samples: must be in [1, " + std::to_string(sinc::kMaxGenerateSamples) + "], got " + std::to_string(samples));
         py::gil_scoped_release release;
         return model.generate(p);
       }, py::arg("actions"), py::arg("seconds") = 5.0, py::arg("samples") = 1, py::arg("seed") = 0,
@@ -196,6 +191,7 @@ void bind_model(py::module_& mod) {
       .def_readwrite("geometric_height_weight", &sinc::TrainParams::geometric_height_weight)
       .def_readwrite("geometric_root_acceleration_weight", &sinc::TrainParams::geometric_root_acceleration_weight)
       .def_readwrite("geometric_root_path_weight", &sinc::TrainParams::geometric_root_path_weight)
+      .def_readwrite("hard_clip_gamma", &sinc::TrainParams::hard_clip_gamma)
       .def_readwrite("augment_locomotion", &sinc::TrainParams::augment_locomotion)
       .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
       .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)

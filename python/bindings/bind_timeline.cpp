@@ -43,6 +43,12 @@ py::list intervals_to_python(const std::vector<sinc::TimelineInterval>& interval
 
 void bind_timeline(py::module_& mod) {
   mod.attr("MAX_TIMELINE_SECONDS") = sinc::kMaxTimelineSeconds;
+  mod.def("timeline_tracks", [](const py::list& entries) {
+    std::vector<int> tracks;
+    for (const auto& e : sinc::timeline_with_tracks(entries_from(entries))) tracks.push_back(e.track);
+    return tracks;
+  }, py::arg("entries"),
+     "Each entry's track: its own, else the lowest track free over its span (sinc::timeline_with_tracks).");
   mod.def("timeline_intervals", [](const py::list& entries, double seconds) {
     return intervals_to_python(sinc::timeline_intervals(entries_from(entries), seconds));
   }, py::arg("entries"), py::arg("seconds"),

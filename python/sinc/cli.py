@@ -250,6 +250,7 @@ TRAIN_OPTIONS = [
     ("--geometric-root-acceleration-weight", "geometric_root_acceleration_weight", "float",
      "root-acceleration term inside them"),
     ("--geometric-root-path-weight", "geometric_root_path_weight", "float", "root-path term inside them"),
+    ("--hard-clip-gamma", "hard_clip_gamma", "float", "a clip weighs (its reconstruction error / the batch's)^G"),
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),

@@ -39,12 +39,8 @@ def normalize_entries(entries: Iterable) -> list[dict]:
         out.append(d)
     if not out:
         raise SincError("timeline: no entries")
-    for d in out:  # first free track for entries that name none
-        if "track" in d:
-            continue
-        taken = {o.get("track") for o in out if o is not d and "track" in o and
-                 float(o["start"]) < float(d["end"]) and float(d["start"]) < float(o["end"])}
-        d["track"] = next(t for t in range(len(out) + 1) if t not in taken)
+    for d, track in zip(out, _native.timeline_tracks(out)):  # the core's rule for entries naming none
+        d["track"] = track
     return out
 
 

@@ -20,12 +20,6 @@
 namespace sinc {
 namespace {
 
-PartSet parts(std::initializer_list<BodyPart> ps) {
-  PartSet s;
-  for (auto p : ps) s.set(p);
-  return s;
-}
-
 Clip clip(const std::string& id, const std::string& content, PartSet ps, int joint, double freq, bool walk,
           int frames = 60, const std::string& split = "test") {
   Clip c;
@@ -50,14 +44,14 @@ Clip clip(const std::string& id, const std::string& content, PartSet ps, int joi
 }
 
 Dataset synthetic_dataset() {
-  const PartSet loco = parts({PART_GLOBAL, PART_LEFT_LEG, PART_RIGHT_LEG});
+  const PartSet loco = part_set_from_names({"global", "left_leg", "right_leg"});
   Dataset d;
   for (int i = 0; i < 4; ++i) {
     const std::string n = std::to_string(i);
     d.clips.push_back(clip("walk_" + n, "walk", loco, 4, 1.0 + 0.1 * i, true, 50 + 10 * i));
     d.clips.push_back(clip("run_" + n, "run", loco, 5, 2.0 + 0.1 * i, true, 45 + 5 * i));
-    d.clips.push_back(clip("wave_" + n, "wave", parts({PART_RIGHT_ARM}), 17, 2.0, false, 40 + 20 * i));
-    d.clips.push_back(clip("raise_" + n, "raise", parts({PART_LEFT_ARM}), 16, 0.5, false, 70));
+    d.clips.push_back(clip("wave_" + n, "wave", part_set_from_names({"right_arm"}), 17, 2.0, false, 40 + 20 * i));
+    d.clips.push_back(clip("raise_" + n, "raise", part_set_from_names({"left_arm"}), 16, 0.5, false, 70));
   }
   d.clips.push_back(clip("walk_train", "walk", loco, 4, 1.0, true, 60, "train"));
   d.clips.push_back(clip("walk_short", "walk", loco, 4, 1.0, true, 10));  // 0.5 s: skipped

@@ -101,13 +101,7 @@ void expect_near(const Vec3& a, const Vec3& b, double tol = 1e-9) {
 // Throws sinc::Error whose message contains every piece.
 template <class F>
 void expect_error(F f, std::initializer_list<std::string> pieces) {
-  try {
-    f();
-    ADD_FAILURE() << "no sinc::Error thrown";
-  } catch (const sinc::Error& e) {
-    const std::string what = e.what();
-    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
-  }
+  sinc_test::expect_error_with(f, pieces);
 }
 
 }  // namespace

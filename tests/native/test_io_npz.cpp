@@ -14,6 +14,7 @@
 #include "sinc/error.h"
 #include "sinc/io_npz.h"
 #include "io/zip.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 
@@ -46,13 +47,7 @@ sinc::Motion random_motion(int frames, int joints, unsigned seed) {
 template <class F>
 void expect_error_at(int line, F f, std::initializer_list<std::string> pieces) {
   SCOPED_TRACE("expect_error at line " + std::to_string(line));
-  try {
-    f();
-    ADD_FAILURE() << "no sinc::Error thrown";
-  } catch (const sinc::Error& e) {
-    const std::string what = e.what();
-    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
-  }
+  sinc_test::expect_error_with(f, pieces);
 }
 #define expect_error(...) expect_error_at(__LINE__, __VA_ARGS__)
 

@@ -603,6 +603,17 @@ sinc::detail::Batch tiny_batch(const sinc::Model& model, const sinc::Dataset& da
   return sinc::detail::collate(samples, *tiny_vectors(), torch::kCPU);
 }
 
+// A tiny model without dropout (deterministic forward passes), normalised on the tiny clips.
+sinc::Model deterministic_model(uint64_t seed) {
+  sinc::ModelConfig c = tiny_config();
+  c.dropout = 0.0;
+  sinc::Model model(c, tiny_vectors(), seed);
+  std::vector<std::vector<float>> f;
+  for (auto& clip : tiny_dataset().clips) f.push_back(sinc::motion_to_features(clip.motion));
+  model.set_normalizer(sinc::Normalizer::fit(f));
+  return model;
+}
+
 std::map<std::string, torch::Tensor> decoder_gradients(sinc::Model& model, const sinc::detail::Batch& batch,
                                                        const sinc::detail::LossSettings& settings) {
   auto& vae = *model.impl().vae;
@@ -619,14 +630,8 @@ std::map<std::string, torch::Tensor> decoder_gradients(sinc::Model& model, const
 // text_recon "encoder": the text branch's reconstruction reaches the text encoder, never the
 // decoder, so the decoder's gradient is exactly the motion branch's ("off").
 TEST_F(ModelTest, TextObjectivesReachOnlyTheModulesTheyName) {
-  sinc::ModelConfig c = tiny_config();
-  c.dropout = 0.0;  // deterministic forward passes
-  sinc::Model model(c, tiny_vectors(), 2);
-  sinc::Dataset data = tiny_dataset();
-  std::vector<std::vector<float>> f;
-  for (auto& clip : data.clips) f.push_back(sinc::motion_to_features(clip.motion));
-  model.set_normalizer(sinc::Normalizer::fit(f));
-  const auto batch = tiny_batch(model, data);
+  sinc::Model model = deterministic_model(2);
+  const auto batch = tiny_batch(model, tiny_dataset());
   sinc::detail::LossSettings encoder_only{sinc::detail::TextRecon::EncoderOnly, true};
   sinc::detail::LossSettings off{sinc::detail::TextRecon::Off, true};
   sinc::detail::LossSettings full{sinc::detail::TextRecon::Full, true};
@@ -666,6 +671,43 @@ TEST_F(ModelTest, TextObjectivesReachOnlyTheModulesTheyName) {
   vae.zero_grad();
   sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(11), latent).total.backward();
   EXPECT_LT((vae.motion_encoder->embedding->weight.grad() - motion_off).abs().max().item<float>(), 1e-6);
+}
+
+// Hard-clip weighting (TrainParams::hard_clip_gamma) moves the loss's weight towards the clips
+// fit worst: the weighted reconstruction is at least the plain one (weights rise with the
+// error), a lone clip weighs 1 whatever gamma, and gamma 0 is the plain objective bit for bit.
+TEST_F(ModelTest, HardClipWeightingShiftsTheLossTowardsTheWorstFitClips) {
+  sinc::Model model = deterministic_model(4);
+  const auto batch = tiny_batch(model, tiny_dataset());
+  ASSERT_GE(batch.features.size(0), 2);
+  const auto geometry = sinc::detail::geometry_make(model.normalizer(), 20.0, torch::kCPU);
+  auto settings = [&](double gamma) {
+    sinc::detail::LossSettings s{sinc::detail::TextRecon::Off, true};
+    s.geometric_weight = 1.0;
+    s.geometry = &geometry;
+    s.hard_clip_gamma = gamma;
+    return s;
+  };
+  auto& vae = *model.impl().vae;
+  vae.eval();
+  auto loss = [&](const sinc::detail::Batch& b, double gamma) {
+    return sinc::detail::compute_loss(vae, b, at::detail::createCPUGenerator(5), settings(gamma)).terms;
+  };
+  const auto plain = loss(batch, 0.0), weighted = loss(batch, 1.0), steep = loss(batch, 3.0);
+  EXPECT_GT(weighted.recons_motion, plain.recons_motion);
+  EXPECT_GT(steep.recons_motion, weighted.recons_motion);
+  EXPECT_NE(weighted.geometric, plain.geometric);
+  sinc::detail::LossSettings reference{sinc::detail::TextRecon::Off, true};
+  reference.geometric_weight = 1.0;
+  reference.geometry = &geometry;
+  EXPECT_EQ(plain.total, sinc::detail::compute_loss(vae, batch, at::detail::createCPUGenerator(5), reference).terms.total);
+  sinc::detail::Batch one{batch.features.narrow(0, 0, 1), batch.valid.narrow(0, 0, 1), batch.words.narrow(0, 0, 1),
+                          batch.word_valid.narrow(0, 0, 1), batch.contacts.narrow(0, 0, 1)};
+  EXPECT_NEAR(loss(one, 2.0).recons_motion, loss(one, 0.0).recons_motion, 1e-6);
+  EXPECT_NEAR(loss(one, 2.0).geometric, loss(one, 0.0).geometric, 1e-6);
+  sinc::TrainParams bad = sinc::train_params_default();
+  bad.hard_clip_gamma = -1;
+  EXPECT_THROW(sinc::train_params_validate(bad), sinc::Error);
 }
 
 TEST_F(ModelTest, ContactOutputsAreTrainedAndDecoded) {

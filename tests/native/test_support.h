@@ -1,4 +1,4 @@
-// Helpers shared by the native tests: a per-process scratch folder and fixture files in it, the
+// Helpers shared by the native tests: errors that name their problem, a per-process scratch folder and fixture files in it, the
 // shipped word-vector store, and the rows of the labeler's evaluation sets.
 #pragma once
 #include <unistd.h>
@@ -10,9 +10,24 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include "sinc/error.h"
 #include "sinc/word_vectors.h"
 
 namespace sinc_test {
+
+// f() throws sinc::Error whose message contains every piece.
+template <class F>
+void expect_error_with(F f, std::initializer_list<std::string> pieces) {
+  try {
+    f();
+    ADD_FAILURE() << "no sinc::Error thrown";
+  } catch (const sinc::Error& e) {
+    const std::string what = e.what();
+    for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+  }
+}
 
 // <tmp>/sinc_<prefix>_<pid>, created on first use.
 inline std::filesystem::path scratch_dir(const std::string& prefix) {

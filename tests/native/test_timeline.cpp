@@ -208,5 +208,16 @@ TEST(Timeline, ErrorsNameTheEntry) {
   fails_with({{"walk forward", 0, 1000}}, "ends after");
 }
 
+// Tracks are assigned in one place: an entry without one gets the lowest track that no entry
+// with a track uses during its span; given tracks are kept.
+TEST(Timeline, EntriesWithoutATrackGetTheLowestFreeOne) {
+  const auto tracked = timeline_with_tracks({{"walk forward", 0, 4}, {"wave with the right hand", 1, 2},
+                                             {"clap", 1.5, 3}, {"bow", 5, 6}, {"run", 0, 1, 7}});
+  std::vector<int> tracks;
+  for (const auto& e : tracked) tracks.push_back(e.track);
+  EXPECT_EQ(tracks, (std::vector<int>{0, 1, 2, 0, 7}));
+  timeline_validate(tracked, TimelineParams());  // no two of them overlap on a track
+}
+
 }  // namespace
 }  // namespace sinc

@@ -102,7 +102,7 @@ def test_train_on_a_missing_dataset_fails_cleanly(tmp_path):
 def test_eval_forwards_to_the_native_tool():
     r = run("eval", "--help")
     assert r.returncode == 0, r.stderr
-    assert "usage: sinc-eval" in r.stdout + r.stderr
+    assert "usage: sinc-eval" in (r.stdout + r.stderr).lower()
 
 
 def test_generate_named_outputs(tmp_path):
@@ -176,3 +176,49 @@ def test_one_compose_seed_and_parts_give_the_same_motion_in_api_cli_and_add_on(t
     assert not np.array_equal(np.asarray(api.poses), np.asarray(labeler.poses))
     with pytest.raises(sinc.SincError, match="has no body part selected"):
         sinc.generate(actions, seconds=2, method="compose", parts=[parts[0], []])
+
+
+def test_native_tools_check_numbers_and_generate_their_help(tmp_path):
+    """The sinc-* tools declare their options (CLI11): --help is generated from them, an integer
+    option refuses "2.7" (once cast to 2 without a word), a bad command line exits 2."""
+    from sinc import cli
+    tool = cli._native_tool("sinc-train")
+    if tool is None:
+        pytest.skip("native sinc-train not built")
+    r = subprocess.run([tool, "--help"], capture_output=True, text=True)
+    assert r.returncode == 0 and "--hard-clip-gamma" in r.stdout and "--epochs" in r.stdout, r.stderr
+    r = subprocess.run([tool, "--out", str(tmp_path / "m"), "--epochs", "2.7"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--epochs" in r.stderr and "2.7" in r.stderr, r.stderr
+    assert not (tmp_path / "m").exists()
+    r = subprocess.run([tool, "--out", str(tmp_path / "m"), "--no-such-option"], capture_output=True, text=True)
+    assert r.returncode == 2 and "--no-such-option" in r.stderr, r.stderr
+    generate = cli._native_tool("sinc-generate")
+    r = subprocess.run([generate, "walk", "--samples", "two", "--out", str(tmp_path / "a.npz")],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "--samples" in r.stderr, r.stderr
+
+
+def test_eval_json_keeps_quotes_and_backslashes(tmp_path):
+    """sinc-eval's JSON (nlohmann-json) round-trips a model path with a quote and a backslash."""
+    import shutil
+    from sinc import cli
+    from conftest import ROOT
+    tool = cli._native_tool("sinc-eval")
+    if tool is None:
+        pytest.skip("native sinc-eval not built")
+    data = tmp_path / "bandai2.bin"
+    r = run("data", "build", "--datasets", "bandai2", "--limit", "40", "--out", str(data), "--quiet")
+    assert r.returncode == 0, r.stderr
+    odd = tmp_path / 'a "quoted" \\ folder'
+    odd.mkdir()
+    model = odd / "model.sinc"
+    shutil.copy(os.path.join(ROOT, "models", "default", "model.sinc"), model)
+    out = tmp_path / "eval.json"
+    r = subprocess.run([tool, "--model", str(model), "--data", str(data), "--set", "single", "--limit", "2",
+                        "--no-evaluator", "--json", str(out)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    with open(out) as f:
+        result = json.load(f)
+    assert result["model"] == str(model)
+    items = result["sets"][0]["per_item"]
+    assert len(items) == 2 and all(isinstance(i["text"], str) and i["text"] for i in items)

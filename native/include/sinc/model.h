@@ -157,6 +157,12 @@ struct TrainParams {
   // up along the path, and it is what makes a generated jog's stance foot slide backwards.
   // 0 = off.
   double geometric_root_path_weight = 0.0;
+  // Hard-clip weighting: each clip of a batch weighs (its reconstruction error / the batch's)^gamma
+  // in the motion branch's reconstruction and geometric losses (clamped to [0.1, 10], the
+  // batch's total weight kept). The L1 losses give a clip a gradient of the same size whether
+  // it is 1 cm or 50 cm off, so a rare action far from the fit (a lie-down floating 0.5 m up)
+  // only gets its share of the batch; with gamma 1 its error decides its weight. 0 = off.
+  double hard_clip_gamma = 0.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;

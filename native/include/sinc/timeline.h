@@ -32,7 +32,8 @@ namespace sinc {
 struct TimelineEntry {
   std::string text;
   double start = 0, end = 0;  // seconds, start < end
-  int track = 0;              // entries on one track must not overlap in time
+  int track = -1;             // entries on one track must not overlap in time; -1: assigned
+                              // (timeline_with_tracks)
   PartSet parts;              // empty: the labeler's parts of `text`
 };
 
@@ -56,6 +57,10 @@ struct TimelineInterval {
   std::vector<int> active;
 };
 std::vector<TimelineInterval> timeline_intervals(const std::vector<TimelineEntry>& entries, double seconds);
+
+// The entries with a track for each that has none (track < 0): in order, the lowest track no
+// entry with a track uses during its span. compose_timeline starts with it.
+std::vector<TimelineEntry> timeline_with_tracks(std::vector<TimelineEntry> entries);
 
 // Throws sinc::Error naming the entry and the problem (empty text, start < 0, end <= start,
 // beyond kMaxTimelineSeconds, two entries overlapping on one track, bad params).

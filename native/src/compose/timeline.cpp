@@ -129,6 +129,20 @@ std::vector<TimelineInterval> timeline_intervals(const std::vector<TimelineEntry
   return out;
 }
 
+std::vector<TimelineEntry> timeline_with_tracks(std::vector<TimelineEntry> entries) {
+  for (size_t i = 0; i < entries.size(); ++i) {
+    TimelineEntry& e = entries[i];
+    if (e.track >= 0) continue;
+    std::vector<int> taken;
+    for (size_t j = 0; j < entries.size(); ++j)
+      if (j != i && entries[j].track >= 0 && entries[j].start < e.end && e.start < entries[j].end)
+        taken.push_back(entries[j].track);
+    e.track = 0;
+    while (std::find(taken.begin(), taken.end(), e.track) != taken.end()) ++e.track;
+  }
+  return entries;
+}
+
 void timeline_validate(const std::vector<TimelineEntry>& entries, const TimelineParams& p) {
   check(!entries.empty(), "timeline: no entries");
   check(entries.size() <= static_cast<size_t>(kMaxTimelineEntries),
@@ -161,8 +175,9 @@ void timeline_validate(const std::vector<TimelineEntry>& entries, const Timeline
   }
 }
 
-TimelineResult compose_timeline(const std::vector<TimelineEntry>& entries, const TimelineParams& p,
+TimelineResult compose_timeline(const std::vector<TimelineEntry>& given, const TimelineParams& p,
                                 const TimelineGenerator& generate, const TimelinePartsOf& parts_of) {
+  const std::vector<TimelineEntry> entries = timeline_with_tracks(given);
   timeline_validate(entries, p);
   check(static_cast<bool>(generate), "timeline: no generator");
   double seconds = p.seconds;

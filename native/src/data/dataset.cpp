@@ -9,8 +9,6 @@
 // corruption that still parses, the bounds checks catch truncation.
 #include "sinc/dataset.h"
 
-#include <zlib.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,7 +16,9 @@
 #include <limits>
 #include <sstream>
 
+#include "io/zip.h"
 #include "sinc/error.h"
+#include "sinc/file_write.h"
 
 namespace sinc {
 namespace {
@@ -102,19 +102,6 @@ class Reader {
   size_t pos_ = 0;
 };
 
-uint32_t crc_of(const std::string& bytes) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* p = reinterpret_cast<const Bytef*>(bytes.data());
-  size_t left = bytes.size();
-  while (left > 0) {  // crc32 takes a uInt length
-    uInt chunk = static_cast<uInt>(std::min<size_t>(left, 1u << 30));
-    crc = crc32(crc, p, chunk);
-    p += chunk;
-    left -= chunk;
-  }
-  return static_cast<uint32_t>(crc);
-}
-
 bool valid_split_name(const std::string& s) { return s == "train" || s == "val" || s == "test"; }
 
 }  // namespace
@@ -161,19 +148,9 @@ void dataset_save(const Dataset& d, const std::string& path) {
   header.bytes.append(kMagic, sizeof kMagic);
   header.pod<uint32_t>(kVersion);
   header.pod<uint64_t>(w.bytes.size());
-  header.pod<uint32_t>(crc_of(w.bytes));
+  header.pod<uint32_t>(zip::crc32_of(w.bytes));
 
-  // Write to a temporary name first so an interrupted save never leaves a half file behind.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    check(out.good(), "dataset_save: cannot open '" + tmp + "' for writing");
-    out.write(header.bytes.data(), static_cast<std::streamsize>(header.bytes.size()));
-    out.write(w.bytes.data(), static_cast<std::streamsize>(w.bytes.size()));
-    out.close();
-    check(out.good(), "dataset_save: writing '" + tmp + "' failed (disk full?)");
-  }
-  check(std::rename(tmp.c_str(), path.c_str()) == 0, "dataset_save: cannot rename '" + tmp + "' to '" + path + "'");
+  write_file_atomically(path, header.bytes + w.bytes);
 }
 
 Dataset dataset_load(const std::string& path) {
@@ -202,7 +179,7 @@ Dataset dataset_load(const std::string& path) {
   in.seekg(static_cast<std::streamoff>(kHeaderBytes));
   in.read(&payload[0], static_cast<std::streamsize>(payload_bytes));
   check(static_cast<uint64_t>(in.gcount()) == payload_bytes, path + ": read error");
-  check(crc_of(payload) == crc, path + ": checksum mismatch (corrupt file)");
+  check(zip::crc32_of(payload) == crc, path + ": checksum mismatch (corrupt file)");
 
   Reader r(path, payload.data(), payload.size());
   Dataset d;

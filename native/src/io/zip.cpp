@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sinc/error.h"
+#include "sinc/file_write.h"
 
 namespace sinc {
 namespace zip {
@@ -194,18 +195,7 @@ std::string write_archive(const std::vector<Member>& members) {
 }
 
 void write_file(const std::string& path, const std::vector<Member>& members) {
-  const std::string bytes = write_archive(members);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write '" + path + "'");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw Error("write failed for '" + path + "' (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error("cannot move '" + tmp + "' to '" + path + "'");
-  }
+  write_file_atomically(path, write_archive(members));
 }
 
 }  // namespace zip

@@ -12,6 +12,7 @@
 
 #include "model_impl.h"
 #include "sinc/error.h"
+#include "sinc/file_write.h"
 
 namespace sinc {
 namespace detail {
@@ -100,14 +101,7 @@ void checkpoint_write(const std::string& path, const CheckpointData& data) {
   put<uint64_t>(out, fnv1a(reinterpret_cast<const unsigned char*>(out.data()), out.size()));
   out.append(kEndMagic, 8);
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error(path + ": cannot write model file");
-    f.write(out.data(), static_cast<std::streamsize>(out.size()));
-    if (!f) throw Error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error(path + ": cannot rename " + tmp);
+  write_file_atomically(path, out);
 }
 
 CheckpointData checkpoint_read(const std::string& path) {

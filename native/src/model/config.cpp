@@ -167,6 +167,31 @@ void train_params_validate(const TrainParams& p) {
   if (!(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60))
     throw Error("train: loop_gaits_seconds must be in [0, 60], got " + std::to_string(p.loop_gaits_seconds));
   if (p.health_every_steps < 0) throw Error("train: health_every_steps must be >= 0");
+  if (!one_of(p.device, {"cpu", "cuda"})) throw Error("train: device must be 'cpu' or 'cuda', got '" + p.device + "'");
+  // The schedule and the batch (NaN fails every range).
+  auto format_number = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  auto check_range = [&](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw Error(std::string("train: ") + name + " must be in [" + format_number(lo) + ", " + format_number(hi) +
+                  "], got " + format_number(v));
+  };
+  check_range("p_synthetic", p.p_synthetic, 0, 1);
+  check_range("epochs", p.epochs, 1, 1e7);
+  check_range("max_minutes", p.max_minutes, 0, 1e6);
+  check_range("batch_size", p.batch_size, 1, 4096);
+  if (!(p.learning_rate > 0 && p.learning_rate <= 1))
+    throw Error("train: learning_rate must be in (0, 1], got " + format_number(p.learning_rate));
+  check_range("weight_decay", p.weight_decay, 0, 1);
+  check_range("min_crop_seconds", p.min_crop_seconds, 0.05, 60);
+  check_range("max_crop_seconds", p.max_crop_seconds, p.min_crop_seconds, 60);
+  check_range("checkpoint_minutes", p.checkpoint_minutes, 0, 1e9);  // 0: at every epoch end
+  check_range("log_every_steps", p.log_every_steps, 0, 1e9);
+  check_range("max_val_clips", p.max_val_clips, 0, 1e9);
+  check_range("hard_clip_gamma", p.hard_clip_gamma, 0, 4);
   // The geometric losses' weights: each in [0, 100] (NaN fails too).
   auto check_weight = [](const char* name, double w) {
     if (!(w >= 0 && w <= 100)) throw Error(std::string("train: ") + name + " must be in [0, 100], got " + std::to_string(w));

@@ -71,18 +71,23 @@ torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geom
 
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             const GeometricWeights& weights) {
+                             const GeometricWeights& weights, const torch::Tensor& sample_weights) {
   auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
   const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
   const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
   auto w = valid.to(pred.dtype());                                             // [B,T]
+  // Clip weights scale each clip's frames (pairs and triples below too); the normalisers stay
+  // the valid counts.
+  const auto clip = sample_weights.defined() ? sample_weights.to(pred.dtype()).unsqueeze(1)
+                                             : torch::ones({w.size(0), 1}, w.options());
   const auto frames = w.sum().clamp_min(1.0);
-  auto position = weights.position * ((p_pred - p_true).abs().mean({-1, -2}) * w).sum() / frames;
+  const auto w_frames = w * clip;
+  auto position = weights.position * ((p_pred - p_true).abs().mean({-1, -2}) * w_frames).sum() / frames;
   if (weights.height > 0) {
     // Heights above the floor: the root's own height (channel 0) lifts every root-relative joint.
     auto height = [](const torch::Tensor& f, const torch::Tensor& p) { return p.select(-1, 2) + f.narrow(-1, 0, 1); };
     position = position +
-               weights.height * ((height(pred, p_pred) - height(target, p_true)).abs().mean(-1) * w).sum() / frames;
+               weights.height * ((height(pred, p_pred) - height(target, p_true)).abs().mean(-1) * w_frames).sum() / frames;
   }
   // World velocities: joints relative to the root, plus the root's own ground velocity and height change.
   auto world_velocity = [&](const torch::Tensor& f, const torch::Tensor& p) {
@@ -94,8 +99,9 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   };
   if (pred.size(1) < 2) return position;
   const int64_t T = pred.size(1);
-  auto w_pairs = w.narrow(1, 1, T - 1) * w.narrow(1, 0, T - 1);
-  const auto pairs = w_pairs.sum().clamp_min(1.0);
+  auto valid_pairs = w.narrow(1, 1, T - 1) * w.narrow(1, 0, T - 1);
+  const auto pairs = valid_pairs.sum().clamp_min(1.0);
+  auto w_pairs = valid_pairs * clip;
   const auto v_pred = world_velocity(pred, p_pred), v_true = world_velocity(target, p_true);
   auto velocity = ((v_pred - v_true).abs().mean({-1, -2}) * w_pairs).sum() / pairs;
   // A foot in contact in the real motion does not move (MDM's foot-contact loss).
@@ -111,7 +117,7 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
     // The root (joint 0) sits at the origin of local_joints, so its world velocity is its ground
     // displacement (and height change) times fps.
     auto path = [&](const torch::Tensor& v) {
-      return torch::cumsum(v.select(-2, 0).narrow(-1, 0, 2) / g.fps * w_pairs.unsqueeze(-1), 1);
+      return torch::cumsum(v.select(-2, 0).narrow(-1, 0, 2) / g.fps * valid_pairs.unsqueeze(-1), 1);
     };
     auto drift = ((path(v_pred) - path(v_true)).abs().mean(-1) * w_pairs).sum() / pairs;
     total = total + weights.root_path * drift;
@@ -123,9 +129,9 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
       auto root = v.select(-2, 0);  // [B,T-1,3]: joint 0 is the root
       return (root.narrow(1, 1, T - 2) - root.narrow(1, 0, T - 2)) * g.fps;
     };
-    auto w_triples = w_pairs.narrow(1, 1, T - 2) * w_pairs.narrow(1, 0, T - 2);
-    auto accel = ((root_acceleration(v_pred) - root_acceleration(v_true)).abs().mean(-1) * w_triples).sum() /
-                 w_triples.sum().clamp_min(1.0);
+    auto valid_triples = valid_pairs.narrow(1, 1, T - 2) * valid_pairs.narrow(1, 0, T - 2);
+    auto accel = ((root_acceleration(v_pred) - root_acceleration(v_true)).abs().mean(-1) * valid_triples * clip).sum() /
+                 valid_triples.sum().clamp_min(1.0);
     total = total + weights.root_acceleration * kAccelerationScale * accel;
   }
   return total;

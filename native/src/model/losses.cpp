@@ -25,6 +25,31 @@ torch::Tensor masked_smooth_l1(const torch::Tensor& pred, const torch::Tensor& t
   return masked_mean(torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0), valid);
 }
 
+// Each clip's weight (TrainParams::hard_clip_gamma): (its smooth-L1 error / the batch's mean
+// error over valid frames)^gamma, clamped to [kMinClipWeight, kMaxClipWeight], then scaled so
+// the weights of the batch's valid frames sum to their count (the loss keeps its size; only its
+// share between clips moves). No gradient flows through the weights.
+constexpr double kMinClipWeight = 0.1, kMaxClipWeight = 10.0;
+torch::Tensor hard_clip_weights(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& valid,
+                                double gamma) {
+  torch::NoGradGuard no_grad;
+  auto frames = valid.to(pred.dtype());                            // [B,T]
+  auto per_frame = torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0).mean(-1);
+  auto counts = frames.sum(1).clamp_min(1.0);                      // [B]
+  auto error = (per_frame * frames).sum(1) / counts;               // [B]
+  auto mean_error = (error * counts).sum() / counts.sum();
+  auto w = torch::pow(error / mean_error.clamp_min(1e-8), gamma).clamp(kMinClipWeight, kMaxClipWeight);
+  return w * counts.sum() / (w * counts).sum();
+}
+
+// Smooth-L1 as masked_smooth_l1 with each clip's frames weighted (weights [B]).
+torch::Tensor weighted_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& valid,
+                                 const torch::Tensor& weights) {
+  auto per = torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0);
+  auto w = valid.unsqueeze(-1).to(per.dtype());
+  return (per * w * weights.view({-1, 1, 1})).sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
+}
+
 torch::Tensor masked_contact_bce(const torch::Tensor& pred, const torch::Tensor& labels, const torch::Tensor& valid) {
   if (pred.size(-1) <= kFeatureDim) return torch::zeros({}, pred.options());
   auto logits = pred.narrow(-1, kFeatureDim, pred.size(-1) - kFeatureDim);
@@ -59,6 +84,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
   s.geometric_weight = p.geometric_weight;
   s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight,
                        p.geometric_root_acceleration_weight, p.geometric_root_path_weight};
+  s.hard_clip_gamma = p.hard_clip_gamma;
   return s;
 }
 
@@ -109,12 +135,16 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
     text_latent = kl_normal(target, fitted).mean();
   }
   auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
-  auto rec_m = masked_smooth_l1(out_motion, batch.features, batch.valid);
+  torch::Tensor clip_weights;  // undefined: every clip weighs alike
+  if (settings.hard_clip_gamma > 0)
+    clip_weights = hard_clip_weights(out_motion, batch.features, batch.valid, settings.hard_clip_gamma);
+  auto rec_m = clip_weights.defined() ? weighted_smooth_l1(out_motion, batch.features, batch.valid, clip_weights)
+                                      : masked_smooth_l1(out_motion, batch.features, batch.valid);
   auto kl_m = kl_standard(motion).mean();
   contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
   if (with_geometry)
     geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry,
-                                          settings.geometric_terms);
+                                          settings.geometric_terms, clip_weights);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +

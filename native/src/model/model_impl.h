@@ -243,10 +243,11 @@ struct GeometricWeights {
 };
 // weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
 // feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
-// weights.root_path x root path, masked means over valid frames.
+// weights.root_path x root path, masked means over valid frames. sample_weights [B] (optional)
+// weigh each clip's frames (TrainParams::hard_clip_gamma).
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             const GeometricWeights& weights = {});
+                             const GeometricWeights& weights = {}, const torch::Tensor& sample_weights = {});
 
 // Which terms reach which module (TrainParams::text_recon / motion_latent / geometric_weight).
 enum class TextRecon { Full, EncoderOnly, Off, Latent };
@@ -256,6 +257,7 @@ struct LossSettings {
   double geometric_weight = 0.0;   // > 0 needs `geometry`
   GeometricWeights geometric_terms;
   const Geometry* geometry = nullptr;
+  double hard_clip_gamma = 0.0;    // TrainParams::hard_clip_gamma (0 = every clip weighs alike)
 };
 LossSettings loss_settings_from(const TrainParams& p);
 // DESIGN §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,

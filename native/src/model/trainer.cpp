@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sinc/error.h"
+#include "sinc/file_write.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
 #include "training_data.h"
@@ -55,12 +56,11 @@ struct ResumeState {
 };
 
 void write_state(const std::string& path, const ResumeState& s) {
-  std::ofstream f(path + ".tmp");
+  std::ostringstream f;
   f.precision(17);
   f << "epoch " << s.epoch << "\nstep_in_epoch " << s.step_in_epoch << "\nglobal_step " << s.global_step
     << "\nelapsed_s " << s.elapsed_s << "\nbest_val " << s.best_val << "\n";
-  f.close();
-  std::filesystem::rename(path + ".tmp", path);
+  write_file_atomically(path, f.str());
 }
 
 ResumeState read_state(const std::string& path) {
@@ -119,18 +119,12 @@ Normalizer fit_normalizer(const std::vector<const Clip*>& clips, double fps, Roo
 Model train_model(const Dataset& data, const ModelConfig& config, const TrainParams& params,
                   std::shared_ptr<const WordVectors> vectors, const TrainCallback& callback) {
   check(!params.out_dir.empty(), "train: out_dir is required");
-  check(params.batch_size >= 1 && params.batch_size <= 4096, "train: batch_size must be in [1, 4096]");
-  check(params.learning_rate > 0, "train: learning_rate must be > 0");
-  check(params.min_crop_seconds > 0 && params.max_crop_seconds >= params.min_crop_seconds,
-        "train: need 0 < min_crop_seconds <= max_crop_seconds");
   train_params_validate(params);
   const detail::LossSettings base_loss_settings = detail::loss_settings_from(params);
   torch::Device device(torch::kCPU);
   if (params.device == "cuda") {
     check(torch::cuda::is_available(), "train: --device cuda requested but this LibTorch has no usable CUDA");
     device = torch::Device(torch::kCUDA);
-  } else {
-    check(params.device == "cpu", "train: device must be 'cpu' or 'cuda', got '" + params.device + "'");
   }
   std::filesystem::create_directories(params.out_dir);
   const std::string model_path = params.out_dir + "/model.sinc";
@@ -243,6 +237,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   const detail::Geometry geometry = detail::geometry_make(norm, config.fps, device, model.config().root_velocity);
   detail::LossSettings loss_settings = base_loss_settings;
   loss_settings.geometry = &geometry;
+  detail::LossSettings validation_settings = loss_settings;  // validation weighs every clip alike
+  validation_settings.hard_clip_gamma = 0;
 
   std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
   if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
@@ -262,7 +258,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_foot_weight", params.geometric_foot_weight},
       {"geometric_height_weight", params.geometric_height_weight},
       {"geometric_root_acceleration_weight", params.geometric_root_acceleration_weight},
-      {"geometric_root_path_weight", params.geometric_root_path_weight},
+      {"geometric_root_path_weight", params.geometric_root_path_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
       {"augment_locomotion", params.augment_locomotion}, {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
       {"batch_size", params.batch_size}, {"seed", params.seed}};
@@ -274,10 +270,10 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     // The config of the model this run trains (a resumed or initialised model's own, e.g. its
     // root-velocity frame), not the one the command line named.
     std::ofstream(params.out_dir + "/config.txt") << model_config_to_text(model.config());
-    torch::save(optimizer, optim_path + ".tmp");
-    std::filesystem::rename(optim_path + ".tmp", optim_path);
-    torch::save(at::detail::getDefaultCPUGenerator().get_state(), rng_path + ".tmp");
-    std::filesystem::rename(rng_path + ".tmp", rng_path);
+    replace_file_with(optim_path, [&](const std::string& tmp) { torch::save(optimizer, tmp); });
+    replace_file_with(rng_path, [&](const std::string& tmp) {
+      torch::save(at::detail::getDefaultCPUGenerator().get_state(), tmp);
+    });
     write_state(state_path, state);
     impl.vae->train();
   };
@@ -355,7 +351,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
     pr.loss = scaled(epoch_sum, epoch_clips ? 1.0 / epoch_clips : 0.0);
     if (val_set) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
-                                        params.max_val_clips, params.seed, device, loss_settings);
+                                        params.max_val_clips, params.seed, device, validation_settings);
     nlohmann::ordered_json epoch_line = {{"type", "epoch"}, {"epoch", state.epoch}, {"step", state.global_step},
                                  {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s},
                                  {"train", terms_json(pr.loss)}};

@@ -18,21 +18,22 @@
 #include "sinc/model.h"
 #include "sinc/threads.h"
 #include "sinc/paths.h"
+#include "../tool_cli.h"
 
 int main(int argc, char** argv) {
   sinc::set_compute_threads(1);
-  try {
-    std::string model_path = sinc::models_dir() + "/default/model.sinc", config_name;
-    int repeats = 20;
-    double seconds = 5.0;
-    for (int i = 1; i + 1 < argc; i += 2) {
-      std::string a = argv[i];
-      if (a == "--model") model_path = argv[i + 1];
-      else if (a == "--config") config_name = argv[i + 1];
-      else if (a == "--repeats") repeats = std::max(1, std::atoi(argv[i + 1]));
-      else if (a == "--seconds") seconds = std::atof(argv[i + 1]);
-      else throw sinc::Error("unknown argument '" + a + "'");
-    }
+  std::string model_path = sinc::models_dir() + "/default/model.sinc", config_name;
+  int repeats = 20;
+  double seconds = 5.0;
+  CLI::App app{"Latency of text -> motion for 1 and 8 samples on one thread, reference decoding against the "
+               "exact speed-ups, in the same run. Without a model file, a random model of the config is timed.",
+               "sinc-bench-inference"};
+  app.add_option("--model", model_path, "M.sinc")->capture_default_str();
+  app.add_option("--config", config_name, "default|reference: time a random-weight model of this config");
+  app.add_option("--repeats", repeats, "N (median reported)")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--seconds", seconds, "S of motion")->check(CLI::Range(0.1, 60.0))->capture_default_str();
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-bench-inference", [&]() {
     std::unique_ptr<sinc::Model> model;
     if (config_name.empty() && sinc::file_exists(model_path)) {
       model = std::make_unique<sinc::Model>(sinc::Model::load(model_path));
@@ -96,8 +97,5 @@ int main(int argc, char** argv) {
       std::printf("%-8s %-13s %8.2f ms min %8.2f ms min %8.2fx\n", "", "", best[0], best[1], best[0] / best[1]);
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-bench-inference: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

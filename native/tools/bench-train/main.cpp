@@ -14,24 +14,24 @@
 #include "sinc/foot_contact.h"
 #include "sinc/model.h"
 #include "sinc/threads.h"
+#include "../tool_cli.h"
 
 int main(int argc, char** argv) {
   sinc::set_compute_threads(1);
-  try {
-    std::string config_name = "default";
-    int frames = 100, batch = 32, steps = 5, words = 8;
-    sinc::TrainParams objective = sinc::train_params_default();
-    for (int i = 1; i + 1 < argc; i += 2) {
-      std::string a = argv[i];
-      if (a == "--config") config_name = argv[i + 1];
-      else if (a == "--frames") frames = std::atoi(argv[i + 1]);
-      else if (a == "--batch") batch = std::atoi(argv[i + 1]);
-      else if (a == "--steps") steps = std::atoi(argv[i + 1]);
-      else if (a == "--text-recon") objective.text_recon = argv[i + 1];
-      else if (a == "--motion-latent") objective.motion_latent = argv[i + 1];
-      else if (a == "--geometric-weight") objective.geometric_weight = std::atof(argv[i + 1]);
-      else throw sinc::Error("unknown argument '" + a + "'");
-    }
+  std::string config_name = "default";
+  int frames = 100, batch = 32, steps = 5, words = 8;
+  sinc::TrainParams objective = sinc::train_params_default();
+  CLI::App app{"Training throughput (clips/s) of a config: forward + backward + AdamW step of the full SINC "
+               "loss on random batches, one thread.", "sinc-bench-train"};
+  app.add_option("--config", config_name, "default|reference|FILE")->capture_default_str();
+  app.add_option("--frames", frames, "frames per clip")->check(CLI::Range(1, 10000))->capture_default_str();
+  app.add_option("--batch", batch, "clips per batch")->check(CLI::Range(1, 4096))->capture_default_str();
+  app.add_option("--steps", steps, "timed steps")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--text-recon", objective.text_recon, "full|encoder|off|latent")->capture_default_str();
+  app.add_option("--motion-latent", objective.motion_latent, "sample|mean")->capture_default_str();
+  app.add_option("--geometric-weight", objective.geometric_weight, "W")->capture_default_str();
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-bench-train", [&]() {
     sinc::train_params_validate(objective);
     sinc::ModelConfig c = sinc::model_config_by_name(config_name);
     torch::manual_seed(0);
@@ -68,8 +68,5 @@ int main(int argc, char** argv) {
                 static_cast<long long>(params), batch, frames, objective.text_recon.c_str(),
                 objective.motion_latent.c_str(), objective.geometric_weight, total / steps, batch * steps / total);
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-bench-train: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -16,6 +16,7 @@
 #include "sinc/load.h"
 #include "sinc/render.h"
 #include "sinc/resample.h"
+#include "../tool_cli.h"
 
 namespace {
 
@@ -25,23 +26,7 @@ std::string names(sinc::PartSet s) {
   return out.empty() ? "none" : out;
 }
 
-int run(int argc, char** argv) {
-  std::vector<std::string> pos;
-  double fps = 20.0;
-  int frames = 8;
-  sinc::TrimMode trim = sinc::TRIM_FROM_START;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--fps" && i + 1 < argc) fps = std::atof(argv[++i]);
-    else if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
-    else if (a == "--centered") trim = sinc::TRIM_CENTERED;
-    else if (a == "-h" || a == "--help") {
-      std::cout << "usage: sinc-compose-strip A_FILE A_TEXT B_FILE B_TEXT OUT_PREFIX [--fps F] [--frames N] [--centered]\n";
-      return 0;
-    } else pos.push_back(a);
-  }
-  if (pos.size() != 5) throw sinc::Error("expected A_FILE A_TEXT B_FILE B_TEXT OUT_PREFIX (see --help)");
-  if (!(fps > 0) || frames < 1) throw sinc::Error("--fps must be > 0 and --frames >= 1");
+int run(const std::vector<std::string>& pos, double fps, int frames, sinc::TrimMode trim) {
   const sinc::Motion a = sinc::resample(sinc::load_motion_file(pos[0]), fps);
   const sinc::Motion b = sinc::resample(sinc::load_motion_file(pos[2]), fps);
   const sinc::Labeler& labeler = sinc::default_labeler();
@@ -67,10 +52,20 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "sinc-compose-strip: " << e.what() << "\n";
-    return 1;
-  }
+  std::vector<std::string> pos;
+  double fps = 20.0;
+  int frames = 8;
+  bool centered = false;
+  CLI::App app{"Composes two motion files by body part (parts from the labeler on the two texts) and writes "
+               "OUT_PREFIX-a.png, -b.png and -composite.png (base joints blue, overlay joints orange).",
+               "sinc-compose-strip"};
+  app.add_option("files", pos, "A_FILE A_TEXT B_FILE B_TEXT OUT_PREFIX")->required()->expected(5);
+  app.add_option("--fps", fps, "frame rate the motions are resampled to")->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--frames", frames, "frames per strip")->check(CLI::Range(1, 200))->capture_default_str();
+  app.add_flag("--centered", centered, "trim the longer motion around its centre (default: from the start)");
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-compose-strip", [&]() {
+    return run(pos, fps, frames, centered ? sinc::TRIM_CENTERED : sinc::TRIM_FROM_START);
+  });
 }

@@ -16,30 +16,26 @@
 #include "sinc/error.h"
 #include "sinc/model.h"
 #include "sinc/threads.h"
-#include "../tool_args.h"
+#include "../tool_cli.h"
 
 int main(int argc, char** argv) {
   sinc::set_compute_threads(1);
-  try {
-    std::string data_path, out, crop, dataset = "bandai1", style = "normal";
-    std::string contents = "walk,run,walk-back,wave-right-hand,raise-up-both-hands";
-    int epochs = 1000;
-    uint64_t seed = 0;
-    for (sinc_tools::Args args(argc, argv); args.next();) {
-      const std::string a = args.flag();
-      if (a == "--data") data_path = args.value();
-      else if (a == "--out") out = args.value();
-      else if (a == "--crop") crop = args.value();
-      else if (a == "--epochs") epochs = static_cast<int>(args.number());
-      else if (a == "--seed") seed = static_cast<uint64_t>(args.number());
-      else if (a == "--dataset") dataset = args.value();
-      else if (a == "--style") style = args.value();
-      else if (a == "--contents") contents = args.value();
-      else throw sinc::Error("unknown argument '" + a + "'");
-    }
-    sinc::check(!data_path.empty() && !out.empty(), "--data and --out are required");
-    sinc::check(crop == "start" || crop == "random", "--crop: 'start' or 'random'");
-    sinc::check(epochs >= 1 && epochs <= 100000, "--epochs: must be in [1, 100000]");
+  std::string data_path, out, crop, dataset = "bandai1", style = "normal";
+  std::string contents = "walk,run,walk-back,wave-right-hand,raise-up-both-hands";
+  int epochs = 1000;
+  uint64_t seed = 0;
+  CLI::App app{"Can the default architecture learn a real clip's gait, and does the crop rule decide it?",
+               "sinc-crop-probe"};
+  app.add_option("--data", data_path, "DATASET")->required();
+  app.add_option("--out", out, "DIR")->required();
+  app.add_option("--crop", crop, "start|random")->required()->check(CLI::IsMember({"start", "random"}));
+  app.add_option("--epochs", epochs, "N")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--seed", seed, "S")->capture_default_str();
+  app.add_option("--dataset", dataset, "dataset of the clips")->capture_default_str();
+  app.add_option("--style", style, "normal|any")->capture_default_str();
+  app.add_option("--contents", contents, "LABEL,...")->capture_default_str();
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-crop-probe", [&]() {
     const std::vector<std::string> list = sinc_tools::split_commas(contents);
     const std::set<std::string> wanted(list.begin(), list.end());
 
@@ -82,8 +78,5 @@ int main(int argc, char** argv) {
     });
     std::printf("wrote %s/model.sinc\n", out.c_str());
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-crop-probe: error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

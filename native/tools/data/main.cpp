@@ -20,19 +20,11 @@
 #include "sinc/dataset_builder.h"
 #include "sinc/error.h"
 #include "sinc/log.h"
-#include "../tool_args.h"
+#include "../tool_cli.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-int usage() {
-  std::cerr << "usage:\n"
-               "  sinc-data build [--shared DIR] [--cache DIR] [--out FILE] [--fps 20] [--limit N]\n"
-               "                  [--min-seconds 0.5] [--max-seconds 10] [--threads 2] [--datasets bandai1,bandai2,hdm05,cmu,cmuextra,reactidle,deepmimic,quaternius] [--seed 2023] [--quiet]\n"
-               "  sinc-data summary FILE [--labels]\n";
-  return 2;
-}
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
@@ -62,28 +54,8 @@ void ensure_unpacked(const std::string& shared, const std::string& cache, const 
   fs::rename(partial, target);
 }
 
-int cmd_build(const std::vector<std::string>& args) {
-  sinc::DatasetBuildParams p = sinc::dataset_build_default_params();
-  std::string shared = "../shared/data";
-  const char* env_cache = std::getenv("SINC_DATA_CACHE");
-  std::string cache = env_cache && *env_cache ? env_cache : "build/data-cache";
-  std::string out;
-  bool quiet = false;
-  for (sinc_tools::Args flags(args); flags.next();) {
-    const std::string a = flags.flag();
-    if (a == "--shared") shared = flags.value();
-    else if (a == "--cache") cache = flags.value();
-    else if (a == "--out") out = flags.value();
-    else if (a == "--fps") p.fps = flags.number();
-    else if (a == "--min-seconds") p.min_seconds = flags.number();
-    else if (a == "--max-seconds") p.max_seconds = flags.number();
-    else if (a == "--limit") p.limit_per_dataset = static_cast<int>(flags.number());
-    else if (a == "--threads") p.threads = static_cast<int>(flags.number());
-    else if (a == "--seed") p.seed = static_cast<uint64_t>(flags.number());
-    else if (a == "--datasets") p.datasets = sinc_tools::split_commas(flags.value());
-    else if (a == "--quiet") quiet = true;
-    else throw sinc::Error("unknown option '" + a + "'");
-  }
+int cmd_build(sinc::DatasetBuildParams p, const std::string& shared, const std::string& cache, std::string out,
+              bool quiet) {
   sinc::check(p.fps > 0 && p.fps <= 240, "--fps must be in (0, 240]");
   sinc::check(p.threads >= 1 && p.threads <= 64, "--threads must be in 1..64");
   sinc::check(!p.datasets.empty(), "--datasets: empty list");
@@ -109,14 +81,8 @@ int cmd_build(const std::vector<std::string>& args) {
   return 0;
 }
 
-int cmd_summary(const std::vector<std::string>& args) {
-  if (args.empty()) return usage();
-  bool labels = false;
-  for (size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--labels") labels = true;
-    else throw sinc::Error("unknown option '" + args[i] + "'");
-  }
-  sinc::Dataset d = sinc::dataset_load(args[0]);
+int cmd_summary(const std::string& path, bool labels) {
+  sinc::Dataset d = sinc::dataset_load(path);
   std::cout << sinc::format_summary(sinc::summarize_dataset(d), labels);
   return 0;
 }
@@ -124,20 +90,33 @@ int cmd_summary(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage();
-  const std::string command = argv[1];
-  std::vector<std::string> args(argv + 2, argv + argc);
-  try {
-    if (command == "build") return cmd_build(args);
-    if (command == "summary") return cmd_summary(args);
-    if (command == "-h" || command == "--help") {
-      usage();
-      return 0;
-    }
-    std::cerr << "sinc-data: unknown command '" << command << "'\n";
-    return usage();
-  } catch (const std::exception& e) {
-    std::cerr << "sinc-data: error: " << e.what() << "\n";
-    return 1;
-  }
+  CLI::App app{"Unpacks the mocap archives and builds the training dataset.", "sinc-data"};
+  app.require_subcommand(1);
+  sinc::DatasetBuildParams p = sinc::dataset_build_default_params();
+  std::string shared = "../shared/data", out, summary_path, datasets;
+  const char* env_cache = std::getenv("SINC_DATA_CACHE");
+  std::string cache = env_cache && *env_cache ? env_cache : "build/data-cache";
+  bool quiet = false, labels = false;
+  for (const std::string& d : p.datasets) datasets += (datasets.empty() ? "" : ",") + d;
+  CLI::App* build = app.add_subcommand("build", "build the dataset file from the archives");
+  build->add_option("--shared", shared, "DIR of the archives (read-only)")->capture_default_str();
+  build->add_option("--cache", cache, "DIR where archives are unpacked ($SINC_DATA_CACHE)")->capture_default_str();
+  build->add_option("--out", out, "FILE (default: <cache>/dataset-<fps>fps.bin)");
+  build->add_option("--fps", p.fps, "frame rate of the clips")->capture_default_str();
+  build->add_option("--limit", p.limit_per_dataset, "N takes per dataset (0: all)");
+  build->add_option("--min-seconds", p.min_seconds, "shortest clip")->capture_default_str();
+  build->add_option("--max-seconds", p.max_seconds, "longest clip")->capture_default_str();
+  build->add_option("--threads", p.threads, "loader threads")->capture_default_str();
+  build->add_option("--datasets", datasets, "NAME,... of the archives to read")->capture_default_str();
+  build->add_option("--seed", p.seed, "split seed")->capture_default_str();
+  build->add_flag("--quiet", quiet, "no progress");
+  CLI::App* summary = app.add_subcommand("summary", "clips, minutes and splits of a dataset file");
+  summary->add_option("file", summary_path, "FILE")->required();
+  summary->add_flag("--labels", labels, "list the labels too");
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-data", [&]() {
+    if (*summary) return cmd_summary(summary_path, labels);
+    p.datasets = sinc_tools::split_commas(datasets);
+    return cmd_build(p, shared, cache, out, quiet);
+  });
 }

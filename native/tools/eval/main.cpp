@@ -21,38 +21,25 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "sinc/error.h"
+#include "sinc/file_write.h"
 #include "sinc/eval.h"
 #include "sinc/log.h"
 #include "sinc/paths.h"
 #include "sinc/render.h"
 #include "sinc/threads.h"
-#include "../tool_args.h"
+#include "../tool_cli.h"
 
 namespace {
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: sinc-eval --model M [--evaluator E] [--data DATASET] [--set single|pairs|unseen|all]\n"
-               "         [--method sinc|compose|single] [--template and|while] [--limit N] [--seed S]\n"
-               "         [--unseen-pairs FILE] [--sample] [--max-seconds S] [--json out.json] [--strips DIR]\n"
-               "       sinc-eval --real [--data DATASET] [--set ...] [--limit N] [--json out.json]\n"
-               "       sinc-eval --baseline reference|first-action --evaluator E [--set ...] [--limit N]\n"
-               "  --evaluator may be repeated (generate once, score with each); default: <models dir>/evaluator/model.sinc;\n"
-               "  --no-evaluator: without one, TEMOS score\n"
-               "  and retrieval are not computed.\n"
-               "  DATASET default: $SINC_DATA_CACHE/dataset-20fps.bin; unseen pairs default:\n"
-               "  <models dir>/unseen-pairs.txt (the file given to sinc-train --exclude-pairs)\n");
-}
+using Json = nlohmann::ordered_json;
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if (static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
-    else o += c;
-  }
-  return o + "\"";
+// A figure rounded to `digits` decimals (the JSON keeps what the tables show, not float noise).
+double rounded(double v, int digits) {
+  const double k = std::pow(10.0, digits);
+  return std::round(v * k) / k;
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -61,20 +48,20 @@ std::string fmt(double v, int digits = 3) {
   return b;
 }
 
-std::string positional_json(const sinc::PositionalErrors& e) {
-  return "{\"ape_root\": " + fmt(e.ape_root, 5) + ", \"ape_traj\": " + fmt(e.ape_traj, 5) + ", \"ape_local\": " +
-         fmt(e.ape_local, 5) + ", \"ape_global\": " + fmt(e.ape_global, 5) + ", \"ave_root\": " + fmt(e.ave_root, 5) +
-         ", \"ave_traj\": " + fmt(e.ave_traj, 5) + ", \"ave_local\": " + fmt(e.ave_local, 5) + ", \"ave_global\": " +
-         fmt(e.ave_global, 5) + ", \"ape_part\": " + fmt(e.ape_part, 5) + ", \"ave_part\": " + fmt(e.ave_part, 5) +
-         ", \"frames\": " + std::to_string(e.frames) + ", \"part_frames\": " + std::to_string(e.part_frames) + "}";
+Json positional_json(const sinc::PositionalErrors& e) {
+  return {{"ape_root", rounded(e.ape_root, 5)},   {"ape_traj", rounded(e.ape_traj, 5)},
+          {"ape_local", rounded(e.ape_local, 5)}, {"ape_global", rounded(e.ape_global, 5)},
+          {"ave_root", rounded(e.ave_root, 5)},   {"ave_traj", rounded(e.ave_traj, 5)},
+          {"ave_local", rounded(e.ave_local, 5)}, {"ave_global", rounded(e.ave_global, 5)},
+          {"ape_part", rounded(e.ape_part, 5)},   {"ave_part", rounded(e.ave_part, 5)},
+          {"frames", e.frames},                   {"part_frames", e.part_frames}};
 }
 
-std::string animator_json(const sinc::AnimatorMetrics& a) {
-  return "{\"foot_skate_speed\": " + fmt(a.foot_skate_speed, 5) + ", \"foot_skate_ratio\": " + fmt(a.foot_skate_ratio, 5) +
-         ", \"foot_contact_ratio\": " + fmt(a.foot_contact_ratio, 5) + ", \"penetration_mean\": " +
-         fmt(a.penetration_mean, 6) + ", \"penetration_max\": " + fmt(a.penetration_max, 5) +
-         ", \"penetration_ratio\": " + fmt(a.penetration_ratio, 5) + ", \"jitter\": " + fmt(a.jitter, 4) +
-         ", \"frames\": " + std::to_string(a.frames) + "}";
+Json animator_json(const sinc::AnimatorMetrics& a) {
+  return {{"foot_skate_speed", rounded(a.foot_skate_speed, 5)}, {"foot_skate_ratio", rounded(a.foot_skate_ratio, 5)},
+          {"foot_contact_ratio", rounded(a.foot_contact_ratio, 5)}, {"penetration_mean", rounded(a.penetration_mean, 6)},
+          {"penetration_max", rounded(a.penetration_max, 5)}, {"penetration_ratio", rounded(a.penetration_ratio, 5)},
+          {"jitter", rounded(a.jitter, 4)}, {"frames", a.frames}};
 }
 
 const char* kHeader =
@@ -109,17 +96,30 @@ std::string result_row(const sinc::EvalResult& r) {
          evaluator_cells(r) + animator_cells(r.animator);
 }
 
-// JSON "temos_score" and "retrieval" members: null when no evaluator scored the motions.
-std::string evaluator_json(const sinc::EvalResult& r) {
-  if (!r.evaluator_scored) return "\"temos_score\": null,\n  \"retrieval\": null";
+// The "temos_score", "retrieval" and "part_scores" members: null when no evaluator scored.
+void add_evaluator_json(Json& out, const sinc::EvalResult& r) {
+  if (!r.evaluator_scored) {
+    out["temos_score"] = nullptr;
+    out["retrieval"] = nullptr;
+    return;
+  }
   const auto& q = r.retrieval;
-  return "\"temos_score\": " + fmt(r.temos_score, 5) + ",\n  \"retrieval\": {\"r1\": " + fmt(q.r1, 4) +
-         ", \"r2\": " + fmt(q.r2, 4) + ", \"r3\": " + fmt(q.r3, 4) + ", \"r5\": " + fmt(q.r5, 4) + ", \"r10\": " +
-         fmt(q.r10, 4) + ", \"median_rank\": " + fmt(q.median_rank, 1) + ", \"candidates\": " +
-         std::to_string(q.candidates) + "}" +
-         (r.part_scored ? ",\n  \"part_scores\": {\"first\": " + fmt(r.part_score_first, 5) + ", \"second\": " +
-                              fmt(r.part_score_second, 5) + "}"
-                        : std::string(",\n  \"part_scores\": null"));
+  out["temos_score"] = rounded(r.temos_score, 5);
+  out["retrieval"] = {{"r1", rounded(q.r1, 4)}, {"r2", rounded(q.r2, 4)}, {"r3", rounded(q.r3, 4)},
+                      {"r5", rounded(q.r5, 4)}, {"r10", rounded(q.r10, 4)},
+                      {"median_rank", rounded(q.median_rank, 1)}, {"candidates", q.candidates}};
+  out["part_scores"] = r.part_scored ? Json{{"first", rounded(r.part_score_first, 5)},
+                                            {"second", rounded(r.part_score_second, 5)}}
+                                     : Json(nullptr);
+}
+
+Json item_json(const sinc::EvalResult& r, const sinc::EvalItemResult& it) {
+  Json j = {{"id", it.id}, {"content", it.content}, {"text", it.text}, {"frames", it.frames},
+            {"temos_score", r.evaluator_scored ? Json(rounded(it.temos_score, 5)) : Json(nullptr)},
+            {"retrieval_rank", r.evaluator_scored ? Json(it.retrieval_rank) : Json(nullptr)}};
+  if (r.part_scored) j["part_scores"] = {rounded(it.part_score_first, 5), rounded(it.part_score_second, 5)};
+  j["positional"] = positional_json(it.positional);
+  return j;
 }
 
 std::string safe_name(std::string s) {
@@ -160,46 +160,45 @@ int main(int argc, char** argv) {
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_WARN) std::fprintf(stderr, "%s\n", msg.c_str());
   });
-  try {
-    std::string model_path, data_path, set_name = "all", json_path, strips_dir;
-    std::string unseen_path = sinc::models_dir() + "/unseen-pairs.txt";
-    bool real = false, unseen_path_given = false, no_evaluator = false;
-    std::vector<std::string> evaluator_paths;  // several: motions generated once, scored by each
-    std::string baseline;
-    int strips_count = 3;
-    sinc::EvalSetParams sp = sinc::eval_set_params_default();
-    sinc::EvalParams ep = sinc::eval_params_default();
-    for (sinc_tools::Args args(argc, argv); args.next();) {
-      const std::string a = args.flag();
-      if (a == "--model") model_path = args.value();
-      else if (a == "--evaluator") evaluator_paths.push_back(args.value());
-      else if (a == "--no-evaluator") no_evaluator = true;
-      else if (a == "--data") data_path = args.value();
-      else if (a == "--set") set_name = args.value();
-      else if (a == "--method") ep.method = sinc::generate_method_from_name(args.value());
-      else if (a == "--template") {
-        const std::string t = args.value();
-        if (t == "and") sp.text_template = sinc::TEXT_AT_THE_SAME_TIME;
-        else if (t == "while") sp.text_template = sinc::TEXT_WHILE;
-        else throw sinc::Error("--template: expected 'and' or 'while', got '" + t + "'");
-      } else if (a == "--limit") sp.limit = static_cast<int>(args.number());
-      else if (a == "--seed") { sp.seed = static_cast<uint64_t>(args.number()); ep.seed = sp.seed; }
-      else if (a == "--unseen-pairs") { unseen_path = args.value(); unseen_path_given = true; }
-      else if (a == "--sample") ep.sample = true;
-      else if (a == "--max-seconds") sp.max_seconds = args.number();
-      else if (a == "--json") json_path = args.value();
-      else if (a == "--strips") strips_dir = args.value();
-      else if (a == "--strips-count") strips_count = static_cast<int>(args.number());
-      else if (a == "--real") real = true;
-      else if (a == "--baseline") {
-        baseline = args.value();
-        if (baseline != "reference" && baseline != "first-action")
-          throw sinc::Error("--baseline: expected 'reference' or 'first-action', got '" + baseline + "'");
-      }
-      else if (a == "-h" || a == "--help") { usage(); return 0; }
-      else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
-    }
-    if (sp.limit < 0) throw sinc::Error("--limit must be >= 0");
+  std::string model_path, data_path, set_name = "all", json_path, strips_dir, method, text_template = "and";
+  std::string unseen_path = sinc::models_dir() + "/unseen-pairs.txt";
+  bool real = false, no_evaluator = false;
+  std::vector<std::string> evaluator_paths;  // several: motions generated once, scored by each
+  std::string baseline;
+  int strips_count = 3;
+  sinc::EvalSetParams sp = sinc::eval_set_params_default();
+  sinc::EvalParams ep = sinc::eval_params_default();
+  CLI::App app{"The paper's evaluation (DESIGN §5) on our fixed test sets: one markdown row per set (the columns "
+               "of docs/RESULTS.md). --real: animator metrics of the real motions; --baseline: real motions scored "
+               "as if generated (reference = the metrics' ceiling; first-action = clip A alone on pairs).",
+               "sinc-eval"};
+  app.add_option("--model", model_path, "M.sinc to evaluate");
+  app.add_option("--evaluator", evaluator_paths,
+                 "E.sinc; repeatable (generate once, score with each); default <models dir>/evaluator/model.sinc");
+  app.add_flag("--no-evaluator", no_evaluator, "no TEMOS score or retrieval");
+  app.add_option("--data", data_path, "DATASET (default: $SINC_DATA_CACHE/dataset-20fps.bin)");
+  app.add_option("--set", set_name, "single|pairs|unseen|all")->capture_default_str();
+  app.add_option("--method", method, "sinc|compose|single");
+  app.add_option("--template", text_template, "and|while: how a pair's texts are joined")
+      ->check(CLI::IsMember({"and", "while"}))->capture_default_str();
+  app.add_option("--limit", sp.limit, "N items per set (0: all)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", sp.seed, "S")->capture_default_str();
+  app.add_option("--unseen-pairs", unseen_path,
+                 "FILE of the pairs kept out of training (the one given to sinc-train --exclude-pairs)")
+      ->capture_default_str();
+  app.add_flag("--sample", ep.sample, "sample the latent (default: its mean)");
+  app.add_option("--max-seconds", sp.max_seconds, "S: longest item");
+  app.add_option("--json", json_path, "out.json: every figure, per item too");
+  app.add_option("--strips", strips_dir, "DIR: PNG strips of the best and worst items");
+  app.add_option("--strips-count", strips_count, "N best and N worst")->check(CLI::NonNegativeNumber);
+  app.add_flag("--real", real, "animator metrics of the real motions");
+  app.add_option("--baseline", baseline, "reference|first-action")->check(CLI::IsMember({"reference", "first-action"}));
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  const bool unseen_path_given = app.count("--unseen-pairs") > 0;
+  return sinc_tools::run("sinc-eval", [&]() {
+    ep.seed = sp.seed;
+    if (!method.empty()) ep.method = sinc::generate_method_from_name(method);
+    sp.text_template = text_template == "while" ? sinc::TEXT_WHILE : sinc::TEXT_AT_THE_SAME_TIME;
     // The committed evaluator (models/evaluator) scores by default, so TEMOS and R@k re-run anywhere.
     const std::string committed = sinc::models_dir() + "/evaluator/model.sinc";
     if (evaluator_paths.empty() && !no_evaluator && std::filesystem::exists(committed)) evaluator_paths.push_back(committed);
@@ -219,13 +218,11 @@ int main(int argc, char** argv) {
         }
         sp.unseen_pairs = sinc::content_pairs_read(unseen_path);
       }
-    if (!real && model_path.empty() && baseline.empty()) {
-      usage();
+    if (!real && model_path.empty() && baseline.empty())
       throw sinc::Error("--model (or --baseline) is required (or --real)");
-    }
 
     const sinc::Dataset data = sinc::dataset_load(data_path);
-    std::vector<std::string> json_sets;
+    Json json_sets = Json::array();
     if (real) {
       std::printf("| set | motions | n | skate m/s | skate %% | pen. mm | jitter m/s3 | contact %% | pen. max mm | pen. frames %% |\n"
                   "|---|---|---|---|---|---|---|---|---|---|\n");
@@ -236,8 +233,8 @@ int main(int argc, char** argv) {
                     animator_cells(a).c_str(), fmt(100 * a.foot_contact_ratio, 1).c_str(),
                     fmt(1000 * a.penetration_max, 1).c_str(), fmt(100 * a.penetration_ratio, 1).c_str());
         std::fflush(stdout);
-        json_sets.push_back("{\"set\": " + json_string(sinc::eval_set_name(s)) + ", \"motions\": \"real\", \"items\": " +
-                            std::to_string(items.size()) + ", \"animator\": " + animator_json(a) + "}");
+        json_sets.push_back({{"set", sinc::eval_set_name(s)}, {"motions", "real"}, {"items", items.size()},
+                             {"animator", animator_json(a)}});
       }
     } else {
       std::unique_ptr<sinc::Model> model;
@@ -279,42 +276,25 @@ int main(int argc, char** argv) {
         std::printf("%s\n", result_row(r).c_str());
         std::fflush(stdout);
         if (!strips_dir.empty() && k == 0) write_strips(strips_dir, r, items, strips_count);
-        std::string items_json;
-        for (const auto& it : r.per_item)
-          items_json += std::string(items_json.empty() ? "" : ",\n    ") + "{\"id\": " + json_string(it.id) +
-                        ", \"content\": " + json_string(it.content) + ", \"text\": " + json_string(it.text) +
-                        ", \"frames\": " + std::to_string(it.frames) + ", \"temos_score\": " +
-                        (r.evaluator_scored ? fmt(it.temos_score, 5) : "null") + ", \"retrieval_rank\": " +
-                        (r.evaluator_scored ? std::to_string(it.retrieval_rank) : "null") +
-                        (r.part_scored ? ", \"part_scores\": [" + fmt(it.part_score_first, 5) + ", " +
-                                             fmt(it.part_score_second, 5) + "]"
-                                       : std::string()) +
-                        ", \"positional\": " + positional_json(it.positional) + "}";
-        json_sets.push_back(
-            "{\"set\": " + json_string(r.set_name) + ", \"evaluator\": " +
-            (evaluators.empty() ? std::string("null") : json_string(evaluator_paths[k])) +
-            ", \"method\": " + json_string(r.method) + ", \"items\": " +
-            std::to_string(r.items) + ", \"seconds\": " + fmt(r.seconds, 1) + ",\n  \"positional\": " +
-            positional_json(r.positional) + ",\n  " + evaluator_json(r) + ",\n  \"animator\": " + animator_json(r.animator) +
-            ",\n  \"per_item\": [\n    " + items_json + "]}");
+        Json set_json = {{"set", r.set_name},
+                         {"evaluator", evaluators.empty() ? Json(nullptr) : Json(evaluator_paths[k])},
+                         {"method", r.method}, {"items", r.items}, {"seconds", rounded(r.seconds, 1)},
+                         {"positional", positional_json(r.positional)}};
+        add_evaluator_json(set_json, r);
+        set_json["animator"] = animator_json(r.animator);
+        set_json["per_item"] = Json::array();
+        for (const auto& it : r.per_item) set_json["per_item"].push_back(item_json(r, it));
+        json_sets.push_back(std::move(set_json));
         }
       }
     }
     if (!json_path.empty()) {
-      std::string evaluators_json;
-      for (const auto& e : evaluator_paths) evaluators_json += (evaluators_json.empty() ? "" : ", ") + json_string(e);
-      std::ofstream f(json_path);
-      if (!f) throw sinc::Error(json_path + ": cannot write");
-      f << "{\"model\": " << json_string(baseline.empty() ? model_path : "baseline:" + baseline) << ", \"evaluators\": [" << evaluators_json << "]"
-        << ", \"data\": " << json_string(data_path) << ", \"seed\": " << sp.seed << ", \"limit\": " << sp.limit
-        << ", \"template\": " << json_string(sp.text_template == sinc::TEXT_WHILE ? "while" : "and")
-        << ", \"sample\": " << (ep.sample ? "true" : "false") << ",\n \"sets\": [\n";
-      for (size_t i = 0; i < json_sets.size(); ++i) f << (i ? ",\n" : "") << json_sets[i];
-      f << "]}\n";
+      const Json out = {{"model", baseline.empty() ? model_path : "baseline:" + baseline},
+                        {"evaluators", evaluator_paths}, {"data", data_path}, {"seed", sp.seed},
+                        {"limit", sp.limit}, {"template", text_template}, {"sample", ep.sample},
+                        {"sets", json_sets}};
+      sinc::write_file_atomically(json_path, out.dump(1) + "\n");
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nsinc-eval: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -1,7 +1,7 @@
 // sinc-generate: text -> motion(s) with a trained model, written as AMASS-style .npz.
 //   sinc-generate [--model M] "walk in a circle" "wave with the right hand" [--seconds 5]
 //                 [--samples 3] [--seed 0] [--mean] [--method sinc|compose|single] [--allow-unknown]
-//                 --out out.npz
+//                 --out out.npz   (options: --help)
 // One sample goes to exactly --out; several go to <stem>_<i>.npz (i from 0).
 #include <ATen/Parallel.h>
 
@@ -15,42 +15,29 @@
 #include "sinc/model.h"
 #include "sinc/threads.h"
 #include "sinc/paths.h"
-#include "../tool_args.h"
-
-namespace {
-void usage() {
-  std::fprintf(stderr,
-               "usage: sinc-generate [--model M] ACTION [ACTION ...] [--seconds S] [--samples N]\n"
-               "         [--seed S] [--mean] [--method sinc|compose|single] [--allow-unknown] --out out.npz\n"
-               "  max %.0f s, max %d samples; default model: <models dir>/default/model.sinc\n",
-               sinc::kMaxGenerateSeconds, sinc::kMaxGenerateSamples);
-}
-}  // namespace
+#include "../tool_cli.h"
 
 int main(int argc, char** argv) {
   sinc::set_compute_threads(1);
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_WARN) std::fprintf(stderr, "%s\n", msg.c_str());
   });
-  try {
-    sinc::GenerateParams p = sinc::generate_params_default();
-    std::string model_path = sinc::models_dir() + "/default/model.sinc", out;
-    for (sinc_tools::Args args(argc, argv); args.next();) {
-      const std::string a = args.flag();
-      if (a == "--model") model_path = args.value();
-      else if (a == "--seconds") p.seconds = args.number();
-      else if (a == "--samples") p.samples = static_cast<int>(args.number());
-      else if (a == "--seed") p.seed = static_cast<uint64_t>(args.number());
-      else if (a == "--mean") p.mean = true;
-      else if (a == "--method") p.method = sinc::generate_method_from_name(args.value());
-      else if (a == "--out") out = args.value();
-      else if (a == "--allow-unknown") p.allow_unknown = true;
-      else if (a == "-h" || a == "--help") { usage(); return 0; }
-      else if (a.size() > 1 && a[0] == '-' && a[1] == '-') { usage(); throw sinc::Error("unknown option '" + a + "'"); }
-      else p.actions.push_back(a);
-    }
-    if (out.empty()) { usage(); throw sinc::Error("--out is required"); }
-    if (p.actions.empty()) { usage(); throw sinc::Error("no action text given"); }
+  sinc::GenerateParams p = sinc::generate_params_default();
+  std::string model_path = sinc::models_dir() + "/default/model.sinc", out, method;
+  CLI::App app{"Text -> motion(s) with a trained model, written as AMASS-style .npz. One sample goes to "
+               "exactly --out; several go to <stem>_<i>.npz (i from 0).", "sinc-generate"};
+  app.add_option("actions", p.actions, "ACTION texts, done at the same time")->required();
+  app.add_option("--model", model_path, "model file")->capture_default_str();
+  app.add_option("--seconds", p.seconds, "S")->capture_default_str();
+  app.add_option("--samples", p.samples, "N")->capture_default_str();
+  app.add_option("--seed", p.seed, "S")->capture_default_str();
+  app.add_flag("--mean", p.mean, "decode the latent mean (no sampling)");
+  app.add_option("--method", method, "sinc|compose|single");
+  app.add_flag("--allow-unknown", p.allow_unknown, "skip words outside the vocabulary instead of failing");
+  app.add_option("--out", out, "out.npz")->required();
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-generate", [&]() {
+    if (!method.empty()) p.method = sinc::generate_method_from_name(method);
     sinc::Model model = sinc::Model::load(model_path);
     auto motions = model.generate(p);
     for (const auto& action : p.actions) {
@@ -67,8 +54,5 @@ int main(int argc, char** argv) {
       std::printf("%s\n", path.c_str());
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-generate: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

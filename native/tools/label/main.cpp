@@ -20,6 +20,7 @@
 #include "sinc/error.h"
 #include "sinc/labeler.h"
 #include "sinc/word_vectors.h"
+#include "../tool_cli.h"
 
 namespace {
 
@@ -32,43 +33,30 @@ struct Options {
   bool no_vectors = false, errors = false, rules_only = false;
 };
 
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw sinc::Error("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--eval") o.eval_path = next();
-    else if (a == "--velocity-eval") o.velocity_path = next();
-    else if (a == "--vectors") o.vectors_path = next();
-    else if (a == "--split") o.split = next();
-    else if (a == "--no-vectors") o.no_vectors = true;
-    else if (a == "--rules-only") o.rules_only = true;
-    else if (a == "--train-classifier") o.classifier_out = next();
-    else if (a == "--train") o.train_sets.push_back(next());
-    else if (a == "--lambda") o.lambda = std::stod(next());
-    else if (a == "--cv") o.folds = std::stoi(next());
-    else if (a == "--errors") o.errors = true;
-    else if (a == "-h" || a == "--help") {
-      std::cout << "usage: sinc-label TEXT... | --eval TSV [--split dev|test|open|sealed|all] [--errors] | "
-                   "--velocity-eval DATASET\n       | --train-classifier OUT.inc --train TSV... [--lambda L] [--cv K]\n"
-                   "       [--vectors FILE | --no-vectors] [--rules-only]\n";
-      std::exit(0);
-    } else if (!a.empty() && a[0] == '-') {
-      throw sinc::Error("unknown option '" + a + "' (see --help)");
-    } else {
-      o.texts.push_back(a);
-    }
-  }
-  if (o.split != "dev" && o.split != "test" && o.split != "open" && o.split != "sealed" && o.split != "all")
-    throw sinc::Error("--split must be dev, test, open, sealed or all, got '" + o.split + "'");
+// Reads the command line into `o`; -1 to go on, else the exit code (--help, bad options).
+int parse(int argc, char** argv, Options& o) {
+  CLI::App app{"Body-part labels for action text, and the accuracy tables of docs/LABELER.md.", "sinc-label"};
+  app.add_option("texts", o.texts, "TEXT: print its six part scores and the involved parts");
+  app.add_option("--eval", o.eval_path, "TSV: per-part / mean accuracy (paper protocol)");
+  app.add_option("--split", o.split, "dev|test|open|sealed|all")
+      ->check(CLI::IsMember({"dev", "test", "open", "sealed", "all"}))->capture_default_str();
+  app.add_flag("--errors", o.errors, "list the wrong rows (never sealed ones)");
+  app.add_option("--velocity-eval", o.velocity_path, "DATASET: velocity baseline and labeler vs ground truth");
+  app.add_option("--train-classifier", o.classifier_out, "OUT.inc: the learned stage, as C++ source");
+  app.add_option("--train", o.train_sets, "TSV of rows to learn from (repeatable)");
+  app.add_option("--lambda", o.lambda, "L2 weight of the classifier")->capture_default_str();
+  app.add_option("--cv", o.folds, "K cross-validation folds")->capture_default_str();
+  app.add_option("--vectors", o.vectors_path, "FILE (default: the shipped store)");
+  app.add_flag("--no-vectors", o.no_vectors, "lexicon only");
+  app.add_flag("--rules-only", o.rules_only, "the lexicon rules without the learned classifier");
+  return sinc_tools::parse(app, argc, argv);
+}
+
+void check_options(const Options& o) {
   if (o.texts.empty() && o.eval_path.empty() && o.velocity_path.empty() && o.classifier_out.empty())
     throw sinc::Error("give a text, --eval TSV, --velocity-eval DATASET or --train-classifier OUT (see --help)");
   if (!o.classifier_out.empty() && (o.train_sets.empty() || o.no_vectors || !o.vectors_path.empty()))
     throw sinc::Error("--train-classifier needs --train TSV and the shipped word vectors (no --vectors / --no-vectors)");
-  return o;
 }
 
 int run(const Options& o) {
@@ -110,10 +98,10 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::exception& e) {
-    std::cerr << "sinc-label: " << e.what() << "\n";
-    return 1;
-  }
+  Options o;
+  if (const int code = parse(argc, argv, o); code >= 0) return code;
+  return sinc_tools::run("sinc-label", [&]() {
+    check_options(o);
+    return run(o);
+  });
 }

@@ -19,6 +19,7 @@
 #include "sinc/load.h"
 #include "sinc/retarget.h"
 #include "sinc/skeleton.h"
+#include "../tool_cli.h"
 
 namespace fs = std::filesystem;
 using namespace sinc;
@@ -83,24 +84,17 @@ void collect(const fs::path& p, std::vector<std::string>* out) {
 int main(int argc, char** argv) {
   long limit = -1;
   bool per_file = false, per_bone = false;
-  std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--limit" && i + 1 < argc) {
-      limit = std::strtol(argv[++i], nullptr, 10);
-    } else if (a == "--per-file") {
-      per_file = true;
-    } else if (a == "--per-bone") {
-      per_bone = true;
-    } else if (a == "-h" || a == "--help") {
-      std::printf("usage: sinc-retarget-report [--limit N] [--per-file] [--per-bone] <files or folders...>\n");
-      return 0;
-    } else {
-      collect(a, &files);
-    }
-  }
+  std::vector<std::string> inputs, files;
+  CLI::App app{"Retargets every .bvh / .amc to SMPL-22 and prints the quality per joint map: bone-direction "
+               "angles, the worst bones, and foot heights in standing clips.", "sinc-retarget-report"};
+  app.add_option("inputs", inputs, "files or folders")->required();
+  app.add_option("--limit", limit, "N files per joint map (-1: all)")->capture_default_str();
+  app.add_flag("--per-file", per_file, "one line per file");
+  app.add_flag("--per-bone", per_bone, "every bone, not the worst five");
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  for (const std::string& a : inputs) collect(a, &files);
   if (files.empty()) {
-    std::fprintf(stderr, "sinc-retarget-report: no input files (try --help)\n");
+    std::fprintf(stderr, "sinc-retarget-report: no .bvh or .amc file in the inputs\n");
     return 2;
   }
   std::map<std::string, DatasetStats> stats;

@@ -14,22 +14,19 @@
 #include "sinc/io_bvh.h"
 #include "sinc/load.h"
 #include "sinc/rig_retarget.h"
+#include "../tool_cli.h"
 
 using namespace sinc;
 
 int main(int argc, char** argv) {
-  try {
+  std::vector<std::string> motions;
+  CLI::App app{"Retargets SMPL motions onto the real skeletons of ../shared/data and onto SMPL and prints "
+               "per rig and motion the bone-direction angles and the feet (docs/RETARGET.md).", "sinc-rig-report"};
+  app.add_option("--motion", motions, "FILE.npz|.bvh (repeatable; default: a real Bandai-Namco walk)");
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-rig-report", [&]() {
     const char* env = std::getenv("SINC_DATA_CACHE");
     const std::string cache = env && *env ? env : "build/data-cache";
-    std::vector<std::string> motions;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (a == "--motion" && i + 1 < argc) motions.push_back(argv[++i]);
-      else if (a == "-h" || a == "--help") {
-        std::printf("usage: sinc-rig-report [--motion FILE.npz|.bvh ...]\n");
-        return 0;
-      } else throw Error("unknown argument '" + a + "'");
-    }
     if (motions.empty())
       motions.push_back(cache + "/bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh");
     struct Target { std::string label; Rig rig; };
@@ -55,8 +52,5 @@ int main(int argc, char** argv) {
       }
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-rig-report: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

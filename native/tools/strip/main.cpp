@@ -15,17 +15,12 @@
 #include "sinc/io_bvh.h"
 #include "sinc/load.h"
 #include "sinc/render.h"
+#include "../tool_cli.h"
 
 namespace {
 
 int usage(const char* why) {
-  std::fprintf(stderr,
-               "sinc-strip: %s\n"
-               "usage: sinc-strip <motion.npz|.bvh|.amc> out.png [options]\n"
-               "       sinc-strip --asf skel.asf --amc take.amc out.png [options]\n"
-               "options: --frames N (8)  --cell PIXELS (160)  --title TEXT (file name)\n"
-               "         --raw (source skeleton, BVH/ASF only)  --no-front  --no-side\n",
-               why);
+  std::fprintf(stderr, "sinc-strip: %s (see --help)\n", why);
   return 2;
 }
 
@@ -36,49 +31,29 @@ std::string stem(const std::string& path) {
   return dot == std::string::npos ? s : s.substr(0, dot);
 }
 
-bool parse_int(const std::string& s, int lo, int hi, int& out) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < lo || v > hi) return false;
-  out = static_cast<int>(v);
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> positional;
   std::string asf, amc;
-  bool raw = false, title_set = false;
+  bool raw = false, no_front = false, no_side = false;
   sinc::StripParams params;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)name;
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") { usage("PNG strip of a motion"); return 0; }
-    if (a == "--frames" || a == "--cell" || a == "--title" || a == "--asf" || a == "--amc") {
-      const char* v = value(a.c_str());
-      if (!v) return usage((a + " needs a value").c_str());
-      if (a == "--frames" && !parse_int(v, 1, 200, params.frames)) return usage("--frames must be 1..200");
-      if (a == "--cell" && !parse_int(v, 48, 2048, params.cell)) return usage("--cell must be 48..2048");
-      if (a == "--title") { params.title = v; title_set = true; }
-      if (a == "--asf") asf = v;
-      if (a == "--amc") amc = v;
-    } else if (a == "--raw") {
-      raw = true;
-    } else if (a == "--no-front") {
-      params.front = false;
-    } else if (a == "--no-side") {
-      params.side = false;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage(("unknown option " + a).c_str());
-    } else {
-      positional.push_back(a);
-    }
-  }
+  CLI::App app{"PNG strip (front + side stick figures) of a motion file, converted to SMPL-22; --raw draws the "
+               "source skeleton as read (BVH and ASF/AMC only).", "sinc-strip"};
+  app.add_option("files", positional, "<motion.npz|.bvh|.amc> out.png (with --asf/--amc: out.png only)")
+      ->required();
+  app.add_option("--frames", params.frames, "frames shown")->check(CLI::Range(1, 200))->capture_default_str();
+  app.add_option("--cell", params.cell, "PIXELS per frame")->check(CLI::Range(48, 2048))->capture_default_str();
+  CLI::Option* title = app.add_option("--title", params.title, "TEXT (default: the file name)");
+  app.add_option("--asf", asf, "skel.asf (with --amc)");
+  app.add_option("--amc", amc, "take.amc (with --asf)");
+  app.add_flag("--raw", raw, "the source skeleton (BVH / ASF only)");
+  app.add_flag("--no-front", no_front, "no front view");
+  app.add_flag("--no-side", no_side, "no side view");
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  params.front = !no_front;
+  params.side = !no_side;
+  const bool title_set = title->count() > 0;
   if (!params.front && !params.side) return usage("--no-front and --no-side leave nothing to draw");
   const bool acclaim = !asf.empty() || !amc.empty();
   if (acclaim && (asf.empty() || amc.empty())) return usage("--asf and --amc go together");

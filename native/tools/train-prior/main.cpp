@@ -1,11 +1,7 @@
 // sinc-train-prior: trains the latent diffusion prior of a trained model (its VAE frozen) and
 // writes the model with the prior (model/latent_prior.cpp).
 //   sinc-train-prior --model IN.sinc --data DATASET --out OUT.sinc [--log FILE.jsonl]
-//                    [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256]
-//                    [--learning-rate 1e-3] [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2]
-//                    [--max-crop-seconds 5] [--random-crops] [--p-synthetic 0.5]
-//                    [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]
-//                    [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs] [--max-minutes M] [--seed S]
+//                    [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] ...   (options: --help)
 #include <ATen/Parallel.h>
 
 #include <cstdio>
@@ -16,55 +12,37 @@
 #include "sinc/log.h"
 #include "sinc/model.h"
 #include "sinc/threads.h"
-#include "../tool_args.h"
+#include "../tool_cli.h"
 
 int main(int argc, char** argv) {
   sinc::set_compute_threads(1);  // DESIGN §4: one intra-op thread is fastest on this machine
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
   });
-  try {
-    sinc::PriorTrainParams p;
-    std::string model_path, data_path, out_path;
-    for (sinc_tools::Args args(argc, argv); args.next();) {
-      const std::string a = args.flag();
-      if (a == "--model") model_path = args.value();
-      else if (a == "--data") data_path = args.value();
-      else if (a == "--out") out_path = args.value();
-      else if (a == "--log") p.log_path = args.value();
-      else if (a == "--hidden") p.hidden = static_cast<int>(args.number());
-      else if (a == "--blocks") p.blocks = static_cast<int>(args.number());
-      else if (a == "--passes") p.passes = static_cast<int>(args.number());
-      else if (a == "--steps") p.steps = static_cast<int>(args.number());
-      else if (a == "--batch-size") p.batch_size = static_cast<int>(args.number());
-      else if (a == "--learning-rate") p.learning_rate = args.number();
-      else if (a == "--p-unconditional") p.p_unconditional = args.number();
-      else if (a == "--sample-steps") p.sample_steps = static_cast<int>(args.number());
-      else if (a == "--guidance") p.guidance = args.number();
-      else if (a == "--max-crop-seconds") p.max_crop_seconds = args.number();
-      else if (a == "--random-crops") p.crop_from_start = false;
-      else if (a == "--p-synthetic") p.p_synthetic = args.number();
-      else if (a == "--random-compose") p.random_compose = true;
-      else if (a == "--exclude-pairs") p.exclude_pairs = sinc::content_pairs_read(args.value());
-      else if (a == "--focus") p.focus_contents = sinc_tools::split_commas(args.value());
-      else if (a == "--focus-repeat") p.focus_repeat = static_cast<int>(args.number());
-      else if (a == "--content-floor") p.content_floor = static_cast<int>(args.number());
-      else if (a == "--augment-locomotion") p.augment_locomotion = true;
-      else if (a == "--loop-gaits") p.loop_gaits_seconds = args.number();
-      else if (a == "--straight-jogs") p.straight_jogs = true;
-      else if (a == "--max-minutes") p.max_minutes = args.number();
-      else if (a == "--seed") p.seed = static_cast<uint64_t>(args.number());
-      else if (a == "-h" || a == "--help") {
-        std::printf("usage: sinc-train-prior --model IN.sinc --data DATASET --out OUT.sinc [--log FILE.jsonl]\n"
-                    "  [--hidden 512] [--blocks 3] [--passes 8] [--steps 20000] [--batch-size 256] [--learning-rate 1e-3]\n"
-                    "  [--p-unconditional 0.1] [--sample-steps 16] [--guidance 2] [--max-crop-seconds 5] [--random-crops]\n"
-                    "  [--p-synthetic 0.5] [--random-compose] [--exclude-pairs FILE] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]\n"
-                    "  [--augment-locomotion] [--loop-gaits SECONDS] [--max-minutes M] [--seed S]\n");
-        return 0;
-      } else throw sinc::Error("unknown argument '" + a + "'");
-    }
-    if (model_path.empty() || data_path.empty() || out_path.empty())
-      throw sinc::Error("--model, --data and --out are required");
+  sinc::PriorTrainParams p;
+  std::string model_path, data_path, out_path, exclude_pairs;
+  bool random_crops = false;
+  CLI::App app{"Trains the latent diffusion prior of a trained model (its VAE frozen) and writes the model "
+               "with the prior.", "sinc-train-prior"};
+  app.add_option("--model", model_path, "IN.sinc")->required();
+  app.add_option("--data", data_path, "DATASET")->required();
+  app.add_option("--out", out_path, "OUT.sinc")->required();
+  app.add_option("--log", p.log_path, "FILE.jsonl");
+  app.add_option("--hidden", p.hidden, "width")->capture_default_str();
+  app.add_option("--blocks", p.blocks, "residual blocks")->capture_default_str();
+  app.add_option("--passes", p.passes, "latent pool passes over the data")->capture_default_str();
+  app.add_option("--steps", p.steps, "optimiser steps")->capture_default_str();
+  app.add_option("--batch-size", p.batch_size, "B")->capture_default_str();
+  app.add_option("--learning-rate", p.learning_rate, "LR")->capture_default_str();
+  app.add_option("--p-unconditional", p.p_unconditional, "share of text-free steps")->capture_default_str();
+  app.add_option("--sample-steps", p.sample_steps, "denoising steps when sampling")->capture_default_str();
+  app.add_option("--guidance", p.guidance, "classifier-free guidance scale")->capture_default_str();
+  app.add_flag("--random-crops", random_crops, "crops at random offsets (default: from the start)");
+  sinc_tools::add_epoch_options(app, p, exclude_pairs);
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-train-prior", [&]() {
+    if (random_crops) p.crop_from_start = false;
+    if (!exclude_pairs.empty()) p.exclude_pairs = sinc::content_pairs_read(exclude_pairs);
     sinc::Model model = sinc::Model::load(model_path);
     const sinc::Dataset data = sinc::dataset_load(data_path);
     sinc::train_latent_prior(model, data, p, [](int64_t step, double loss) {
@@ -75,8 +53,5 @@ int main(int argc, char** argv) {
     model.save(out_path);
     std::fprintf(stderr, "wrote %s (%lld parameters)\n", out_path.c_str(), static_cast<long long>(model.parameter_count()));
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sinc-train-prior: error: %s\n", e.what());
-    return 2;
-  }
+  });
 }

@@ -1,15 +1,5 @@
-// sinc-train: trains the SINC VAE on a dataset built by `sinc-data build`.
-//   sinc-train --config default|reference|FILE --data DATASET --out DIR [--p-synthetic 0.5]
-//              [--random-compose] [--single-only] [--exclude-pairs FILE] [--epochs N]
-//              [--max-minutes M] [--batch-size B] [--crop-from-start] [--init-from M.sinc] [--resume]
-//              [--seed S] [--device cpu|cuda]
-//              [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]   (what reaches the decoder)
-//              [--contents LABEL,...]   (train on these content labels only; normaliser over all)
-//              [--focus LABEL[:K],... --focus-repeat K] [--content-floor N]   (oversample these labels K times per epoch)
-//              [--augment-locomotion]   (+ walks backwards / in a circle made from the walks)
-//              [--loop-gaits SECONDS]   (+ short runs extended to SECONDS by their own gait cycle)
-//              [--straight-jogs]        (+ HDM05's circling jogs straightened, content "jog")
-//              [--health-every N]   (gait figures of probe walks/prompts in train.jsonl)
+// sinc-train: trains the SINC VAE on a dataset built by `sinc-data build` (options: --help).
+//   sinc-train --data DATASET --out DIR [--resume] [--init-from M.sinc] [--focus LABEL[:K],...] ...
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
 // loss-curve.png and resume.* files.
@@ -30,21 +20,9 @@
 #include "sinc/log.h"
 #include "sinc/model.h"
 #include "sinc/threads.h"
-#include "../tool_args.h"
+#include "../tool_cli.h"
 
 namespace {
-
-void usage() {
-  std::fprintf(stderr,
-               "usage: sinc-train --config default|reference|FILE --data DATASET --out DIR\n"
-               "         [--p-synthetic P] [--random-compose] [--single-only] [--exclude-pairs FILE]\n"
-               "         [--epochs N] [--max-minutes M] [--batch-size B] [--max-crop-seconds S] [--crop-from-start]\n"
-               "         [--init-from MODEL.sinc] [--root-velocity world|heading] [--text-recon full|encoder|off|latent] [--motion-latent sample|mean]\n"
-               "         [--contents LABEL,... [--normaliser-on-contents]] [--focus LABEL[:K],... --focus-repeat K] [--content-floor N] [--health-every N] [--geometric-weight W [--geometric-position-weight P] [--geometric-foot-weight F] [--geometric-height-weight H] [--geometric-root-acceleration-weight A] [--geometric-root-path-weight R]]\n"
-               "         [--augment-locomotion] [--loop-gaits SECONDS] [--straight-jogs]\n"
-               "         [--learning-rate LR] [--checkpoint-minutes M] [--resume] [--seed S] [--device cpu|cuda]\n"
-               "       sinc-train --plot-only --out DIR   (redraw DIR/loss-curve.png)\n");
-}
 
 std::string format_duration(double s) {
   if (s < 0) return "?";
@@ -62,64 +40,52 @@ int main(int argc, char** argv) {
   sinc::log_set_callback([](sinc::LogLevel level, const std::string& msg) {
     if (level >= sinc::SINC_LOG_INFO) std::fprintf(stderr, "%s\n", msg.c_str());
   });
-  try {
-    sinc::TrainParams params = sinc::train_params_default();
-    std::string config_name = "default", data_path, root_velocity;
-    bool plot_only = false;  // redraw DIR/loss-curve.png from DIR/train.jsonl (e.g. mid-run)
-    for (sinc_tools::Args args(argc, argv); args.next();) {
-      const std::string a = args.flag();
-      if (a == "--config") config_name = args.value();
-      else if (a == "--data") data_path = args.value();
-      else if (a == "--out") params.out_dir = args.value();
-      else if (a == "--p-synthetic") params.p_synthetic = args.number();
-      else if (a == "--random-compose") params.random_compose = true;
-      else if (a == "--single-only") params.single_only = true;
-      else if (a == "--exclude-pairs") params.exclude_pairs = sinc::content_pairs_read(args.value());
-      else if (a == "--epochs") params.epochs = static_cast<int>(args.number());
-      else if (a == "--max-minutes") params.max_minutes = args.number();
-      else if (a == "--batch-size") params.batch_size = static_cast<int>(args.number());
-      else if (a == "--max-crop-seconds") params.max_crop_seconds = args.number();
-      else if (a == "--crop-from-start") params.crop_from_start = true;
-      else if (a == "--text-recon") params.text_recon = args.value();
-      else if (a == "--motion-latent") params.motion_latent = args.value();
-      else if (a == "--contents") params.train_contents = sinc_tools::split_commas(args.value());
-      else if (a == "--normaliser-on-contents") params.normalizer_on_contents = true;
-      else if (a == "--focus") params.focus_contents = sinc_tools::split_commas(args.value());
-      else if (a == "--focus-repeat") params.focus_repeat = static_cast<int>(args.number());
-      else if (a == "--content-floor") params.content_floor = static_cast<int>(args.number());
-      else if (a == "--geometric-weight") params.geometric_weight = args.number();
-      else if (a == "--geometric-position-weight") params.geometric_position_weight = args.number();
-      else if (a == "--geometric-foot-weight") params.geometric_foot_weight = args.number();
-      else if (a == "--geometric-height-weight") params.geometric_height_weight = args.number();
-      else if (a == "--geometric-root-acceleration-weight") params.geometric_root_acceleration_weight = args.number();
-      else if (a == "--geometric-root-path-weight") params.geometric_root_path_weight = args.number();
-      else if (a == "--augment-locomotion") params.augment_locomotion = true;
-      else if (a == "--loop-gaits") params.loop_gaits_seconds = args.number();
-      else if (a == "--straight-jogs") params.straight_jogs = true;
-      else if (a == "--health-every") params.health_every_steps = static_cast<int>(args.number());
-      else if (a == "--init-from") params.init_from = args.value();
-      else if (a == "--root-velocity") root_velocity = args.value();
-      else if (a == "--learning-rate") params.learning_rate = args.number();
-      else if (a == "--checkpoint-minutes") params.checkpoint_minutes = args.number();
-      else if (a == "--resume") params.resume = true;
-      else if (a == "--plot-only") plot_only = true;
-      else if (a == "--seed") params.seed = static_cast<uint64_t>(args.number());
-      else if (a == "--device") params.device = args.value();
-      else if (a == "-h" || a == "--help") { usage(); return 0; }
-      else { usage(); throw sinc::Error("unknown argument '" + a + "'"); }
-    }
+  sinc::TrainParams params = sinc::train_params_default();
+  std::string config_name = "default", data_path, root_velocity, exclude_pairs;
+  bool plot_only = false;  // redraw DIR/loss-curve.png from DIR/train.jsonl (e.g. mid-run)
+  CLI::App app{"Trains the SINC VAE on a dataset built by `sinc-data build`. DIR gets model.sinc, "
+               "model-best.sinc, train.jsonl, config.txt, loss-curve.png and resume.* files.", "sinc-train"};
+  app.add_option("--config", config_name, "default, reference or a config FILE")->capture_default_str();
+  app.add_option("--data", data_path, "DATASET (default: $SINC_DATA_CACHE/dataset-20fps.bin)");
+  app.add_option("--out", params.out_dir, "DIR")->required();
+  app.add_flag("--single-only", params.single_only, "single actions only (no synthetic pairs)");
+  app.add_option("--epochs", params.epochs, "N")->capture_default_str();
+  app.add_option("--batch-size", params.batch_size, "B")->capture_default_str();
+  app.add_flag("--crop-from-start", params.crop_from_start, "crops start at frame 0");
+  sinc_tools::add_epoch_options(app, params, exclude_pairs);
+  app.add_option("--init-from", params.init_from, "MODEL.sinc to start from");
+  app.add_option("--root-velocity", root_velocity, "world|heading");
+  app.add_option("--text-recon", params.text_recon, "full|encoder|off|latent (what reaches the decoder)")
+      ->capture_default_str();
+  app.add_option("--motion-latent", params.motion_latent, "sample|mean")->capture_default_str();
+  sinc_tools::add_list(app, "--contents", params.train_contents, "LABEL,... train on these content labels only");
+  app.add_flag("--normaliser-on-contents", params.normalizer_on_contents, "fit the normaliser on --contents only");
+  app.add_option("--health-every", params.health_every_steps, "N: gait figures of probe motions in train.jsonl");
+  app.add_option("--geometric-weight", params.geometric_weight, "W of the geometric loss");
+  app.add_option("--geometric-position-weight", params.geometric_position_weight, "P");
+  app.add_option("--geometric-foot-weight", params.geometric_foot_weight, "F");
+  app.add_option("--geometric-height-weight", params.geometric_height_weight, "H");
+  app.add_option("--geometric-root-acceleration-weight", params.geometric_root_acceleration_weight, "A");
+  app.add_option("--geometric-root-path-weight", params.geometric_root_path_weight, "R");
+  app.add_option("--hard-clip-gamma", params.hard_clip_gamma,
+                 "G: a clip weighs (its reconstruction error / the batch's)^G (0: all alike)");
+  app.add_option("--learning-rate", params.learning_rate, "LR")->capture_default_str();
+  app.add_option("--checkpoint-minutes", params.checkpoint_minutes, "M between checkpoints")->capture_default_str();
+  app.add_flag("--resume", params.resume, "continue DIR's run from its resume state");
+  app.add_flag("--plot-only", plot_only, "redraw DIR/loss-curve.png from DIR/train.jsonl and stop");
+  app.add_option("--device", params.device, "cpu|cuda")->capture_default_str();
+  if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
+  return sinc_tools::run("sinc-train", [&]() {
+    if (!exclude_pairs.empty()) params.exclude_pairs = sinc::content_pairs_read(exclude_pairs);
     if (data_path.empty()) {
       const char* cache = std::getenv("SINC_DATA_CACHE");
       data_path = std::string(cache && *cache ? cache : "build/data-cache") + "/dataset-20fps.bin";
     }
-    if (params.out_dir.empty()) { usage(); throw sinc::Error("--out is required"); }
     if (plot_only) {
       sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
       std::fprintf(stderr, "wrote %s/loss-curve.png\n", params.out_dir.c_str());
       return 0;
     }
-    if (!(params.p_synthetic >= 0 && params.p_synthetic <= 1)) throw sinc::Error("--p-synthetic must be in [0, 1]");
-
     sinc::ModelConfig config = sinc::model_config_by_name(config_name);
     if (!root_velocity.empty()) config.root_velocity = sinc::root_velocity_frame_from_name(root_velocity, "--root-velocity");
     sinc::Dataset data = sinc::dataset_load(data_path);
@@ -150,8 +116,5 @@ int main(int argc, char** argv) {
     sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
     std::fprintf(stderr, "wrote %s/loss-curve.png\n", params.out_dir.c_str());
     return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nsinc-train: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }
