@@ -136,26 +136,49 @@ TEST(PartClassifierTest, ShippedWeightsServeTheShippedStoreOnly) {
   for (float s : learned.score("qwertzuiop")) EXPECT_EQ(s, 0.0f);
 }
 
-TEST(PartClassifierTest, BeatsTheRulesOnTheSealedOutsideRows) {
-  // Scored only, never printed (sealed rows must not be looked at).
-  const auto rows = sinc_test::labeler_eval_rows("labeler-eval-sources.tsv");
-  ASSERT_FALSE(rows.empty());
+namespace {
+// Pooled accuracy (judged part labels) of the labeler and of its rules alone on one split of a
+// set; scored only, never printed (sealed rows must not be looked at).
+struct Pooled {
+  int judged = 0, labeler = 0, rules = 0;
+};
+Pooled pooled_accuracy(const std::string& set, const std::string& split) {
+  const auto rows = sinc_test::labeler_eval_rows(set);
   const Labeler learned(shipped_vectors()), rules(shipped_vectors(), false);
-  int judged = 0, right_learned = 0, right_rules = 0;
+  Pooled r;
   for (const auto& f : rows) {
-    ASSERT_GE(f.size(), 8u);
-    if (f[7] != "sealed") continue;
+    if (f.size() < 8 || f[7] != split) continue;
     const auto a = learned.score(f[0]), b = rules.score(f[0]);
     for (int p = 0; p < kNumParts; ++p) {
       if (f[1 + p] == "s") continue;
       const bool truth = f[1 + p] == "y";
-      ++judged;
-      right_learned += (a[p] >= 0.5f) == truth;
-      right_rules += (b[p] >= 0.5f) == truth;
+      ++r.judged;
+      r.labeler += (a[p] >= 0.5f) == truth;
+      r.rules += (b[p] >= 0.5f) == truth;
     }
   }
-  ASSERT_GT(judged, 2000);
-  // pooled accuracy (docs/LABELER.md reports the per-part mean: 0.929 learned, 0.847 rules)
-  EXPECT_GT(double(right_learned) / judged, 0.91);
-  EXPECT_GT(right_learned, right_rules + judged / 20);
+  return r;
+}
+}  // namespace
+
+// CMU-index descriptions (the style most of the learned stage's rows have): it adds ~5 points.
+// Pooled accuracy; docs/LABELER.md reports the per-part means (0.905 labeler, 0.847 rules).
+TEST(PartClassifierTest, BeatsTheRulesOnTheSealedOutsideRows) {
+  const Pooled r = pooled_accuracy("labeler-eval-sources.tsv", "sealed");
+  ASSERT_GT(r.judged, 2000);
+  EXPECT_GT(double(r.labeler) / r.judged, 0.89);
+  EXPECT_GT(r.labeler, r.rules + r.judged / 25);
+}
+
+// Short BABEL-style phrases (another style), our own lexicon-style test rows and the unseen
+// verbs: the override margins keep the learned stage from doing worse than the rules anywhere.
+TEST(PartClassifierTest, NoWorseThanTheRulesOnAnyStyle) {
+  const Pooled babel = pooled_accuracy("labeler-eval-babel.tsv", "sealed");
+  ASSERT_GT(babel.judged, 900);
+  EXPECT_GE(babel.labeler, babel.rules);
+  EXPECT_GT(double(babel.labeler) / babel.judged, 0.90);
+  const Pooled ours = pooled_accuracy("labeler-eval.tsv", "test");
+  EXPECT_GE(ours.labeler, ours.rules);
+  const Pooled unseen = pooled_accuracy("labeler-eval-unseen.tsv", "test");
+  EXPECT_GE(unseen.labeler, unseen.rules);
 }

@@ -13,6 +13,7 @@
 // Scores combine by per-part maximum. Then, with word vectors, a learned per-part logistic
 // regression over these scores and the phrase's vectors gives the final probability
 // (part_classifier.h); text with no rule match and no known word still scores all zeros.
+#include "learned_stage.h"
 #include "sinc/labeler.h"
 
 #include <algorithm>
@@ -113,6 +114,7 @@ bool is_number(const std::string& w) {
 struct Labeler::Impl {
   std::shared_ptr<const WordVectors> vectors;
   const PartClassifier* classifier = nullptr;  // null: the rules alone
+  PartMargins override_margins = shipped_override_margins();  // learned_stage.h
   std::unordered_map<std::string, const ActionEntry*> action_index;  // joined lemmas -> entry
   NeighbourPool pool;
 
@@ -229,7 +231,7 @@ struct Labeler::Impl {
     const std::vector<float> x = part_classifier_features(text, rules, *vectors);
     const bool any_rule = std::any_of(rules.begin(), rules.end(), [](float v) { return v > 0; });
     if (!any_rule && !part_classifier_saw_a_word(x)) return rules;  // nothing recognised: no part involved
-    return classifier->apply(x);
+    return join_rules_and_learned(rules, classifier->apply(x), override_margins);
   }
 
   PartScores rule_scores(const std::string& text) const {

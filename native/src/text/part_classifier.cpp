@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "learned_stage.h"
 #include "sinc/error.h"
 
 namespace sinc {
@@ -134,8 +135,29 @@ std::string part_classifier_source(const PartClassifier& c, const std::string& p
   return out.str();
 }
 
-const PartClassifier& shipped_part_classifier() {
+namespace {
 #include "part_classifier_weights.inc"
+}  // namespace
+
+const PartMargins& shipped_override_margins() {
+  static const PartMargins m = [] {
+    PartMargins out{};
+    for (int p = 0; p < kNumParts; ++p) out[p] = kShippedOverrideMargins[p];
+    return out;
+  }();
+  return m;
+}
+
+PartScores join_rules_and_learned(const PartScores& rules, const PartScores& learned, const PartMargins& margins) {
+  PartScores out{};
+  for (int p = 0; p < kNumParts; ++p) {
+    const bool agree = (rules[p] >= 0.5f) == (learned[p] >= 0.5f);
+    out[p] = agree || std::abs(learned[p] - 0.5f) >= margins[p] ? learned[p] : rules[p];
+  }
+  return out;
+}
+
+const PartClassifier& shipped_part_classifier() {
   static const PartClassifier c = [&] {
     PartClassifier k;
     k.store_words = kShippedStoreWords;

@@ -1,6 +1,7 @@
 #include "label_eval.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -74,6 +75,26 @@ Accuracy evaluate_scores(const std::vector<EvalItem>& items, const std::vector<s
     }
   }
   return a;
+}
+
+double calibration_error(const std::vector<EvalItem>& items, const std::vector<sinc::PartScores>& scores,
+                         const std::string& split) {
+  double conf[10] = {}, hits[10] = {}, n[10] = {}, total = 0;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (split != "all" && items[i].split != split) continue;
+    for (int p = 0; p < sinc::kNumParts; ++p) {
+      if (items[i].truth[p] == 's') continue;
+      const int b = std::min(9, static_cast<int>(scores[i][p] * 10));
+      conf[b] += scores[i][p];
+      hits[b] += items[i].truth[p] == 'y';
+      n[b] += 1;
+      total += 1;
+    }
+  }
+  double ece = 0;
+  for (int b = 0; b < 10; ++b)
+    if (n[b] > 0) ece += std::abs(hits[b] - conf[b]) / total;
+  return ece;
 }
 
 Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& items, const std::string& split,

@@ -35,10 +35,17 @@ Accuracy evaluate(const sinc::Labeler& labeler, const std::vector<EvalItem>& ite
 Accuracy evaluate_scores(const std::vector<EvalItem>& items, const std::vector<sinc::PartScores>& scores,
                          const std::string& split, std::ostream* errors);
 // Trains the part classifier on the open/dev rows of the sets, prints its K-fold
-// cross-validated accuracy and calibration, and writes the weights as C++ source to out_path.
+// cross-validated accuracy and calibration, picks the margin by which it must be sure to
+// overrule the rules (judged on judge_paths' styles; empty: every set), and writes the weights
+// and the margin as C++ source to out_path.
 // vectors: the store the labeler was built with (the shipped one: the weights are for it).
 void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sinc::WordVectors& vectors,
-                      const std::vector<std::string>& set_paths, double lambda, int folds, const std::string& out_path);
+                      const std::vector<std::string>& set_paths, const std::vector<std::string>& judge_paths,
+                      double lambda, int folds, const std::string& out_path);
+// Expected calibration error over 10 equal-width probability bins of every judged (row, part)
+// of the split.
+double calibration_error(const std::vector<EvalItem>& items, const std::vector<sinc::PartScores>& scores,
+                         const std::string& split);
 // Constant guess per part: its more frequent y/n answer in the same rows (an optimistic floor).
 Accuracy majority_baseline(const std::vector<EvalItem>& items, const std::string& split);
 Accuracy score_sets(const std::vector<sinc::PartSet>& predicted, const std::vector<sinc::PartSet>& truth);

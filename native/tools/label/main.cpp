@@ -19,6 +19,7 @@
 #include "label_eval.h"
 #include "sinc/error.h"
 #include "sinc/labeler.h"
+#include "sinc/part_classifier.h"
 #include "sinc/word_vectors.h"
 #include "../tool_cli.h"
 
@@ -27,10 +28,10 @@ namespace {
 struct Options {
   std::vector<std::string> texts;
   std::string eval_path, velocity_path, vectors_path, split = "all", classifier_out;
-  std::vector<std::string> train_sets;
+  std::vector<std::string> train_sets, judge_sets;
   double lambda = 0.3;
   int folds = 5;
-  bool no_vectors = false, errors = false, rules_only = false;
+  bool no_vectors = false, errors = false, rules_only = false, learned_only = false;
 };
 
 // Reads the command line into `o`; -1 to go on, else the exit code (--help, bad options).
@@ -44,11 +45,15 @@ int parse(int argc, char** argv, Options& o) {
   app.add_option("--velocity-eval", o.velocity_path, "DATASET: velocity baseline and labeler vs ground truth");
   app.add_option("--train-classifier", o.classifier_out, "OUT.inc: the learned stage, as C++ source");
   app.add_option("--train", o.train_sets, "TSV of rows to learn from (repeatable)");
+  app.add_option("--judge", o.judge_sets, "a --train TSV whose style the override margin is judged on (repeatable; "
+                                          "default: every --train set)");
   app.add_option("--lambda", o.lambda, "L2 weight of the classifier")->capture_default_str();
   app.add_option("--cv", o.folds, "K cross-validation folds")->capture_default_str();
   app.add_option("--vectors", o.vectors_path, "FILE (default: the shipped store)");
   app.add_flag("--no-vectors", o.no_vectors, "lexicon only");
   app.add_flag("--rules-only", o.rules_only, "the lexicon rules without the learned classifier");
+  app.add_flag("--learned-only", o.learned_only, "the learned classifier wherever it disagrees with the rules "
+                                                 "(no override margins)");
   return sinc_tools::parse(app, argc, argv);
 }
 
@@ -64,7 +69,8 @@ int run(const Options& o) {
   if (!o.no_vectors) vectors = sinc::WordVectors::load(o.vectors_path.empty() ? sinc::WordVectors::default_path() : o.vectors_path);
   const sinc::Labeler labeler(vectors, !o.rules_only);
   if (!o.classifier_out.empty()) {
-    sinc_label_tool::train_classifier(std::cout, labeler, *vectors, o.train_sets, o.lambda, o.folds, o.classifier_out);
+    sinc_label_tool::train_classifier(std::cout, labeler, *vectors, o.train_sets, o.judge_sets, o.lambda, o.folds,
+                                     o.classifier_out);
     return 0;
   }
   const auto& names = sinc::part_names();
@@ -76,19 +82,34 @@ int run(const Options& o) {
   }
   if (!o.eval_path.empty()) {
     const auto items = sinc_label_tool::read_eval_set(o.eval_path);
-    std::cout << "| split (phrases) | global | torso | left arm | right arm | left leg | right leg | mean |\n"
-              << "|---|---|---|---|---|---|---|---|\n";
-    sinc_label_tool::print_accuracy(std::cout, "majority guess, " + o.split, sinc_label_tool::majority_baseline(items, o.split));
-    if (o.split == "all") {
-      for (const char* split : {"dev", "test", "open", "sealed", "all"}) {
-        // Sealed rows are scored, never shown (they must not be looked at while tuning).
-        const bool show = o.errors && std::string(split) != "sealed" && std::string(split) != "all";
-        const auto a = sinc_label_tool::evaluate(labeler, items, split, show ? &std::cout : nullptr);
-        if (a.phrases > 0) sinc_label_tool::print_accuracy(std::cout, split, a);
+    // The scores of the labeler asked for: the rules, the learned stage alone, or the two joined.
+    std::vector<sinc::PartScores> scores;
+    for (const auto& it : items) {
+      if (!o.learned_only || !labeler.learned()) {
+        scores.push_back(labeler.score(it.phrase));
+        continue;
       }
-    } else {
-      const bool show = o.errors && o.split != "sealed";  // sealed rows are scored, never shown
-      sinc_label_tool::print_accuracy(std::cout, o.split, sinc_label_tool::evaluate(labeler, items, o.split, show ? &std::cout : nullptr));
+      const sinc::PartScores rules = labeler.rule_scores(it.phrase);
+      const auto x = sinc::part_classifier_features(it.phrase, rules, *vectors);
+      scores.push_back(sinc::shipped_part_classifier().apply(x));
+    }
+    std::cout << "| split (phrases) | global | torso | left arm | right arm | left leg | right leg | mean | calibration |\n"
+              << "|---|---|---|---|---|---|---|---|---|\n";
+    std::ostringstream majority;
+    sinc_label_tool::print_accuracy(majority, "majority guess, " + o.split, sinc_label_tool::majority_baseline(items, o.split));
+    std::cout << majority.str().substr(0, majority.str().size() - 1) << " |\n";
+    for (const std::string split : std::vector<std::string>{"dev", "test", "open", "sealed", "all"}) {
+      if (o.split != "all" && split != o.split) continue;
+      // Sealed rows are scored, never shown (they must not be looked at while tuning).
+      const bool show = o.errors && split != "sealed" && split != "all";
+      const auto a = sinc_label_tool::evaluate_scores(items, scores, split, show ? &std::cout : nullptr);
+      if (a.phrases == 0) continue;
+      std::ostringstream row;
+      sinc_label_tool::print_accuracy(row, split, a);
+      std::string line = row.str();
+      char ece[32];
+      std::snprintf(ece, sizeof ece, " %.3f |\n", sinc_label_tool::calibration_error(items, scores, split));
+      std::cout << line.substr(0, line.size() - 1) << ece;
     }
   }
   if (!o.velocity_path.empty()) sinc_label_tool::velocity_eval(std::cout, labeler, o.velocity_path);

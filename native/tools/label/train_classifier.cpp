@@ -5,6 +5,7 @@
 #include <fstream>
 #include <random>
 
+#include "../../src/text/learned_stage.h"  // private to the text layer: how rules and learned join
 #include "label_eval.h"
 #include "sinc/error.h"
 #include "sinc/part_classifier.h"
@@ -40,16 +41,116 @@ double calibration_error(const std::vector<sinc::PartExample>& ex, const std::ve
   return ece;
 }
 
+// Accuracy of the given scores on the rows of one style.
+Accuracy style_accuracy(const std::vector<EvalItem>& items, const std::vector<int>& style, int s,
+                        const std::vector<sinc::PartScores>& scores) {
+  std::vector<EvalItem> rows;
+  std::vector<sinc::PartScores> picked;
+  for (size_t i = 0; i < items.size(); ++i)
+    if (style[i] == s) {
+      rows.push_back(items[i]);
+      picked.push_back(scores[i]);
+    }
+  return evaluate_scores(rows, picked, "all", nullptr);
+}
+
+// Each part's margin (learned_stage.h): of 0, 0.05, ..., 0.5 the one whose worst judged style
+// gains most over the rules on that part (ties: the higher mean over the judged styles). Prints
+// one table: per style, the rules' and the joined labeler's mean accuracy at the chosen margins.
+sinc::PartMargins margin_table(std::ostream& out, const std::string& title, const std::vector<EvalItem>& items,
+                               const std::vector<int>& style, const std::vector<std::string>& set_paths,
+                               const std::vector<bool>& judged, const std::vector<sinc::PartScores>& rules,
+                               const std::vector<sinc::PartScores>& learned) {
+  const int styles = static_cast<int>(set_paths.size());
+  std::vector<Accuracy> rules_acc(styles);
+  for (int s = 0; s < styles; ++s) rules_acc[s] = style_accuracy(items, style, s, rules);
+  sinc::PartMargins best{};
+  std::array<double, sinc::kNumParts> best_worst, best_mean;
+  best_worst.fill(-1e9);
+  best_mean.fill(-1e9);
+  for (int k = 0; k <= 10; ++k) {
+    sinc::PartMargins margins;
+    margins.fill(0.05f * static_cast<float>(k));
+    std::vector<sinc::PartScores> joined(items.size());
+    for (size_t i = 0; i < items.size(); ++i) joined[i] = sinc::join_rules_and_learned(rules[i], learned[i], margins);
+    std::array<double, sinc::kNumParts> worst, mean{};
+    worst.fill(1e9);
+    for (int s = 0; s < styles; ++s) {
+      if (!judged[s]) continue;
+      const Accuracy a = style_accuracy(items, style, s, joined);
+      for (int p = 0; p < sinc::kNumParts; ++p) {
+        worst[p] = std::min(worst[p], a.part(p) - rules_acc[s].part(p));
+        mean[p] += a.part(p);
+      }
+    }
+    for (int p = 0; p < sinc::kNumParts; ++p)
+      if (worst[p] > best_worst[p] + 1e-9 || (std::abs(worst[p] - best_worst[p]) <= 1e-9 && mean[p] > best_mean[p])) {
+        best[p] = margins[p];
+        best_worst[p] = worst[p];
+        best_mean[p] = mean[p];
+      }
+  }
+  std::vector<sinc::PartScores> joined(items.size());
+  for (size_t i = 0; i < items.size(); ++i) joined[i] = sinc::join_rules_and_learned(rules[i], learned[i], best);
+  char buf[96];
+  out << "\n| " << title << " | margins |";
+  for (int s = 0; s < styles; ++s) out << " " << set_paths[s] << (judged[s] ? " (judged)" : "") << ": rules / joined |";
+  out << "\n|---|---|";
+  for (int s = 0; s < styles; ++s) out << "---|";
+  out << "\n| |";
+  for (int p = 0; p < sinc::kNumParts; ++p) {
+    std::snprintf(buf, sizeof buf, "%s%.2f", p ? " " : " ", best[p]);
+    out << buf;
+  }
+  out << " |";
+  for (int s = 0; s < styles; ++s) {
+    std::snprintf(buf, sizeof buf, " %.3f / %.3f |", rules_acc[s].mean(), style_accuracy(items, style, s, joined).mean());
+    out << buf;
+  }
+  out << "\n";
+  return best;
+}
+
+// The margins by which the learned stage must be sure to overrule the rules (learned_stage.h),
+// chosen across the styles of the training sets (one style per set file): on the K-fold rows
+// (folds drawn over all sets, so each style is scored by classifiers that learned every style).
+// The leave-one-style-out table (each set scored by a classifier trained on the other sets
+// only) shows what a style the stage never saw can expect; it is printed, not used.
+sinc::PartMargins choose_override_margins(std::ostream& out, const std::vector<EvalItem>& items,
+                                          const std::vector<int>& style, const std::vector<std::string>& set_paths,
+                                          const std::vector<bool>& judged, const std::vector<sinc::PartScores>& rules,
+                                          const std::vector<sinc::PartScores>& cv,
+                                          const std::vector<sinc::PartExample>& ex, double lambda, int store_words) {
+  const sinc::PartMargins margins = margin_table(out, "K-fold over all sets", items, style, set_paths, judged, rules, cv);
+  std::vector<sinc::PartScores> held_out(items.size());
+  for (int s = 0; s < static_cast<int>(set_paths.size()); ++s) {
+    std::vector<sinc::PartExample> train;
+    for (size_t i = 0; i < ex.size(); ++i)
+      if (style[i] != s) train.push_back(ex[i]);
+    if (train.empty()) continue;
+    const auto c = sinc::train_part_classifier(train, lambda, store_words);
+    for (size_t i = 0; i < ex.size(); ++i)
+      if (style[i] == s) held_out[i] = c.apply(ex[i].features);
+  }
+  margin_table(out, "leave-one-style-out (its own margins; not used)", items, style, set_paths, judged, rules, held_out);
+  return margins;
+}
+
 }  // namespace
 
 void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sinc::WordVectors& vectors,
-                      const std::vector<std::string>& set_paths, double lambda, int folds, const std::string& out_path) {
+                      const std::vector<std::string>& set_paths, const std::vector<std::string>& judge_paths,
+                      double lambda, int folds, const std::string& out_path) {
   sinc::check(folds >= 2 && folds <= 50, "--cv must be in [2, 50], got " + std::to_string(folds));
   sinc::check(lambda > 0 && lambda < 1e6, "--lambda must be in (0, 1e6)");
   std::vector<EvalItem> items;
-  for (const auto& path : set_paths)
-    for (const auto& it : read_eval_set(path))
-      if (trainable(it)) items.push_back(it);
+  std::vector<int> style;  // the set (file) of each row: a style of phrasing
+  for (size_t k = 0; k < set_paths.size(); ++k)
+    for (const auto& it : read_eval_set(set_paths[k]))
+      if (trainable(it)) {
+        items.push_back(it);
+        style.push_back(static_cast<int>(k));
+      }
   sinc::check(!items.empty(), "--train-classifier: the sets have no open or dev rows");
   std::vector<sinc::PartScores> rules(items.size());
   std::vector<sinc::PartExample> ex;
@@ -83,6 +184,11 @@ void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sin
   std::snprintf(buf, sizeof buf, "calibration error (10 bins, cross-validated): rules %.3f, classifier %.3f\n",
                 calibration_error(ex, rules), calibration_error(ex, cv));
   out << buf;
+    std::vector<bool> judged(set_paths.size(), judge_paths.empty());
+  for (size_t k = 0; k < set_paths.size(); ++k)
+    for (const auto& j : judge_paths) judged[k] = judged[k] || j == set_paths[k];
+  const sinc::PartMargins margins =
+      choose_override_margins(out, items, style, set_paths, judged, rules, cv, ex, lambda, vectors.size());
 
   const auto c = sinc::train_part_classifier(ex, lambda, vectors.size());
   std::string provenance = "trained on " + std::to_string(items.size()) + " open/dev rows of";
@@ -91,7 +197,15 @@ void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sin
   provenance += buf;
   std::ofstream f(out_path);
   if (!f) throw sinc::Error("cannot write '" + out_path + "'");
+  std::string margin_list;
+  for (int p = 0; p < sinc::kNumParts; ++p) {
+    std::snprintf(buf, sizeof buf, "%s%.2ff", p ? ", " : "", margins[p]);
+    margin_list += buf;
+  }
+  provenance += "; override margins (global ... right leg) " + margin_list + ", judged on";
+  for (const auto& j : judge_paths) provenance += " " + j;
   f << sinc::part_classifier_source(c, provenance);
+  f << "constexpr float kShippedOverrideMargins[" << sinc::kNumParts << "] = {" << margin_list << "};\n";
   if (!f) throw sinc::Error("writing '" + out_path + "' failed");
   out << "wrote " << out_path << " (rebuild to ship it)\n";
 }
