@@ -118,3 +118,34 @@ def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
         assert abs(after["turn_deg"]) < 5.0, after
         assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.5, (before, after)
         assert after["stance_slip"] < before["stance_slip"] + 0.08, (before, after)
+
+
+def _windows(m, seconds=2.5):
+    n = int(round(seconds * m.fps))
+    return [m.slice(k, k + n) for k in range(0, m.frames - n + 1, n)]
+
+
+def test_a_12_second_walk_steps_in_every_window(model):
+    """Past the model's 5 s training crops one decode of the whole clip stopped stepping (cadence
+    0.4, swing 2.5 deg from 5 s on); long clips are now made in 5 s windows (sinc.generate's long
+    path): every 2.5 s window steps like the 5 s clips (samples averaged, foot lock off)."""
+    motions = sinc.generate("walk forward", seconds=12, samples=8, seed=0, model=model, foot_lock=False)
+    assert all(m.frames == 240 for m in motions)
+    for w in range(len(_windows(motions[0]))):
+        figures = [sinc.gait_figures(_windows(m)[w]) for m in motions]
+        cadence = np.mean([f["cadence"] for f in figures])
+        swing = np.mean([f["thigh_swing_deg"] for f in figures])
+        assert 1.4 <= cadence <= 2.4 and swing >= 10.0, (w, cadence, swing)
+    assert np.abs(motions[0].poses - motions[1].poses).max() > 1e-3, "the samples are all alike"
+    again = sinc.generate("walk forward", seconds=12, samples=8, seed=0, model=model, foot_lock=False)
+    np.testing.assert_array_equal(motions[2].poses, again[2].poses)
+
+
+def test_a_long_walk_keeps_waving_in_every_window(model):
+    from sinc import coverage
+    for method in ("sinc", "compose"):
+        m = sinc.generate(["walk forward", "wave with the right hand"], seconds=12, seed=1, model=model,
+                          method=method)[0]
+        for w, part in enumerate(_windows(m)):
+            assert coverage.right_hand_up(coverage.positions(part), m.fps) > 0.15, (method, w)
+            assert sinc.gait_figures(part)["cadence"] > 1.0, (method, w)

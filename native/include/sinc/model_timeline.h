@@ -15,6 +15,7 @@ struct TimelineGenerateParams {
   bool mean = false;        // latent means instead of seeded samples
   bool foot_lock = true;
   bool allow_unknown = false;  // as GenerateParams::allow_unknown, per entry text
+  double temperature = -1.0;   // as GenerateParams::temperature (< 0: the model's own)
 };
 
 // Parts of entries without an explicit set come from the default labeler.

@@ -9,6 +9,7 @@
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
 #include "sinc/labeler.h"
+#include "sinc/model_timeline.h"
 #include "sinc/text.h"
 
 namespace sinc {
@@ -61,6 +62,46 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
   return features_to_motions(out, impl_->normalizer, impl_->config.fps, impl_->config.root_velocity, contacts);
 }
 
+// Past the training crops one decode of the whole length stops stepping after about 5 s (the
+// body glides on straight legs). A long clip is the same request as a timeline instead: one
+// entry spanning the clip (sinc and single: the joined text owning every part; compose: one entry
+// per action on its own track with its parts), generated in 5 s windows that overlap and
+// cross-fade (sinc/timeline.h), sample s from seed + s.
+namespace {
+// The longest clip decoded at once: the windows of the timeline (the default model's crops).
+const double kLongClipSeconds = TimelineParams().window_seconds;
+
+std::vector<Motion> generate_long(const Model& model, const GenerateParams& p) {
+  std::vector<TimelineEntry> entries;
+  if (p.method == GENERATE_COMPOSE && p.actions.size() > 1) {
+    for (size_t i = 0; i < p.actions.size(); ++i) {
+      TimelineEntry e{p.actions[i], 0.0, p.seconds, static_cast<int>(i)};
+      e.parts = p.parts.empty() ? default_labeler().parts(p.actions[i]) : p.parts[i];
+      entries.push_back(e);
+    }
+  } else {
+    TimelineEntry e{p.actions.size() == 1 ? p.actions[0]
+                                          : join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE
+                                                                                             : TEXT_AT_THE_SAME_TIME),
+                    0.0, p.seconds, 0};
+    for (int k = 0; k < kNumParts; ++k) e.parts.set(static_cast<BodyPart>(k));
+    entries.push_back(e);
+  }
+  TimelineGenerateParams tp;
+  tp.timeline.seconds = p.seconds;
+  tp.timeline.seed = p.seed;
+  tp.timeline.window_seconds = kLongClipSeconds;
+  tp.samples = p.samples;
+  tp.mean = p.mean;
+  tp.foot_lock = p.foot_lock;
+  tp.allow_unknown = true;  // checked above, with the caller's choice
+  tp.temperature = p.temperature;
+  std::vector<Motion> out;
+  for (auto& r : generate_timeline(model, entries, tp)) out.push_back(std::move(r.motion));
+  return out;
+}
+}  // namespace
+
 std::vector<Motion> Model::generate(const GenerateParams& p) const {
   check(!p.actions.empty(), "generate: no action text given");
   for (const auto& a : p.actions) check(!blank(a), "generate: empty action text");
@@ -81,6 +122,7 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
             std::to_string(p.parts.size()));
   for (size_t i = 0; i < p.parts.size(); ++i)
     check(!p.parts[i].empty(), "parts: '" + p.actions[i] + "' has no body part selected");
+  if (p.seconds > kLongClipSeconds + 1e-9) return generate_long(*this, p);
   if (p.method == GENERATE_COMPOSE && p.actions.size() > 1) {
     // Paper baseline: each action alone (own seed stream), then composed by its parts (the
     // caller's, else the labeler's).
@@ -120,6 +162,7 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
       motions[i] = foot_lock(motions[i], contacts_or_labels(motions[i], contacts.empty() ? std::vector<float>() : contacts[i]));
   return motions;
 }
+
 
 std::vector<Motion> Model::generate_frames(const std::string& text, int frames, int samples, uint64_t seed,
                                            bool mean, bool fast, std::vector<std::vector<float>>* contacts,

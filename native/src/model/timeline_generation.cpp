@@ -25,7 +25,7 @@ std::vector<TimelineResult> generate_timeline(const Model& model, const std::vec
     auto generate = [&](const std::string& text, int frames, uint64_t seed) {
       std::vector<std::vector<float>> contacts;
       GeneratedMotion g;
-      g.motion = model.generate_frames(text, frames, 1, seed, params.mean, true, &contacts)[0];
+      g.motion = model.generate_frames(text, frames, 1, seed, params.mean, true, &contacts, params.temperature)[0];
       if (!contacts.empty()) g.contacts = std::move(contacts[0]);
       return g;
     };
