@@ -23,23 +23,6 @@ sinc::PartExample example_of(const sinc::PartScores& rules, const sinc::WordVect
   return e;
 }
 
-// Expected calibration error over 10 equal-width probability bins of every judged (row, part).
-double calibration_error(const std::vector<sinc::PartExample>& ex, const std::vector<sinc::PartScores>& pred) {
-  double conf[10] = {}, hits[10] = {}, n[10] = {}, total = 0;
-  for (size_t i = 0; i < ex.size(); ++i)
-    for (int p = 0; p < sinc::kNumParts; ++p) {
-      if (ex[i].truth[p] < 0) continue;
-      const int b = std::min(9, static_cast<int>(pred[i][p] * 10));
-      conf[b] += pred[i][p];
-      hits[b] += ex[i].truth[p];
-      n[b] += 1;
-      total += 1;
-    }
-  double ece = 0;
-  for (int b = 0; b < 10; ++b)
-    if (n[b] > 0) ece += std::abs(hits[b] - conf[b]) / total;
-  return ece;
-}
 
 // Accuracy of the given scores on the rows of one style.
 Accuracy style_accuracy(const std::vector<EvalItem>& items, const std::vector<int>& style, int s,
@@ -182,7 +165,7 @@ void train_classifier(std::ostream& out, const sinc::Labeler& labeler, const sin
   }
   char buf[160];
   std::snprintf(buf, sizeof buf, "calibration error (10 bins, cross-validated): rules %.3f, classifier %.3f\n",
-                calibration_error(ex, rules), calibration_error(ex, cv));
+                calibration_error(items, rules, "all"), calibration_error(items, cv, "all"));
   out << buf;
     std::vector<bool> judged(set_paths.size(), judge_paths.empty());
   for (size_t k = 0; k < set_paths.size(); ++k)
