@@ -197,25 +197,18 @@ TEST(IoBvh, BrokenFilesNameFileAndLine) {
   expect_error_mentions(write_text("truncated.bvh", good.substr(0, good.size() / 2)), "truncated hierarchy");
   expect_error_mentions(write_text("no_frames_line.bvh", good.substr(0, good.find("10 90"))), "no frame lines");
 
-  std::string short_line = good;
-  short_line.replace(short_line.find("10 90 0 90 0 0 0 90 0 0 0 0"), 27, "10 90 0 90 0 0 0 90");
-  expect_error_mentions(write_text("short_line.bvh", short_line), "too few numbers");
-
-  std::string word = good;
-  word.replace(word.find("10 90 0 90"), 10, "10 ninety 0 90");
-  expect_error_mentions(write_text("word.bvh", word), "non-numeric value");
-
-  std::string nan = good;
-  nan.replace(nan.find("10 90 0 90"), 10, "10 nan 0 90");
-  expect_error_mentions(write_text("nan.bvh", nan), "NaN");
-
-  std::string more_frames = good;
-  more_frames.replace(more_frames.find("Frames: 1"), 9, "Frames: 5000000");
-  expect_error_mentions(write_text("more_frames.bvh", more_frames), "Frames: larger than the data");
-
-  std::string bad_channel = good;
-  bad_channel.replace(bad_channel.find("CHANNELS 3 Zrotation"), 20, "CHANNELS 3 Wrotation");
-  expect_error_mentions(write_text("bad_channel.bvh", bad_channel), "unknown channel");
+  // The good file with one piece replaced must fail with a message naming the problem.
+  auto fails_when_edited = [&](const std::string& name, const std::string& piece, const std::string& with,
+                               const std::string& message) {
+    std::string edited = good;
+    edited.replace(edited.find(piece), piece.size(), with);
+    expect_error_mentions(write_text(name, edited), message);
+  };
+  fails_when_edited("short_line.bvh", "10 90 0 90 0 0 0 90 0 0 0 0", "10 90 0 90 0 0 0 90", "too few numbers");
+  fails_when_edited("word.bvh", "10 90 0 90", "10 ninety 0 90", "non-numeric value");
+  fails_when_edited("nan.bvh", "10 90 0 90", "10 nan 0 90", "NaN");
+  fails_when_edited("more_frames.bvh", "Frames: 1", "Frames: 5000000", "Frames: larger than the data");
+  fails_when_edited("bad_channel.bvh", "CHANNELS 3 Zrotation", "CHANNELS 3 Wrotation", "unknown channel");
 
   expect_error_mentions(write_text("empty.bvh", ""), "empty file");
   expect_error_mentions(write_text("spaces.bvh", "  \n\n "), "blank file");
