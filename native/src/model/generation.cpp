@@ -68,6 +68,12 @@ std::vector<Motion> Model::decode(const std::vector<float>& z, int frames, bool 
 // per action on its own track with its parts), generated in 5 s windows that overlap and
 // cross-fade (sinc/timeline.h), sample s from seed + s.
 namespace {
+// The one text methods sinc and single give the model: the action, or the actions joined.
+std::string joined_text(const GenerateParams& p) {
+  if (p.actions.size() == 1) return p.actions[0];
+  return join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE : TEXT_AT_THE_SAME_TIME);
+}
+
 // The longest clip decoded at once: the windows of the timeline (the default model's crops).
 const double kLongClipSeconds = TimelineParams().window_seconds;
 
@@ -76,14 +82,11 @@ std::vector<Motion> generate_long(const Model& model, const GenerateParams& p) {
   if (p.method == GENERATE_COMPOSE && p.actions.size() > 1) {
     for (size_t i = 0; i < p.actions.size(); ++i) {
       TimelineEntry e{p.actions[i], 0.0, p.seconds, static_cast<int>(i)};
-      e.parts = p.parts.empty() ? default_labeler().parts(p.actions[i]) : p.parts[i];
+      if (!p.parts.empty()) e.parts = p.parts[i];  // else the timeline asks the labeler
       entries.push_back(e);
     }
   } else {
-    TimelineEntry e{p.actions.size() == 1 ? p.actions[0]
-                                          : join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE
-                                                                                             : TEXT_AT_THE_SAME_TIME),
-                    0.0, p.seconds, 0};
+    TimelineEntry e{joined_text(p), 0.0, p.seconds, 0};
     for (int k = 0; k < kNumParts; ++k) e.parts.set(static_cast<BodyPart>(k));
     entries.push_back(e);
   }
@@ -151,9 +154,7 @@ std::vector<Motion> Model::generate(const GenerateParams& p) const {
     return out;
   }
 
-  std::string text;
-  if (p.actions.size() == 1) text = p.actions[0];
-  else text = join_actions(p.actions, p.method == GENERATE_SINGLE ? TEXT_WHILE : TEXT_AT_THE_SAME_TIME);
+  const std::string text = joined_text(p);
 
   std::vector<std::vector<float>> contacts;
   std::vector<Motion> motions = generate_frames(text, frames, p.samples, p.seed, p.mean, p.fast, &contacts, p.temperature);

@@ -13,41 +13,39 @@ constexpr double kWeightContacts = 1.0;  // not in the reference: foot-contact o
 constexpr double kWeightTextLatent = 1.0;
 constexpr double kMotionLatentSpread = 0.1;  // the fixed width given to a motion mean in "latent" mode
 
-torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid) {  // per [B,T,F]
+// Mean of per [B,T,F] over valid frames only (padding does not dilute the loss); with weights
+// [B], each clip's frames count weights[b] times (the divisor stays the valid count).
+torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid,
+                          const torch::Tensor& weights = torch::Tensor()) {
   auto w = valid.unsqueeze(-1).to(per.dtype());
-  return (per * w).sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
+  auto weighted = weights.defined() ? per * w * weights.view({-1, 1, 1}) : per * w;
+  return weighted.sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
 }
 
-// Smooth-L1 (beta 1) of the feature channels, averaged over valid frames only (padding does not
-// dilute the loss); the decoder's contact logits (channels past 135) are scored by BCE.
+// Smooth-L1 (beta 1) of the feature channels, per element [B,T,135]; the decoder's contact
+// logits (channels past 135) are scored by BCE.
+torch::Tensor feature_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target) {
+  return torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0);
+}
+
 torch::Tensor masked_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target,
                                const torch::Tensor& valid) {
-  return masked_mean(torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0), valid);
+  return masked_mean(feature_smooth_l1(pred, target), valid);
 }
 
-// Each clip's weight (TrainParams::hard_clip_gamma): (its smooth-L1 error / the batch's mean
-// error over valid frames)^gamma, clamped to [kMinClipWeight, kMaxClipWeight], then scaled so
-// the weights of the batch's valid frames sum to their count (the loss keeps its size; only its
-// share between clips moves). No gradient flows through the weights.
+// Each clip's weight (TrainParams::hard_clip_gamma) from the per-element errors [B,T,F] (no
+// gradient): (its mean error over valid frames / the batch's)^gamma, clamped to
+// [kMinClipWeight, kMaxClipWeight], then scaled so the weights of the batch's valid frames sum to
+// their count (the loss keeps its size; only its share between clips moves).
 constexpr double kMinClipWeight = 0.1, kMaxClipWeight = 10.0;
-torch::Tensor hard_clip_weights(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& valid,
-                                double gamma) {
+torch::Tensor hard_clip_weights(const torch::Tensor& per_element, const torch::Tensor& valid, double gamma) {
   torch::NoGradGuard no_grad;
-  auto frames = valid.to(pred.dtype());                            // [B,T]
-  auto per_frame = torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0).mean(-1);
-  auto counts = frames.sum(1).clamp_min(1.0);                      // [B]
-  auto error = (per_frame * frames).sum(1) / counts;               // [B]
+  auto frames = valid.to(per_element.dtype());                      // [B,T]
+  auto counts = frames.sum(1).clamp_min(1.0);                       // [B]
+  auto error = (per_element.mean(-1) * frames).sum(1) / counts;     // [B]
   auto mean_error = (error * counts).sum() / counts.sum();
   auto w = torch::pow(error / mean_error.clamp_min(1e-8), gamma).clamp(kMinClipWeight, kMaxClipWeight);
   return w * counts.sum() / (w * counts).sum();
-}
-
-// Smooth-L1 as masked_smooth_l1 with each clip's frames weighted (weights [B]).
-torch::Tensor weighted_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target, const torch::Tensor& valid,
-                                 const torch::Tensor& weights) {
-  auto per = torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0);
-  auto w = valid.unsqueeze(-1).to(per.dtype());
-  return (per * w * weights.view({-1, 1, 1})).sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
 }
 
 torch::Tensor masked_contact_bce(const torch::Tensor& pred, const torch::Tensor& labels, const torch::Tensor& valid) {
@@ -135,11 +133,11 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
     text_latent = kl_normal(target, fitted).mean();
   }
   auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
+  const auto per_element = feature_smooth_l1(out_motion, batch.features);
   torch::Tensor clip_weights;  // undefined: every clip weighs alike
   if (settings.hard_clip_gamma > 0)
-    clip_weights = hard_clip_weights(out_motion, batch.features, batch.valid, settings.hard_clip_gamma);
-  auto rec_m = clip_weights.defined() ? weighted_smooth_l1(out_motion, batch.features, batch.valid, clip_weights)
-                                      : masked_smooth_l1(out_motion, batch.features, batch.valid);
+    clip_weights = hard_clip_weights(per_element.detach(), batch.valid, settings.hard_clip_gamma);
+  auto rec_m = masked_mean(per_element, batch.valid, clip_weights);
   auto kl_m = kl_standard(motion).mean();
   contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
   if (with_geometry)
