@@ -4,7 +4,7 @@
 set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config git xz-utils
-  libtorch-dev libopenblas0-pthread libeigen3-dev zlib1g-dev
+  libtorch-dev libgloo-dev libopenblas0-pthread libeigen3-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libtinygltf-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip python3-venv
   libgtest-dev libgmock-dev libbenchmark-dev

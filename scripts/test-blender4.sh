@@ -15,7 +15,7 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CACHE="${SINC_BLENDER4_CACHE:-$HERE/build/blender4}"
 R="$CACHE/root"
 MIRROR="${SINC_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
-PACKAGES="blender libtorch-dev pybind11-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev cmake g++ make python3-dev python3-numpy python3-pytest libopenblas0-pthread"
+PACKAGES="blender libtorch-dev libgloo-dev pybind11-dev libeigen3-dev nlohmann-json3-dev libtinygltf-dev cmake g++ make python3-dev python3-numpy python3-pytest libopenblas0-pthread"
 skip() { echo "test-blender4: SKIPPED: $*" >&2; exit 0; }
 say() { echo "test-blender4: $*" >&2; }
 

@@ -56,6 +56,21 @@ inline CLI::Option* add_list(CLI::App& app, const std::string& name, std::vector
   return app.add_option_function<std::string>(name, [&into](const std::string& v) { into = split_commas(v); }, help);
 }
 
+// Data-parallel ranks (sinc/parallel.h): each flag falls back to torchrun's environment variable,
+// so torchrun and srun start the tool unchanged.
+template <typename Parallel>
+void add_parallel_options(CLI::App& app, Parallel& p) {
+  app.add_option("--world-size", p.world_size, "N data-parallel ranks")->envname("WORLD_SIZE")->capture_default_str();
+  app.add_option("--rank", p.rank, "R: this process's rank, 0..N-1 (rank 0 writes)")->envname("RANK");
+  app.add_option("--local-rank", p.local_rank, "this process's rank on its machine")->envname("LOCAL_RANK");
+  app.add_option("--master-addr", p.master_addr, "HOST of rank 0 (rendezvous)")->envname("MASTER_ADDR")
+      ->capture_default_str();
+  app.add_option("--master-port", p.master_port, "PORT of the rendezvous")->envname("MASTER_PORT")
+      ->capture_default_str();
+  app.add_option("--parallel-timeout", p.timeout_s, "S: a rank waiting longer for the others fails")
+      ->envname("SINC_PARALLEL_TIMEOUT")->capture_default_str();
+}
+
 // The options sinc-train and sinc-train-prior share (TrainParams and PriorTrainParams name these
 // fields alike): what an epoch shows and how often, its crops, its time and seed.
 template <typename Params>
@@ -72,6 +87,7 @@ void add_epoch_options(CLI::App& app, Params& p, std::string& exclude_pairs_file
   app.add_option("--max-crop-seconds", p.max_crop_seconds, "S: longest crop")->capture_default_str();
   app.add_option("--max-minutes", p.max_minutes, "M (0: no limit)");
   app.add_option("--seed", p.seed, "S")->capture_default_str();
+  add_parallel_options(app, p.parallel);
 }
 
 }  // namespace sinc_tools

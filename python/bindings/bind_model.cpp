@@ -154,6 +154,14 @@ void bind_model(py::module_& mod) {
 
   // TrainParams as one class: the Python `sinc train` fills it from the same option names as
   // sinc-train, so every option exists in both (tests/python/test_cli.py checks).
+  py::class_<sinc::ParallelParams>(mod, "ParallelParams")
+      .def(py::init<>())
+      .def_readwrite("world_size", &sinc::ParallelParams::world_size)
+      .def_readwrite("rank", &sinc::ParallelParams::rank)
+      .def_readwrite("local_rank", &sinc::ParallelParams::local_rank)
+      .def_readwrite("master_addr", &sinc::ParallelParams::master_addr)
+      .def_readwrite("master_port", &sinc::ParallelParams::master_port)
+      .def_readwrite("timeout_s", &sinc::ParallelParams::timeout_s);
   py::class_<sinc::TrainParams>(mod, "TrainParams")
       .def(py::init(&sinc::train_params_default))
       .def_readwrite("out_dir", &sinc::TrainParams::out_dir)
@@ -192,6 +200,8 @@ void bind_model(py::module_& mod) {
       .def_readwrite("geometric_root_acceleration_weight", &sinc::TrainParams::geometric_root_acceleration_weight)
       .def_readwrite("geometric_root_path_weight", &sinc::TrainParams::geometric_root_path_weight)
       .def_readwrite("hard_clip_gamma", &sinc::TrainParams::hard_clip_gamma)
+      .def_readwrite("hard_frame_gamma", &sinc::TrainParams::hard_frame_gamma)
+      .def_readwrite("parallel", &sinc::TrainParams::parallel)
       .def_readwrite("augment_locomotion", &sinc::TrainParams::augment_locomotion)
       .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
       .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)

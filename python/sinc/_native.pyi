@@ -131,6 +131,15 @@ def build_dataset(cache_dir: str, out: str, fps: float = 0.0, datasets: Sequence
 def dataset_summary(path: str, per_label: bool = False) -> str: ...
 def dataset_archive_name(dataset: str) -> str: ...
 def set_num_threads(threads: int) -> None: ...
+class ParallelParams:
+    """Data-parallel ranks of a training job (sinc/parallel.h)."""
+    world_size: int
+    rank: int
+    local_rank: int
+    master_addr: str
+    master_port: int
+    timeout_s: float
+    def __init__(self) -> None: ...
 class TrainParams:
     """Every field of the native TrainParams (sinc/model.h), read and write."""
     out_dir: str
@@ -169,6 +178,8 @@ class TrainParams:
     geometric_root_acceleration_weight: float
     geometric_root_path_weight: float
     hard_clip_gamma: float
+    hard_frame_gamma: float
+    parallel: ParallelParams
     augment_locomotion: bool
     loop_gaits_seconds: float
     straight_jogs: bool

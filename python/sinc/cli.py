@@ -235,6 +235,7 @@ TRAIN_OPTIONS = [
     ("--max-crop-seconds", "max_crop_seconds", "float", "longest training crop"),
     ("--crop-from-start", "crop_from_start", "flag", "crops begin at each clip's first frame"),
     ("--checkpoint-minutes", "checkpoint_minutes", "float", "checkpoint with resume state this often"),
+    ("--log-every", "log_every_steps", "int", "a train.jsonl line every N steps"),
     ("--text-recon", "text_recon", "str", "full, encoder, off or latent (how the text reaches the decoder)"),
     ("--motion-latent", "motion_latent", "str", "the motion branch decodes a posterior sample or its mean"),
     ("--contents", "train_contents", "list", "train only on these content labels"),
@@ -251,6 +252,7 @@ TRAIN_OPTIONS = [
      "root-acceleration term inside them"),
     ("--geometric-root-path-weight", "geometric_root_path_weight", "float", "root-path term inside them"),
     ("--hard-clip-gamma", "hard_clip_gamma", "float", "a clip weighs (its reconstruction error / the batch's)^G"),
+    ("--hard-frame-gamma", "hard_frame_gamma", "float", "a frame weighs (its error / its clip's)^G on top"),
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
@@ -258,7 +260,19 @@ TRAIN_OPTIONS = [
     ("--resume", "resume", "flag", "continue from the checkpoint folder's resume state"),
     ("--seed", "seed", "int", "data order, crops, pairing, templates, initial weights"),
     ("--device", "device", "str", "cpu or cuda"),
+    # Data-parallel ranks (sinc/parallel.h); unset, each comes from torchrun's environment variable.
+    ("--world-size", "parallel.world_size", "int", "data-parallel ranks (default: $WORLD_SIZE, else 1)"),
+    ("--rank", "parallel.rank", "int", "this process's rank (default: $RANK); rank 0 writes"),
+    ("--local-rank", "parallel.local_rank", "int", "this process's rank on its machine (default: $LOCAL_RANK)"),
+    ("--master-addr", "parallel.master_addr", "str", "rank 0's host, the rendezvous (default: $MASTER_ADDR)"),
+    ("--master-port", "parallel.master_port", "int", "the rendezvous port (default: $MASTER_PORT, else 29500)"),
+    ("--parallel-timeout", "parallel.timeout_s", "float",
+     "seconds a rank waits for the others (default: $SINC_PARALLEL_TIMEOUT, else 120)"),
 ]
+# The environment variables the parallel options fall back to, as sinc-train reads them.
+PARALLEL_ENVIRONMENT = {"parallel.world_size": "WORLD_SIZE", "parallel.rank": "RANK",
+                        "parallel.local_rank": "LOCAL_RANK", "parallel.master_addr": "MASTER_ADDR",
+                        "parallel.master_port": "MASTER_PORT", "parallel.timeout_s": "SINC_PARALLEL_TIMEOUT"}
 
 
 def train_params_from_args(args):
@@ -268,13 +282,23 @@ def train_params_from_args(args):
     p.out_dir = args.out
     for flag, field, kind, _help in TRAIN_OPTIONS:
         value = getattr(args, field)
+        if value is None and field in PARALLEL_ENVIRONMENT:
+            variable = PARALLEL_ENVIRONMENT[field]
+            value = os.environ.get(variable)
+            if value is not None:
+                try:
+                    value = {"int": int, "float": float, "str": str}[kind](value)
+                except ValueError:
+                    raise sinc.SincError(f"environment variable {variable}={value!r} is not a valid {kind} "
+                                         f"(the default of {flag})") from None
         if value is None or value is False:
             continue
         if kind == "list":
             value = _split_commas(value)
         elif kind == "pairs":
             value = sinc._native.read_content_pairs(value)
-        setattr(p, field, value)
+        owner, _, name = field.rpartition(".")
+        setattr(getattr(p, owner) if owner else p, name, value)
     return p
 
 
@@ -284,12 +308,13 @@ def cmd_train(args) -> int:
         tool = _native_tool("sinc-train")
         if tool is None:
             raise sinc.SincError("--plot-only needs the native sinc-train tool")
-        return subprocess.call([tool, "--plot-only", "--out", args.out])
+        return subprocess.call([tool, "--plot-only", "--out", args.out] + (["--compare", args.compare] if args.compare else []))
     if not args.data:
         raise sinc.SincError("--data: required (a dataset file from `sinc data build`)")
     params = train_params_from_args(args)
     sinc._native.set_num_threads(args.threads)
-    bar = Progress("training", enabled=not args.quiet)
+    writer = params.parallel.rank == 0  # the other ranks of a data-parallel job print nothing
+    bar = Progress("training", enabled=not args.quiet and writer)
 
     def progress(p):
         total = p["steps_per_epoch"] * max(1, p["epochs"])
@@ -297,12 +322,13 @@ def cmd_train(args) -> int:
         if args.max_minutes and args.max_minutes > 0:
             total, done = args.max_minutes * 60.0, p["elapsed_s"]
         bar.update(done, total, f"epoch {p['epoch']} loss {p['loss']['total']:.4f} {p['clips_per_s']:.1f} clips/s")
-        if p["epoch_end"] and not args.quiet and not bar.tty:
+        if p["epoch_end"] and not args.quiet and writer and not bar.tty:
             print(f"epoch {p['epoch']}: val loss {p['val_loss']['total']:.4f}", file=sys.stderr)
         return True
 
     sinc._native.train(args.data, params, args.config, args.root_velocity or "", progress)
-    print(f"checkpoints in {args.out}", file=sys.stderr)
+    if writer:
+        print(f"checkpoints in {args.out}", file=sys.stderr)
     return EXIT_OK
 
 
@@ -392,6 +418,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default="default", help="default, reference or a config file")
     t.add_argument("--root-velocity", help="world or heading: the frame of the root's ground velocity")
     t.add_argument("--plot-only", action="store_true", help="redraw OUT/loss-curve.png from OUT/train.jsonl")
+    t.add_argument("--compare", help="DIR2,...: with --plot-only, OUT/loss-comparison.png of OUT's run beside these")
     for flag, field, kind, help_text in TRAIN_OPTIONS:
         if kind == "flag":
             t.add_argument(flag, dest=field, action="store_true", help=help_text)

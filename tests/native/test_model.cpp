@@ -25,67 +25,10 @@
 #include "sinc/locomotion_augment.h"
 #include "sinc/model.h"
 #include "sinc/skeleton.h"
+#include "tiny_model.h"
 
 namespace {
-
-std::shared_ptr<const sinc::WordVectors> tiny_vectors() {
-  static auto v = [] {
-    std::vector<std::string> words = {"walk", "forward", "wave", "with", "the", "right", "hand", "raise",
-                                      "left", "arm", "kick", "leg", "and", "at", "same", "time", "while",
-                                      "waving", "walking", "a", "person"};
-    std::mt19937_64 rng(7);
-    std::normal_distribution<float> n(0.f, 0.5f);
-    std::vector<float> vec(words.size() * sinc::WordVectors::kDim);
-    for (auto& x : vec) x = n(rng);
-    return std::make_shared<const sinc::WordVectors>(words, vec);
-  }();
-  return v;
-}
-
-// A clip: one joint group oscillating, optional forward walk of the root.
-sinc::Clip synthetic_clip(const std::string& id, const std::string& text, int joint, double freq,
-                          bool walk, const std::string& split = "train") {
-  sinc::Clip c;
-  c.id = id;
-  c.dataset = "synthetic";
-  c.split = split;
-  c.content = id;
-  c.texts = {text};
-  const int T = 40;
-  c.motion = sinc::Motion(T, 20.0);
-  for (int t = 0; t < T; ++t) {
-    const double ph = 2 * M_PI * freq * t / 20.0;
-    c.motion.set_rotation(t, 0, sinc::y_up_to_z_up());
-    c.motion.set_axis_angle(t, joint, sinc::Vec3(0.8 * std::sin(ph), 0.2, 0.4 * std::cos(ph)));
-    if (walk) {
-      c.motion.set_axis_angle(t, 1, sinc::Vec3(0.5 * std::sin(ph), 0, 0));
-      c.motion.set_axis_angle(t, 2, sinc::Vec3(-0.5 * std::sin(ph), 0, 0));
-    }
-    c.motion.set_translation(t, sinc::Vec3(walk ? 0.05 * t : 0.0, 0.0, 0.9 + 0.02 * std::sin(ph)));
-  }
-  return c;
-}
-
-sinc::Dataset tiny_dataset() {
-  sinc::Dataset d;
-  d.fps = 20.0;
-  d.clips.push_back(synthetic_clip("walk", "walk forward", 4, 1.0, true));
-  d.clips.push_back(synthetic_clip("wave-right", "wave with the right hand", 17, 2.0, false));
-  d.clips.push_back(synthetic_clip("raise-left", "raise the left arm", 16, 0.5, false));
-  d.clips.push_back(synthetic_clip("kick", "kick with the right leg", 5, 1.5, false));
-  d.clips.push_back(synthetic_clip("wave-right-val", "wave with the right hand", 17, 2.0, false, "val"));
-  return d;
-}
-
-sinc::ModelConfig tiny_config() {
-  sinc::ModelConfig c = sinc::model_config_default();
-  c.name = "tiny";
-  c.latent_dim = 64;
-  c.ff_size = 128;
-  c.text_layers = c.motion_layers = c.decoder_layers = 2;
-  c.max_frames = 100;
-  return c;
-}
+using namespace sinc_test_tiny;
 
 sinc::Model fresh_model(uint64_t seed = 0) {
   sinc::Model m(tiny_config(), tiny_vectors(), seed);
@@ -385,15 +328,6 @@ TEST_F(ModelTest, TransposedWeightCopiesMatchAndFollowTheWeights) {
 }
 
 // Quick training settings for the resume tests: batch 2, no step log.
-sinc::TrainParams quick_train_params(const std::string& out_dir, int epochs) {
-  sinc::TrainParams tp = sinc::train_params_default();
-  tp.batch_size = 2;
-  tp.log_every_steps = 0;
-  tp.epochs = epochs;
-  tp.out_dir = out_dir;
-  return tp;
-}
-
 TEST_F(ModelTest, ResumeContinuesExactly) {
   sinc::Dataset data = tiny_dataset();
   sinc::TrainParams tp = quick_train_params(temp_dir("straight"), 4);
@@ -707,6 +641,38 @@ TEST_F(ModelTest, HardClipWeightingShiftsTheLossTowardsTheWorstFitClips) {
   EXPECT_NEAR(loss(one, 2.0).geometric, loss(one, 0.0).geometric, 1e-6);
   sinc::TrainParams bad = sinc::train_params_default();
   bad.hard_clip_gamma = -1;
+  EXPECT_THROW(sinc::train_params_validate(bad), sinc::Error);
+}
+
+TEST_F(ModelTest, HardFrameWeightingShiftsEachClipsLossTowardsItsWorstFitFrames) {
+  sinc::Model model = deterministic_model(4);
+  const auto batch = tiny_batch(model, tiny_dataset());
+  const auto geometry = sinc::detail::geometry_make(model.normalizer(), 20.0, torch::kCPU);
+  auto& vae = *model.impl().vae;
+  vae.eval();
+  auto loss = [&](const sinc::detail::Batch& b, double clip_gamma, double frame_gamma) {
+    sinc::detail::LossSettings s{sinc::detail::TextRecon::Off, true};
+    s.geometric_weight = 1.0;
+    s.geometry = &geometry;
+    s.hard_clip_gamma = clip_gamma;
+    s.hard_frame_gamma = frame_gamma;
+    return sinc::detail::compute_loss(vae, b, at::detail::createCPUGenerator(5), s).terms;
+  };
+  // Frames far from the fit weigh more, so the weighted mean error rises with gamma, even for
+  // one clip alone (where clip weights change nothing).
+  sinc::detail::Batch one{batch.features.narrow(0, 0, 1), batch.valid.narrow(0, 0, 1), batch.words.narrow(0, 0, 1),
+                          batch.word_valid.narrow(0, 0, 1), batch.contacts.narrow(0, 0, 1)};
+  const auto plain = loss(one, 0, 0), weighted = loss(one, 0, 1), steep = loss(one, 0, 3);
+  EXPECT_GT(weighted.recons_motion, plain.recons_motion);
+  EXPECT_GT(steep.recons_motion, weighted.recons_motion);
+  EXPECT_NE(weighted.geometric, plain.geometric);
+  EXPECT_NEAR(loss(one, 2, 0).recons_motion, plain.recons_motion, 1e-6);
+  // With both, the clip's and the frame's factors multiply (differs from either alone).
+  const auto both = loss(batch, 1, 1);
+  EXPECT_NE(both.recons_motion, loss(batch, 1, 0).recons_motion);
+  EXPECT_NE(both.recons_motion, loss(batch, 0, 1).recons_motion);
+  sinc::TrainParams bad = sinc::train_params_default();
+  bad.hard_frame_gamma = 5;
   EXPECT_THROW(sinc::train_params_validate(bad), sinc::Error);
 }
 

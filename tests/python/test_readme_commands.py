@@ -41,7 +41,8 @@ def test_readme_batch_command_works_as_typed(tmp_path):
 
 # Commands that run for minutes or hours (a dataset build, a training, the fuzzers): checked
 # with --help only, which proves the command exists and parses; everything else runs in full.
-LONG = ("./sinc data build", "./sinc train", "./sinc eval", "build/sinc-train-prior", "scripts/fuzz.sh")
+LONG = ("./sinc data build", "./sinc train", "./sinc eval", "build/sinc-train-prior", "scripts/fuzz.sh",
+        "scripts/train-parallel.sh")
 
 
 def _readme_block(heading: str, lang: str) -> str:

@@ -23,6 +23,7 @@
 #include "sinc/dataset.h"
 #include "sinc/features.h"
 #include "sinc/motion.h"
+#include "sinc/parallel.h"
 #include "sinc/parts.h"
 #include "sinc/text.h"
 #include "sinc/word_vectors.h"
@@ -163,6 +164,11 @@ struct TrainParams {
   // it is 1 cm or 50 cm off, so a rare action far from the fit (a lie-down floating 0.5 m up)
   // only gets its share of the batch; with gamma 1 its error decides its weight. 0 = off.
   double hard_clip_gamma = 0.0;
+  // Hard-frame weighting inside each clip: a frame weighs (its error / its clip's mean error)^gamma
+  // (clamped to [0.1, 10], the batch's total weight kept), on top of the clip's weight. A kick
+  // or a punch is a few frames of a clip that otherwise stands, so a clip-level weight barely
+  // moves it. 0 = off.
+  double hard_frame_gamma = 0.0;
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;
@@ -172,6 +178,8 @@ struct TrainParams {
   // Adds HDM05's jogs in a circle straightened (content "jog"; straightened_jogs): the data's
   // only jogs circle, and a straight "jog forward" slid.
   bool straight_jogs = false;
+  // Data-parallel ranks (sinc/parallel.h): batch_size is per rank; one process by default.
+  ParallelParams parallel;
 };
 // Throws sinc::Error naming the field when a TrainParams value is out of range or unknown.
 void train_params_validate(const TrainParams& p);
@@ -226,6 +234,7 @@ struct PriorTrainParams {
   double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
   bool straight_jogs = false;          // as TrainParams::straight_jogs
   uint64_t seed = 0;
+  ParallelParams parallel;             // data-parallel ranks (batch_size per rank), as TrainParams
 };
 // Trains a new prior into `model` (replacing any) and sets its sample_temperature to 1.
 // progress(step, loss) may return false to stop early. Throws sinc::Error on bad params.

@@ -1,6 +1,7 @@
 // Motion decoder: one query per frame = sinusoidal positional encoding, memory = z (one
 // token), transformer decoder, Linear(d -> 135 + contact outputs), padded frames set to 0.
 #include "model_impl.h"
+#include "row_noise.h"
 
 namespace sinc {
 namespace detail {
@@ -15,7 +16,7 @@ MotionDecoderImpl::MotionDecoderImpl(const ModelConfig& c) : dim(c.latent_dim), 
 torch::Tensor MotionDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast) {
   const int64_t B = z.size(0), T = valid.size(1);
   auto queries = sinusoidal_encoding(T, dim).to(z.device()).unsqueeze(0).expand({B, T, dim});
-  auto x = torch::dropout(queries, dropout, is_training());
+  auto x = noise_dropout(queries, dropout, is_training());
   auto memory = z.unsqueeze(1);
   for (auto& layer : *layers) x = layer->as<DecoderLayer>()->forward(x, valid, memory, fast);
   auto out = final_layer(x);

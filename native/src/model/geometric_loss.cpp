@@ -71,17 +71,22 @@ torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geom
 
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             const GeometricWeights& weights, const torch::Tensor& sample_weights) {
+                             const GeometricWeights& weights, const torch::Tensor& frame_weights,
+                             const BatchReduce* reduce) {
   auto unnormalise = [&](const torch::Tensor& x) { return x.narrow(-1, 0, kFeatureDim) * g.scale + g.mean; };
   const auto pred = unnormalise(pred_normalised), target = unnormalise(target_normalised);
   const auto p_pred = local_joints(pred, g), p_true = local_joints(target, g);  // [B,T,22,3]
   auto w = valid.to(pred.dtype());                                             // [B,T]
-  // Clip weights scale each clip's frames (pairs and triples below too); the normalisers stay
-  // the valid counts.
-  const auto clip = sample_weights.defined() ? sample_weights.to(pred.dtype()).unsqueeze(1)
-                                             : torch::ones({w.size(0), 1}, w.options());
-  const auto frames = w.sum().clamp_min(1.0);
-  const auto w_frames = w * clip;
+  // Frame weights scale each frame (a pair or triple below as its last frame); the normalisers
+  // stay the valid counts (of the global batch: batch_denominator).
+  const auto weight = frame_weights.defined() ? frame_weights.to(pred.dtype())
+                                              : torch::ones({w.size(0), 1}, w.options());
+  const auto frames = batch_denominator(w.sum(), reduce);
+  const auto w_frames = w * weight;
+  // The weights of the frames from `first` on, `count` of them ([B,1] weights broadcast as they are).
+  auto weight_from = [&](int64_t first, int64_t count) {
+    return weight.size(1) == 1 ? weight : weight.narrow(1, first, count);
+  };
   auto position = weights.position * ((p_pred - p_true).abs().mean({-1, -2}) * w_frames).sum() / frames;
   if (weights.height > 0) {
     // Heights above the floor: the root's own height (channel 0) lifts every root-relative joint.
@@ -100,8 +105,8 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   if (pred.size(1) < 2) return position;
   const int64_t T = pred.size(1);
   auto valid_pairs = w.narrow(1, 1, T - 1) * w.narrow(1, 0, T - 1);
-  const auto pairs = valid_pairs.sum().clamp_min(1.0);
-  auto w_pairs = valid_pairs * clip;
+  const auto pairs = batch_denominator(valid_pairs.sum(), reduce);
+  auto w_pairs = valid_pairs * weight_from(1, T - 1);
   const auto v_pred = world_velocity(pred, p_pred), v_true = world_velocity(target, p_true);
   auto velocity = ((v_pred - v_true).abs().mean({-1, -2}) * w_pairs).sum() / pairs;
   // A foot in contact in the real motion does not move (MDM's foot-contact loss).
@@ -130,8 +135,9 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
       return (root.narrow(1, 1, T - 2) - root.narrow(1, 0, T - 2)) * g.fps;
     };
     auto valid_triples = valid_pairs.narrow(1, 1, T - 2) * valid_pairs.narrow(1, 0, T - 2);
-    auto accel = ((root_acceleration(v_pred) - root_acceleration(v_true)).abs().mean(-1) * valid_triples * clip).sum() /
-                 valid_triples.sum().clamp_min(1.0);
+    auto accel = ((root_acceleration(v_pred) - root_acceleration(v_true)).abs().mean(-1) * valid_triples *
+                  weight_from(2, T - 2)).sum() /
+                 batch_denominator(valid_triples.sum(), reduce);
     total = total + weights.root_acceleration * kAccelerationScale * accel;
   }
   return total;

@@ -103,18 +103,26 @@ torch::Tensor LatentPriorImpl::forward(const torch::Tensor& x, const torch::Tens
   return denoise(*this, linear_with(input, x, w), emb, w);
 }
 
+LatentPriorImpl::Noise LatentPriorImpl::draw_noise(int64_t B, double p_unconditional, at::Generator& gen) const {
+  Noise n;
+  n.t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
+  n.eps = torch::randn({B, dim}, gen);
+  n.keep = torch::rand({B}, gen) >= p_unconditional;
+  return n;
+}
+
+LatentPriorImpl::Noise LatentPriorImpl::Noise::rows(int64_t begin, int64_t count) const {
+  return {t.narrow(0, begin, count), eps.narrow(0, begin, count), keep.narrow(0, begin, count)};
+}
+
 torch::Tensor LatentPriorImpl::loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
-                                    double p_unconditional, at::Generator& gen) {
-  const int64_t B = z.size(0);
+                                    const Noise& noise, const BatchReduce* reduce) {
   auto x0 = (z - z_mean) / z_std;
-  auto t = torch::randint(0, kPriorDiffusionSteps, {B}, gen, torch::kLong);
   static const torch::Tensor table = torch::tensor(prior_alpha_bar(), torch::kFloat64).to(torch::kFloat32);
-  auto ab = table.index_select(0, t).unsqueeze(1);
-  auto eps = torch::randn({B, dim}, gen);
-  auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
-  auto v = ab.sqrt() * eps - (1 - ab).sqrt() * x0;
-  auto keep = torch::rand({B}, gen) >= p_unconditional;
-  return torch::mse_loss(forward(xt, t, text, length, keep), v);
+  auto ab = table.index_select(0, noise.t).unsqueeze(1);
+  auto xt = ab.sqrt() * x0 + (1 - ab).sqrt() * noise.eps;
+  auto v = ab.sqrt() * noise.eps - (1 - ab).sqrt() * x0;
+  return batch_mean((forward(xt, noise.t, text, length, noise.keep) - v).pow(2), reduce);
 }
 
 torch::Tensor LatentPriorImpl::sample(const torch::Tensor& noise, const torch::Tensor& text,

@@ -1,6 +1,7 @@
 // Training losses of the SINC code (DESIGN §4): reconstruction from the text and the motion
 // branch, four KL terms and the latent agreement term.
 #include "model_impl.h"
+#include "row_noise.h"
 
 namespace sinc {
 namespace detail {
@@ -14,12 +15,12 @@ constexpr double kWeightTextLatent = 1.0;
 constexpr double kMotionLatentSpread = 0.1;  // the fixed width given to a motion mean in "latent" mode
 
 // Mean of per [B,T,F] over valid frames only (padding does not dilute the loss); with weights
-// [B], each clip's frames count weights[b] times (the divisor stays the valid count).
-torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid,
+// [B,T] (or [B,1]), each frame counts weights[b,t] times (the divisor stays the valid count).
+torch::Tensor masked_mean(const torch::Tensor& per, const torch::Tensor& valid, const BatchReduce* reduce,
                           const torch::Tensor& weights = torch::Tensor()) {
   auto w = valid.unsqueeze(-1).to(per.dtype());
-  auto weighted = weights.defined() ? per * w * weights.view({-1, 1, 1}) : per * w;
-  return weighted.sum() / (w.sum() * per.size(-1)).clamp_min(1.0);
+  auto weighted = weights.defined() ? per * w * weights.unsqueeze(-1) : per * w;
+  return weighted.sum() / batch_denominator(w.sum() * per.size(-1), reduce);
 }
 
 // Smooth-L1 (beta 1) of the feature channels, per element [B,T,135]; the decoder's contact
@@ -28,39 +29,59 @@ torch::Tensor feature_smooth_l1(const torch::Tensor& pred, const torch::Tensor& 
   return torch::smooth_l1_loss(pred.narrow(-1, 0, kFeatureDim), target, at::Reduction::None, 1.0);
 }
 
-torch::Tensor masked_smooth_l1(const torch::Tensor& pred, const torch::Tensor& target,
-                               const torch::Tensor& valid) {
-  return masked_mean(feature_smooth_l1(pred, target), valid);
-}
-
-// Each clip's weight (TrainParams::hard_clip_gamma) from the per-element errors [B,T,F] (no
-// gradient): (its mean error over valid frames / the batch's)^gamma, clamped to
-// [kMinClipWeight, kMaxClipWeight], then scaled so the weights of the batch's valid frames sum to
-// their count (the loss keeps its size; only its share between clips moves).
-constexpr double kMinClipWeight = 0.1, kMaxClipWeight = 10.0;
-torch::Tensor hard_clip_weights(const torch::Tensor& per_element, const torch::Tensor& valid, double gamma) {
+// Each frame's weight [B,T] from the per-element errors [B,T,F] (no gradient), for
+// TrainParams::hard_clip_gamma and hard_frame_gamma: its clip's (mean error over valid frames /
+// the global batch's)^clip_gamma times (the frame's error / its clip's)^frame_gamma, each
+// factor clamped to [kMinHardWeight, kMaxHardWeight], then scaled so the weights of the
+// batch's valid frames sum to their count (the loss keeps its size; only its share moves).
+constexpr double kMinHardWeight = 0.1, kMaxHardWeight = 10.0;
+torch::Tensor hard_example_weights(const torch::Tensor& per_element, const torch::Tensor& valid, double clip_gamma,
+                                   double frame_gamma, const BatchReduce* reduce) {
   torch::NoGradGuard no_grad;
   auto frames = valid.to(per_element.dtype());                      // [B,T]
-  auto counts = frames.sum(1).clamp_min(1.0);                       // [B]
-  auto error = (per_element.mean(-1) * frames).sum(1) / counts;     // [B]
-  auto mean_error = (error * counts).sum() / counts.sum();
-  auto w = torch::pow(error / mean_error.clamp_min(1e-8), gamma).clamp(kMinClipWeight, kMaxClipWeight);
-  return w * counts.sum() / (w * counts).sum();
+  auto frame_error = per_element.mean(-1) * frames;                 // [B,T]
+  auto counts = frames.sum(1, true).clamp_min(1.0);                 // [B,1]
+  auto error = frame_error.sum(1, true) / counts;                   // [B,1]
+  auto weights = torch::ones_like(frames);
+  if (clip_gamma > 0) {
+    auto mean_error = batch_total((error * counts).sum(), reduce) / batch_total(counts.sum(), reduce);
+    weights = weights * torch::pow(error / mean_error.clamp_min(1e-8), clip_gamma).clamp(kMinHardWeight, kMaxHardWeight);
+  }
+  if (frame_gamma > 0)
+    weights = weights *
+              torch::pow(frame_error / error.clamp_min(1e-8), frame_gamma).clamp(kMinHardWeight, kMaxHardWeight);
+  return weights * batch_total(frames.sum(), reduce) / batch_total((weights * frames).sum(), reduce).clamp_min(1e-8);
 }
 
-torch::Tensor masked_contact_bce(const torch::Tensor& pred, const torch::Tensor& labels, const torch::Tensor& valid) {
+torch::Tensor masked_contact_bce(const torch::Tensor& pred, const torch::Tensor& labels, const torch::Tensor& valid,
+                                 const BatchReduce* reduce) {
   if (pred.size(-1) <= kFeatureDim) return torch::zeros({}, pred.options());
   auto logits = pred.narrow(-1, kFeatureDim, pred.size(-1) - kFeatureDim);
-  return masked_mean(torch::binary_cross_entropy_with_logits(logits, labels, {}, {}, at::Reduction::None), valid);
+  return masked_mean(torch::binary_cross_entropy_with_logits(logits, labels, {}, {}, at::Reduction::None), valid,
+                     reduce);
 }
 
 torch::Tensor reparameterise(const Distribution& d, c10::optional<at::Generator> gen) {
   auto std = torch::exp(d.logvar * 0.5);
-  auto eps = gen.has_value() ? torch::randn(d.mu.sizes(), *gen, d.mu.options())
-                             : torch::randn_like(d.mu);
+  // Without a generator: the global one, or each clip's own inside a RowNoiseScope (training).
+  auto eps = gen.has_value() ? torch::randn(d.mu.sizes(), *gen, d.mu.options()) : noise_normal_like(d.mu);
   return d.mu + std * eps;
 }
 }  // namespace
+
+torch::Tensor batch_total(const torch::Tensor& local, const BatchReduce* reduce) {
+  return reduce ? reduce->sum(local.detach()) : local.detach();
+}
+
+torch::Tensor batch_denominator(const torch::Tensor& local_count, const BatchReduce* reduce) {
+  if (!reduce) return local_count.clamp_min(1.0);
+  return batch_total(local_count, reduce).clamp_min(1.0) / static_cast<double>(reduce->world_size());
+}
+
+torch::Tensor batch_mean(const torch::Tensor& x, const BatchReduce* reduce) {
+  if (!reduce) return x.mean();
+  return x.sum() / batch_denominator(torch::full({}, static_cast<double>(x.numel()), x.options()), reduce);
+}
 
 torch::Tensor kl_normal(const Distribution& q, const Distribution& p) {
   // KL(N(mq, sq) || N(mp, sp)) = log(sp/sq) + (sq^2 + (mq-mp)^2) / (2 sp^2) - 1/2
@@ -83,6 +104,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
   s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight,
                        p.geometric_root_acceleration_weight, p.geometric_root_path_weight};
   s.hard_clip_gamma = p.hard_clip_gamma;
+  s.hard_frame_gamma = p.hard_frame_gamma;
   return s;
 }
 
@@ -101,6 +123,7 @@ torch::Tensor decode_frozen(MotionDecoderImpl& decoder, const torch::Tensor& z, 
 LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Generator> gen,
                         const LossSettings& settings) {
   const bool with_text = settings.text_recon != TextRecon::Off && settings.text_recon != TextRecon::Latent;
+  const BatchReduce* reduce = settings.reduce;
   Distribution text;
   torch::Tensor z_text;
   if (with_text) {  // drawn before the motion's noise, as the reference orders them
@@ -116,33 +139,34 @@ LossOutput compute_loss(VaeImpl& vae, const Batch& batch, c10::optional<at::Gene
   if (with_text) {
     auto out_text = settings.text_recon == TextRecon::Full ? vae.decoder->forward(z_text, batch.valid, true)
                                                            : decode_frozen(*vae.decoder, z_text, batch.valid);
-    rec_t = masked_smooth_l1(out_text, batch.features, batch.valid);
-    contacts = masked_contact_bce(out_text, batch.contacts, batch.valid);
+    rec_t = masked_mean(feature_smooth_l1(out_text, batch.features), batch.valid, reduce);
+    contacts = masked_contact_bce(out_text, batch.contacts, batch.valid, reduce);
     if (with_geometry) geometric = geometric_loss(out_text, batch.features, batch.contacts, batch.valid, *settings.geometry,
-                                                settings.geometric_terms);
-    kl_t = kl_standard(text).mean();
-    kl_tm = kl_normal(text, motion).mean();
-    kl_mt = kl_normal(motion, text).mean();
-    lat = torch::smooth_l1_loss(z_text, z_motion, at::Reduction::Mean, 1.0);
+                                                settings.geometric_terms, {}, reduce);
+    kl_t = batch_mean(kl_standard(text), reduce);
+    kl_tm = batch_mean(kl_normal(text, motion), reduce);
+    kl_mt = batch_mean(kl_normal(motion, text), reduce);
+    lat = batch_mean(torch::smooth_l1_loss(z_text, z_motion, at::Reduction::None, 1.0), reduce);
   }
   torch::Tensor text_latent = zero;
   if (settings.text_recon == TextRecon::Latent) {
     auto fitted = vae.text_encoder->forward(batch.words, batch.word_valid);
     Distribution target{motion.mu.detach(),
                         torch::full_like(motion.mu, 2.0 * std::log(kMotionLatentSpread))};
-    text_latent = kl_normal(target, fitted).mean();
+    text_latent = batch_mean(kl_normal(target, fitted), reduce);
   }
   auto out_motion = vae.decoder->forward(z_motion, batch.valid, true);
   const auto per_element = feature_smooth_l1(out_motion, batch.features);
-  torch::Tensor clip_weights;  // undefined: every clip weighs alike
-  if (settings.hard_clip_gamma > 0)
-    clip_weights = hard_clip_weights(per_element.detach(), batch.valid, settings.hard_clip_gamma);
-  auto rec_m = masked_mean(per_element, batch.valid, clip_weights);
-  auto kl_m = kl_standard(motion).mean();
-  contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid);
+  torch::Tensor frame_weights;  // undefined: every frame weighs alike
+  if (settings.hard_clip_gamma > 0 || settings.hard_frame_gamma > 0)
+    frame_weights = hard_example_weights(per_element.detach(), batch.valid, settings.hard_clip_gamma,
+                                         settings.hard_frame_gamma, reduce);
+  auto rec_m = masked_mean(per_element, batch.valid, reduce, frame_weights);
+  auto kl_m = batch_mean(kl_standard(motion), reduce);
+  contacts = contacts + masked_contact_bce(out_motion, batch.contacts, batch.valid, reduce);
   if (with_geometry)
     geometric = geometric + geometric_loss(out_motion, batch.features, batch.contacts, batch.valid, *settings.geometry,
-                                          settings.geometric_terms, clip_weights);
+                                          settings.geometric_terms, frame_weights, reduce);
 
   LossOutput out;
   out.total = kWeightRecons * (rec_t + rec_m) + kWeightKl * (kl_t + kl_m + kl_tm + kl_mt) +

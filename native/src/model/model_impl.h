@@ -166,6 +166,7 @@ struct PriorBlockImpl : torch::nn::Module {
 TORCH_MODULE(PriorBlock);
 
 struct LatentPriorImpl;
+struct BatchReduce;  // losses below
 // --- prior_sampler.cpp ---
 // The DDIM loop of LatentPriorImpl::sample on plain Eigen copies of the weights: at 2 rows a
 // step each of its ~50 tensor ops costs more in LibTorch's dispatch than in arithmetic (8 steps
@@ -182,9 +183,20 @@ struct LatentPriorImpl : torch::nn::Module {
   // [B,1], keep_text [B] bool (false: the learned unconditional embedding) -> predicted v = sqrt(ab) eps - sqrt(1-ab) x0.
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& t, const torch::Tensor& text,
                         const torch::Tensor& length, const torch::Tensor& keep_text);
-  // Denoising loss of latents z [B,d] (unstandardised) with the text dropped w.p. p_unconditional.
+  // The random draws of a denoising loss over B rows: steps, noise, text kept (w.p. 1 - p_unconditional).
+  struct Noise {
+    torch::Tensor t, eps, keep;  // [B] long, [B,d], [B] bool
+    Noise rows(int64_t begin, int64_t count) const;  // a rank's shard of a global batch's draws
+  };
+  Noise draw_noise(int64_t B, double p_unconditional, at::Generator& gen) const;
+  // Denoising loss (mean squared v error) of latents z [B,d] (unstandardised) under `noise`; with
+  // reduce, this rank's share of the global batch's mean.
   torch::Tensor loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
-                     double p_unconditional, at::Generator& gen);
+                     const Noise& noise, const BatchReduce* reduce = nullptr);
+  torch::Tensor loss(const torch::Tensor& z, const torch::Tensor& text, const torch::Tensor& length,
+                     double p_unconditional, at::Generator& gen) {
+    return loss(z, text, length, draw_noise(z.size(0), p_unconditional, gen));
+  }
   // DDIM from standard-normal noise [B,d] in `steps` steps with guidance scale w -> latents z.
   torch::Tensor sample(const torch::Tensor& noise, const torch::Tensor& text, const torch::Tensor& length,
                        int steps, double guidance);
@@ -241,13 +253,32 @@ struct GeometricWeights {
   double root_acceleration = 0.0;  // L1 of the root's world acceleration (m/s^2, 1 weighs as 1 cm)
   double root_path = 0.0;  // L1 of the root's ground path from the first frame (m)
 };
+// The sums behind the denominators of a batch's means. One process: its own batch's. Data-parallel
+// ranks: the whole global batch's (an all-reduce over the ranks' shards, parallel_group.h), so
+// each rank's loss is its shard's share of the global batch's mean and the averaged gradients
+// are one process's over the whole batch.
+struct BatchReduce {
+  virtual ~BatchReduce() = default;
+  virtual torch::Tensor sum(const torch::Tensor& local) const = 0;  // over every rank, no gradient
+  virtual int world_size() const = 0;
+};
+// The sum over ranks (the tensor itself, detached, when reduce is null).
+torch::Tensor batch_total(const torch::Tensor& local, const BatchReduce* reduce);
+// The divisor that makes a rank's sum its share of the global mean: the count over all ranks
+// (at least 1) / world size. With reduce null: local_count.clamp_min(1).
+torch::Tensor batch_denominator(const torch::Tensor& local_count, const BatchReduce* reduce);
+// Mean over every element of the global batch of x (e.g. KL terms [B,D]).
+torch::Tensor batch_mean(const torch::Tensor& x, const BatchReduce* reduce);
+
 // weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
 // feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
-// weights.root_path x root path, masked means over valid frames. sample_weights [B] (optional)
-// weigh each clip's frames (TrainParams::hard_clip_gamma).
+// weights.root_path x root path, masked means over valid frames. frame_weights [B,T] or [B,1]
+// (optional) weigh each frame (TrainParams::hard_clip_gamma, hard_frame_gamma); a frame pair or
+// triple weighs as its last frame.
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
-                             const GeometricWeights& weights = {}, const torch::Tensor& sample_weights = {});
+                             const GeometricWeights& weights = {}, const torch::Tensor& frame_weights = {},
+                             const BatchReduce* reduce = nullptr);
 
 // Which terms reach which module (TrainParams::text_recon / motion_latent / geometric_weight).
 enum class TextRecon { Full, EncoderOnly, Off, Latent };
@@ -258,6 +289,8 @@ struct LossSettings {
   GeometricWeights geometric_terms;
   const Geometry* geometry = nullptr;
   double hard_clip_gamma = 0.0;    // TrainParams::hard_clip_gamma (0 = every clip weighs alike)
+  double hard_frame_gamma = 0.0;   // TrainParams::hard_frame_gamma (0 = every frame of a clip alike)
+  const BatchReduce* reduce = nullptr;  // data-parallel ranks: the global batch's denominators
 };
 LossSettings loss_settings_from(const TrainParams& p);
 // DESIGN §4: smooth-L1 recons (text and motion branches, masked mean), four KLs at 3.2e-4,

@@ -10,6 +10,7 @@
 
 #include "sinc/error.h"
 #include "sinc/log.h"
+#include "process_group.h"
 #include "training_data.h"
 
 namespace sinc {
@@ -25,35 +26,42 @@ struct Pool {
 };
 
 // `passes` samples per clip of `maker` (indices repeated as `order` says), encoded in batches
-// that share one crop length.
+// that share one crop length; each batch draws from its own stream, so ranks of a data-parallel
+// job encode a share of the batches each and sum the pool (every other row zero) into one.
 Pool make_pool(Model::Impl& impl, const detail::SampleMaker& maker, const std::vector<int>& order, int passes,
-               uint64_t seed) {
+               uint64_t seed, const detail::ProcessGroup* group = nullptr) {
   torch::NoGradGuard no_grad;
   impl.vae->eval();
-  std::mt19937_64 rng(seed);
-  std::vector<torch::Tensor> zs, texts, lengths;
+  std::mt19937_64 shuffle_rng(seed);
   std::vector<int> all;
   for (int p = 0; p < passes; ++p) all.insert(all.end(), order.begin(), order.end());
-  std::shuffle(all.begin(), all.end(), rng);
-  for (size_t begin = 0; begin < all.size(); begin += kEncodeBatch) {
-    const int crop = maker.draw_crop_frames(rng);
-    std::vector<detail::Sample> samples;
-    for (size_t i = begin; i < std::min(all.size(), begin + kEncodeBatch); ++i)
-      samples.push_back(maker.make(all[i], rng, impl.normalizer, crop));
-    auto batch = detail::collate(samples, *impl.vectors, impl.device);
-    zs.push_back(impl.vae->motion_encoder->forward(batch.features, batch.valid).mu);
-    auto dist = impl.vae->text_encoder->forward(batch.words, batch.word_valid);
-    texts.push_back(torch::cat({dist.mu, dist.logvar}, 1));
-    std::vector<float> len;
-    for (const auto& s : samples)
-      len.push_back(detail::prior_length_feature(s.frames, impl.config.fps, 1).item<float>());
-    lengths.push_back(torch::tensor(len).unsqueeze(1));
-  }
+  std::shuffle(all.begin(), all.end(), shuffle_rng);
   Pool pool;
-  if (zs.empty()) return pool;
-  pool.z = torch::cat(zs, 0);
-  pool.text = torch::cat(texts, 0);
-  pool.length = torch::cat(lengths, 0);
+  const int64_t N = static_cast<int64_t>(all.size()), d = impl.config.latent_dim;
+  if (N == 0) return pool;
+  pool.z = torch::zeros({N, d});
+  pool.text = torch::zeros({N, 2 * d});
+  pool.length = torch::zeros({N, 1});
+  const int rank = group ? group->rank() : 0, world = group ? group->world_size() : 1;
+  for (int64_t begin = 0, b = 0; begin < N; begin += kEncodeBatch, ++b) {
+    if (b % world != rank) continue;
+    std::mt19937_64 rng(seed ^ (0x9E3779B97F4A7C15ull * static_cast<uint64_t>(b + 1)));
+    const int crop = maker.draw_crop_frames(rng);
+    const int64_t count = std::min<int64_t>(kEncodeBatch, N - begin);
+    std::vector<detail::Sample> samples;
+    for (int64_t i = begin; i < begin + count; ++i) samples.push_back(maker.make(all[i], rng, impl.normalizer, crop));
+    auto batch = detail::collate(samples, *impl.vectors, impl.device);
+    pool.z.narrow(0, begin, count).copy_(impl.vae->motion_encoder->forward(batch.features, batch.valid).mu);
+    auto dist = impl.vae->text_encoder->forward(batch.words, batch.word_valid);
+    pool.text.narrow(0, begin, count).copy_(torch::cat({dist.mu, dist.logvar}, 1));
+    for (int64_t i = 0; i < count; ++i)
+      pool.length[begin + i][0] = detail::prior_length_feature(samples[i].frames, impl.config.fps, 1).item<float>();
+  }
+  if (group) {
+    group->sum_in_place(pool.z);
+    group->sum_in_place(pool.text);
+    group->sum_in_place(pool.length);
+  }
   return pool;
 }
 
@@ -91,6 +99,11 @@ void validate_params(const PriorTrainParams& p) {
 void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParams& p,
                         const std::function<bool(int64_t, double)>& progress) {
   validate_params(p);
+  parallel_params_validate(p.parallel);
+  std::unique_ptr<detail::ProcessGroup> group;  // data-parallel ranks (sinc/parallel.h)
+  if (p.parallel.world_size > 1) group = std::make_unique<detail::ProcessGroup>(p.parallel, "train_latent_prior");
+  const int world = p.parallel.world_size, rank = p.parallel.rank;
+  const bool writer = rank == 0;
   auto& impl = model.impl();
   check(impl.normalizer.valid(), "train_latent_prior: model has no normalisation statistics");
   ModelConfig config = impl.config;
@@ -120,9 +133,20 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat, p.content_floor);
   const auto t0 = Clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-  const Pool pool = make_pool(impl, train_set, order, p.passes, p.seed);
+  if (group) {
+    nlohmann::ordered_json flags = {p.hidden, p.blocks, p.sample_steps, p.guidance, p.passes, p.steps, p.batch_size,
+                                    p.learning_rate, p.p_unconditional, p.max_minutes, p.min_crop_seconds,
+                                    p.max_crop_seconds, p.crop_from_start, p.p_synthetic, p.random_compose,
+                                    p.focus_contents, p.focus_repeat, p.content_floor, p.augment_locomotion,
+                                    p.loop_gaits_seconds, p.straight_jogs, p.seed};
+    group->check_same("prior training flags", detail::text_hash(flags.dump()));
+    group->check_same("VAEs (model files)", detail::weights_fingerprint(impl.vae->parameters()) ^
+                                                  detail::text_hash(model_config_to_text(impl.config)));
+    group->check_same("datasets (train clips)", detail::clips_fingerprint(train_clips));
+  }
+  const Pool pool = make_pool(impl, train_set, order, p.passes, p.seed, group.get());
   Pool val_pool;
-  if (!val_clips.empty()) {
+  if (!val_clips.empty() && writer) {  // validation figures are logged by rank 0
     detail::SampleMaker val_set(val_clips, settings, labeler);
     std::vector<int> val_order(val_set.size());
     for (int i = 0; i < val_set.size(); ++i) val_order[i] = i;
@@ -141,9 +165,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   std::vector<torch::Tensor> trained;
   for (auto& t : prior->parameters())
     if (t.requires_grad()) trained.push_back(t);
+  if (group) group->broadcast_from_rank0(trained);  // every rank starts from rank 0's initialisation
   torch::optim::AdamW optimizer(trained, torch::optim::AdamWOptions(p.learning_rate).weight_decay(0.0));
   std::ofstream log;
-  if (!p.log_path.empty()) {
+  if (writer && !p.log_path.empty()) {
     log.open(p.log_path, std::ios::trunc);
     if (!log) throw Error(p.log_path + ": cannot write prior training log");
     log << nlohmann::ordered_json{{"type", "prior_config"}, {"hidden", p.hidden}, {"blocks", p.blocks},
@@ -152,28 +177,47 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
                                   {"p_unconditional", p.p_unconditional}, {"p_synthetic", p.p_synthetic},
                                   {"random_compose", p.random_compose}, {"straight_jogs", p.straight_jogs},
                                   {"crop_from_start", p.crop_from_start}, {"focus_contents", p.focus_contents},
-                                  {"content_floor", p.content_floor}, {"seed", p.seed}, {"pool_s", elapsed()}}
+                                  {"content_floor", p.content_floor}, {"world_size", world}, {"seed", p.seed},
+                                  {"pool_s", elapsed()}}
                .dump()
         << "\n";
   }
   at::Generator gen = at::detail::createCPUGenerator(p.seed + 2);
   prior->train();
   const int64_t n = pool.size();
+  // A step's draws (its clips, their noise) are the global batch's, the same on every rank;
+  // rank r takes its even share of the rows (batch_size per rank).
+  const int64_t global_batch = std::min<int64_t>(static_cast<int64_t>(p.batch_size) * world, n);
+  check(global_batch >= world, "train_latent_prior: a pool of " + std::to_string(n) + " latents is smaller than the " +
+                                   std::to_string(world) + " ranks");
+  const int64_t lo = global_batch * rank / world, count = global_batch * (rank + 1) / world - lo;
   double running = 0;
   int64_t step = 0;
+  bool stop_asked = false;
   for (; step < p.steps; ++step) {
-    if (p.max_minutes > 0 && elapsed() >= p.max_minutes * 60) break;
+    const bool out_of_time = p.max_minutes > 0 && elapsed() >= p.max_minutes * 60;
+    if (!group && out_of_time) break;
     const double lr = 0.5 * p.learning_rate * (1 + std::cos(M_PI * step / p.steps));
-    for (auto& group : optimizer.param_groups())
-      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-    auto idx = torch::randint(0, n, {std::min<int64_t>(p.batch_size, n)}, gen, torch::kLong);
+    for (auto& group_options : optimizer.param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group_options.options()).lr(lr);
+    auto idx = torch::randint(0, n, {global_batch}, gen, torch::kLong).narrow(0, lo, count);
+    const auto noise = prior->draw_noise(global_batch, p.p_unconditional, gen).rows(lo, count);
     auto loss = prior->loss(pool.z.index_select(0, idx), pool.text.index_select(0, idx),
-                            pool.length.index_select(0, idx), p.p_unconditional, gen);
-    check(std::isfinite(loss.item<double>()), "train_latent_prior: loss is not finite at step " + std::to_string(step));
+                            pool.length.index_select(0, idx), noise, group.get());
     optimizer.zero_grad();
     loss.backward();
+    double step_loss = loss.item<double>();
+    bool stop = false;
+    if (group) {
+      auto extra = torch::tensor({step_loss, stop_asked || out_of_time ? 1.0 : 0.0}, torch::kFloat32);
+      group->average_gradients(trained, extra);
+      step_loss = extra[0].item<double>();
+      stop = extra[1].item<double>() > 0;
+    }
+    check(std::isfinite(step_loss), "train_latent_prior: loss is not finite at step " + std::to_string(step));
+    if (stop) break;
     optimizer.step();
-    running = step ? 0.98 * running + 0.02 * loss.item<double>() : loss.item<double>();
+    running = step ? 0.98 * running + 0.02 * step_loss : step_loss;
     const bool report = (step + 1) % 500 == 0 || step + 1 == p.steps;
     if (report && log.is_open()) {
       nlohmann::ordered_json line = {{"type", "prior_step"}, {"step", step + 1}, {"elapsed_s", elapsed()},
@@ -181,7 +225,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
       if (val_pool.size()) line["val"] = pool_loss(*prior, val_pool, 0.0, p.seed + 3);
       log << line.dump() << "\n" << std::flush;
     }
-    if (progress && !progress(step + 1, running)) { ++step; break; }
+    if (progress && !progress(step + 1, running)) {
+      if (!group) { ++step; break; }
+      stop_asked = true;
+    }
   }
   prior->eval();
   {

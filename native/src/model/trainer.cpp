@@ -13,6 +13,8 @@
 #include "sinc/file_write.h"
 #include "sinc/log.h"
 #include "sinc/resample.h"
+#include "process_group.h"
+#include "row_noise.h"
 #include "training_data.h"
 #include "training_health.h"
 
@@ -53,13 +55,14 @@ struct ResumeState {
   int epoch = 0;
   int64_t step_in_epoch = 0, global_step = 0;
   double elapsed_s = 0, best_val = 1e30;
+  int64_t batch_clips = 0;  // clips of one step over all ranks (0: written before it was kept)
 };
 
 void write_state(const std::string& path, const ResumeState& s) {
   std::ostringstream f;
   f.precision(17);
   f << "epoch " << s.epoch << "\nstep_in_epoch " << s.step_in_epoch << "\nglobal_step " << s.global_step
-    << "\nelapsed_s " << s.elapsed_s << "\nbest_val " << s.best_val << "\n";
+    << "\nelapsed_s " << s.elapsed_s << "\nbest_val " << s.best_val << "\nbatch_clips " << s.batch_clips << "\n";
   write_file_atomically(path, f.str());
 }
 
@@ -74,6 +77,7 @@ ResumeState read_state(const std::string& path) {
     else if (key == "global_step") f >> s.global_step;
     else if (key == "elapsed_s") f >> s.elapsed_s;
     else if (key == "best_val") f >> s.best_val;
+    else if (key == "batch_clips") f >> s.batch_clips;
     else throw Error(path + ": unknown key '" + key + "'");
   }
   return s;
@@ -103,6 +107,24 @@ LossTerms validate(detail::VaeImpl& vae, const detail::SampleMaker& val, const N
   vae.train();
   return scaled(sum, done ? 1.0 / done : 0.0);
 }
+// The batch padded (zeros, not valid) to `frames` frames and `words` words. Data-parallel ranks
+// pad their shards to the global batch's longest: each clip's noise is drawn over the padded
+// shape (row_noise.h), so only then does it match what one process with the whole batch draws.
+detail::Batch padded_to(detail::Batch b, int64_t frames, int64_t words) {
+  auto pad = [](const torch::Tensor& t, int64_t length) {
+    if (t.size(1) >= length) return t;
+    std::vector<int64_t> shape = t.sizes().vec();
+    shape[1] = length - t.size(1);
+    return torch::cat({t, torch::zeros(shape, t.options())}, 1);
+  };
+  b.features = pad(b.features, frames);
+  b.valid = pad(b.valid, frames);
+  b.contacts = pad(b.contacts, frames);
+  b.words = pad(b.words, words);
+  b.word_valid = pad(b.word_valid, words);
+  return b;
+}
+
 bool contains(const std::vector<std::string>& list, const std::string& x) {
   return std::find(list.begin(), list.end(), x) != list.end();
 }
@@ -120,11 +142,16 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
                   std::shared_ptr<const WordVectors> vectors, const TrainCallback& callback) {
   check(!params.out_dir.empty(), "train: out_dir is required");
   train_params_validate(params);
+  // Data-parallel ranks meet first, so a wrong address fails before minutes of data preparation.
+  std::unique_ptr<detail::ProcessGroup> group;
+  if (params.parallel.world_size > 1) group = std::make_unique<detail::ProcessGroup>(params.parallel, "train");
+  const int world = params.parallel.world_size, rank = params.parallel.rank;
+  const bool writer = rank == 0;  // checkpoints, logs, validation, health
   const detail::LossSettings base_loss_settings = detail::loss_settings_from(params);
   torch::Device device(torch::kCPU);
   if (params.device == "cuda") {
     check(torch::cuda::is_available(), "train: --device cuda requested but this LibTorch has no usable CUDA");
-    device = torch::Device(torch::kCUDA);
+    device = torch::Device(torch::kCUDA, static_cast<c10::DeviceIndex>(params.parallel.local_rank));  // a rank's own GPU
   }
   std::filesystem::create_directories(params.out_dir);
   const std::string model_path = params.out_dir + "/model.sinc";
@@ -239,12 +266,19 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   loss_settings.geometry = &geometry;
   detail::LossSettings validation_settings = loss_settings;  // validation weighs every clip alike
   validation_settings.hard_clip_gamma = 0;
+  validation_settings.hard_frame_gamma = 0;
+  loss_settings.reduce = group.get();  // means over the global batch (validation runs on rank 0 alone)
 
-  std::ofstream log(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
-  if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
+  std::ofstream log;
+  if (writer) {
+    log.open(params.out_dir + "/train.jsonl", resuming ? std::ios::app : std::ios::trunc);
+    if (!log) throw Error(params.out_dir + "/train.jsonl: cannot write training log");
+  }
+  auto write_log = [&](const nlohmann::ordered_json& line) {
+    if (writer) log << line.dump() << "\n" << std::flush;
+  };
   if (resuming)
-    log << nlohmann::ordered_json{{"type", "resume"}, {"step", state.global_step}, {"learning_rate", params.learning_rate}}.dump()
-        << "\n";
+    write_log({{"type", "resume"}, {"step", state.global_step}, {"learning_rate", params.learning_rate}});
   // Also on resume: a continued run may change its flags (focus, losses, augmentation), and the
   // log must say which a stretch of steps was trained with.
   const nlohmann::ordered_json config_line = {
@@ -261,10 +295,29 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_root_path_weight", params.geometric_root_path_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
       {"augment_locomotion", params.augment_locomotion}, {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
-      {"batch_size", params.batch_size}, {"seed", params.seed}};
-  log << config_line.dump() << "\n";
+      {"hard_frame_gamma", params.hard_frame_gamma}, {"batch_size", params.batch_size},
+      {"world_size", world}, {"seed", params.seed}};
+  write_log(config_line);
+  if (group) {
+    // What every rank must share: a rank started with other flags, data or weights would train
+    // another model and average its gradients into this one.
+    nlohmann::ordered_json flags = config_line;
+    flags["init_from"] = initialising;  // a path may differ between machines: the weights are compared below
+    flags["schedule"] = {params.learning_rate, params.weight_decay, params.epochs, params.min_crop_seconds,
+                         params.max_crop_seconds, params.max_val_clips, params.single_only};
+    group->check_same("training flags", detail::text_hash(flags.dump()));
+    group->check_same("model configs", detail::text_hash(model_config_to_text(model.config())));
+    group->check_same("datasets (train clips)", detail::clips_fingerprint(train_clips));
+    if (resuming || initialising) {  // weights from files: every rank must have read the same ones
+      group->check_same("starting weights or resume states (step " + std::to_string(state.global_step) + " here)",
+                        detail::weights_fingerprint(impl.vae->parameters()) ^ static_cast<uint64_t>(state.global_step));
+    } else {
+      group->broadcast_from_rank0(impl.vae->parameters());  // a fresh model: rank 0's initialisation
+    }
+  }
 
   auto save_all = [&]() {
+    if (!writer) return;
     impl.vae->eval();
     model.save(model_path);
     // The config of the model this run trains (a resumed or initialised model's own, e.g. its
@@ -281,14 +334,34 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   const std::vector<int> epoch_clips_base =
       detail::focus_epoch_order(train_clips, params.focus_contents, params.focus_repeat, params.content_floor);
   const int n = static_cast<int>(epoch_clips_base.size());
-  const int64_t steps_per_epoch = (n + params.batch_size - 1) / params.batch_size;
+  // One step takes batch_size clips per rank (a global batch of world x batch_size). An epoch's
+  // last batch with fewer clips than ranks would leave a rank without any: it is skipped.
+  const int64_t global_batch = static_cast<int64_t>(params.batch_size) * world;
+  int64_t steps_per_epoch = (n + global_batch - 1) / global_batch;
+  if (n - (steps_per_epoch - 1) * global_batch < world) --steps_per_epoch;
+  check(steps_per_epoch > 0, "train: " + std::to_string(n) + " clips per epoch are fewer than the " +
+                                 std::to_string(world) + " ranks");
+  if (resuming && state.batch_clips > 0 && state.batch_clips != global_batch) {
+    // Another rank count or batch: continue the epoch after the clips already trained on.
+    const int64_t clips_done = state.step_in_epoch * state.batch_clips;
+    state.step_in_epoch = std::min(steps_per_epoch, clips_done / global_batch);
+    log_message(SINC_LOG_INFO, "train: the resume state was written with " + std::to_string(state.batch_clips) +
+                                   " clips per step, this run takes " + std::to_string(global_batch) +
+                                   ": the epoch continues at step " + std::to_string(state.step_in_epoch));
+  }
+  state.batch_clips = global_batch;
   const detail::HealthProbe probe = detail::health_probe_make(train_clips, config.fps);
   const auto t0 = Clock::now();
   const double elapsed_before = state.elapsed_s;
   auto session_s = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  auto out_of_time = [&]() { return params.max_minutes > 0 && session_s() >= params.max_minutes * 60.0; };
   double last_checkpoint = 0;
   int64_t clips_this_session = 0;
   bool stop = false;
+  // Ranks stop together: a rank's wish to stop (its clock, its callback) is summed with the
+  // gradients of the next step, and every rank stops after the step where the sum is positive.
+  bool stop_asked = false;
+  const std::vector<torch::Tensor> trained_parameters = impl.vae->parameters();
   impl.vae->train();
 
   for (; state.epoch < params.epochs && !stop; ++state.epoch) {
@@ -296,44 +369,71 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     std::mt19937_64 order_rng(mix(params.seed, 0xE0000000ull + state.epoch));
     std::shuffle(order.begin(), order.end(), order_rng);
     LossTerms epoch_sum;
-    int epoch_clips = 0;
+    int64_t epoch_clips = 0;
     for (; state.step_in_epoch < steps_per_epoch; ++state.step_in_epoch, ++state.global_step) {
-      if (params.max_minutes > 0 && session_s() >= params.max_minutes * 60.0) { stop = true; break; }
-      std::mt19937_64 rng(mix(params.seed, static_cast<uint64_t>(state.global_step)));
+      if (!group && out_of_time()) { stop = true; break; }
+      // The step's draws are the same on every rank: its crop length, and each clip's own stream
+      // (its place in the global batch), which also seeds its dropout and posterior noise.
+      const uint64_t step_key = mix(params.seed, static_cast<uint64_t>(state.global_step));
+      std::mt19937_64 step_rng(step_key);
+      const int crop = train_set.draw_crop_frames(step_rng);  // one length per batch: little padding
+      const int64_t begin = state.step_in_epoch * global_batch;
+      const int64_t clips = std::min<int64_t>(n - begin, global_batch);
+      const int64_t lo = begin + clips * rank / world, hi = begin + clips * (rank + 1) / world;  // this rank's shard
       std::vector<detail::Sample> samples;
-      const int64_t begin = state.step_in_epoch * params.batch_size;
-      const int crop = train_set.draw_crop_frames(rng);  // one length per batch: little padding
-      for (int64_t i = begin; i < std::min<int64_t>(n, begin + params.batch_size); ++i)
+      std::vector<uint64_t> noise_seeds;
+      for (int64_t i = lo; i < hi; ++i) {
+        const uint64_t clip_key = mix(step_key, static_cast<uint64_t>(i - begin));
+        std::mt19937_64 rng(clip_key);
         samples.push_back(train_set.make(order[i], rng, norm, crop));
+        noise_seeds.push_back(mix(clip_key, 0x4015Eull));
+      }
       auto batch = detail::collate(samples, *vectors, device);
+      if (group) {
+        auto longest = torch::tensor({batch.valid.size(1), batch.word_valid.size(1)}, torch::kLong);
+        group->max_in_place(longest);
+        batch = padded_to(std::move(batch), longest[0].item<int64_t>(), longest[1].item<int64_t>());
+      }
       optimizer.zero_grad();
-      auto out = detail::compute_loss(*impl.vae, batch, c10::nullopt, loss_settings);
+      detail::LossOutput out;
+      {
+        detail::RowNoiseScope noise(noise_seeds);
+        out = detail::compute_loss(*impl.vae, batch, c10::nullopt, loss_settings);
+      }
+      out.total.backward();
+      if (group) {
+        const LossTerms& t = out.terms;
+        auto extra = torch::tensor({t.total, t.recons_text, t.recons_motion, t.kl_text, t.kl_motion, t.kl_text_motion,
+                                    t.kl_motion_text, t.latent, t.contacts, t.geometric, t.text_latent,
+                                    stop_asked || out_of_time() ? 1.0 : 0.0}, torch::kFloat32);
+        group->average_gradients(trained_parameters, extra);  // the terms become the global batch's
+        auto e = extra.accessor<float, 1>();
+        out.terms = {e[0], e[1], e[2], e[3], e[4], e[5], e[6], e[7], e[8], e[9], e[10]};
+        if (e[11] > 0) stop = true;
+      }
       if (!std::isfinite(out.terms.total))
         throw Error("train: loss is not finite at step " + std::to_string(state.global_step));
-      out.total.backward();
       optimizer.step();
-      accumulate(epoch_sum, out.terms, static_cast<double>(samples.size()));
-      epoch_clips += static_cast<int>(samples.size());
-      clips_this_session += static_cast<int64_t>(samples.size());
+      accumulate(epoch_sum, out.terms, static_cast<double>(clips));
+      epoch_clips += clips;
+      clips_this_session += clips;
       state.elapsed_s = elapsed_before + session_s();
 
       TrainProgress pr;
       pr.epoch = state.epoch; pr.epochs = params.epochs;
       pr.step = state.step_in_epoch + 1; pr.steps_per_epoch = steps_per_epoch;
       pr.elapsed_s = state.elapsed_s;
-      pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
+      pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());  // the whole job's
       const double remaining_steps = static_cast<double>(params.epochs - state.epoch) * steps_per_epoch - pr.step;
-      const double per_step = session_s() / std::max<int64_t>(1, clips_this_session) * params.batch_size;
+      const double per_step = session_s() / std::max<int64_t>(1, clips_this_session) * global_batch;
       pr.eta_s = remaining_steps * per_step;
       if (params.max_minutes > 0) pr.eta_s = std::min(pr.eta_s, params.max_minutes * 60.0 - session_s());
       pr.loss = scaled(epoch_sum, 1.0 / epoch_clips);
-      if (callback && !callback(pr)) stop = true;
+      if (callback && !callback(pr)) (group ? stop_asked : stop) = true;
       if (params.log_every_steps > 0 && state.global_step % params.log_every_steps == 0)
-        log << nlohmann::ordered_json{{"type", "step"}, {"epoch", state.epoch}, {"step", state.global_step},
-                              {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s},
-                              {"loss", terms_json(out.terms)}}.dump()
-            << "\n" << std::flush;
-      if (params.health_every_steps > 0 && (state.global_step + 1) % params.health_every_steps == 0)
+        write_log({{"type", "step"}, {"epoch", state.epoch}, {"step", state.global_step},
+                   {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s}, {"loss", terms_json(out.terms)}});
+      if (writer && params.health_every_steps > 0 && (state.global_step + 1) % params.health_every_steps == 0)
         log << detail::health_json(model, probe, state.global_step + 1) << "\n" << std::flush;
       if (params.checkpoint_minutes > 0 && session_s() - last_checkpoint >= params.checkpoint_minutes * 60.0) {
         ++state.step_in_epoch; ++state.global_step;  // the saved state is "after this step"
@@ -350,17 +450,17 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     pr.steps_per_epoch = steps_per_epoch; pr.elapsed_s = state.elapsed_s; pr.epoch_end = true;
     pr.clips_per_s = clips_this_session / std::max(1e-9, session_s());
     pr.loss = scaled(epoch_sum, epoch_clips ? 1.0 / epoch_clips : 0.0);
-    if (val_set) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
-                                        params.max_val_clips, params.seed, device, validation_settings);
+    if (val_set && writer) pr.val_loss = validate(*impl.vae, *val_set, norm, *vectors, params.batch_size,
+                                                  params.max_val_clips, params.seed, device, validation_settings);
     nlohmann::ordered_json epoch_line = {{"type", "epoch"}, {"epoch", state.epoch}, {"step", state.global_step},
                                  {"elapsed_s", state.elapsed_s}, {"clips_per_s", pr.clips_per_s},
                                  {"train", terms_json(pr.loss)}};
     if (val_set) epoch_line["val"] = terms_json(pr.val_loss);
-    log << epoch_line.dump() << "\n" << std::flush;
+    write_log(epoch_line);
     state.step_in_epoch = 0;
     const int finished = state.epoch;
     ++state.epoch;  // the saved state starts the next epoch
-    if (val_set && pr.val_loss.total < state.best_val) {
+    if (writer && val_set && pr.val_loss.total < state.best_val) {
       state.best_val = pr.val_loss.total;
       if (params.save_best) {
         impl.vae->eval();
@@ -373,7 +473,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       last_checkpoint = session_s();
     }
     state.epoch = finished;
-    if (callback && !callback(pr)) stop = true;
+    if (callback && !callback(pr)) (group ? stop_asked : stop) = true;
   }
   state.elapsed_s = elapsed_before + session_s();
   save_all();

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model_impl.h"
+#include "row_noise.h"
 
 namespace sinc {
 namespace detail {
@@ -39,7 +40,7 @@ torch::Tensor AttentionImpl::forward(const torch::Tensor& query, const torch::Te
     scores = scores.masked_fill(key_valid.logical_not().view({B, 1, 1, Tk}),
                                 -std::numeric_limits<float>::infinity());
   auto attn = torch::softmax(scores, -1);
-  attn = torch::dropout(attn, dropout, is_training());
+  attn = noise_dropout(attn, dropout, is_training());
   auto out = torch::matmul(attn, v).transpose(1, 2).reshape({B, Tq, dim});
   return linear_with(out_proj, out, t);
 }
@@ -52,7 +53,7 @@ torch::Tensor AttentionImpl::single_key(const torch::Tensor& memory, int64_t fra
   // Training: attention dropout on the single weight 1 drops whole heads per query frame, as
   // the full computation does.
   const int64_t B = memory.size(0), hd = dim / heads;
-  auto keep = torch::dropout(torch::ones({B, frames, heads, 1}, memory.options()), dropout, true);
+  auto keep = noise_dropout(torch::ones({B, frames, heads, 1}, memory.options()), dropout, true);
   auto per_frame = (v.view({B, 1, heads, hd}) * keep).view({B, frames, dim});
   return out_proj(per_frame);
 }
@@ -68,9 +69,9 @@ EncoderLayerImpl::EncoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, doubl
 
 torch::Tensor EncoderLayerImpl::forward(torch::Tensor x, const torch::Tensor& valid, const TransposedWeights& t) {
   const bool train = is_training();
-  x = norm1(x + torch::dropout(self_attn->forward(x, x, valid, t), dropout, train));
-  auto h = linear_with(linear2, torch::dropout(torch::gelu(linear_with(linear1, x, t)), dropout, train), t);
-  return norm2(x + torch::dropout(h, dropout, train));
+  x = norm1(x + noise_dropout(self_attn->forward(x, x, valid, t), dropout, train));
+  auto h = linear_with(linear2, noise_dropout(torch::gelu(linear_with(linear1, x, t)), dropout, train), t);
+  return norm2(x + noise_dropout(h, dropout, train));
 }
 
 Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& mu_token,
@@ -81,7 +82,7 @@ Distribution encode_distribution(torch::Tensor x, const torch::Tensor& valid, co
   x = torch::cat({tokens, x}, 1);
   if (positional) {
     x = x + sinusoidal_encoding(x.size(1), d).to(x.device()).unsqueeze(0);
-    x = torch::dropout(x, dropout, training);
+    x = noise_dropout(x, dropout, training);
   }
   auto full_valid = torch::cat({torch::ones({B, 2}, valid.options()), valid}, 1);
   for (auto& layer : *layers) x = layer->as<EncoderLayer>()->forward(x, full_valid, t);
@@ -100,7 +101,7 @@ DecoderLayerImpl::DecoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, doubl
 }
 
 torch::Tensor DecoderLayerImpl::self_block(const torch::Tensor& x, const torch::Tensor& valid) {
-  return norm1(x + torch::dropout(self_attn(x, x, valid), dropout, is_training()));
+  return norm1(x + noise_dropout(self_attn(x, x, valid), dropout, is_training()));
 }
 
 torch::Tensor DecoderLayerImpl::rest(torch::Tensor x, const torch::Tensor& memory, bool fast) {
@@ -110,9 +111,9 @@ torch::Tensor DecoderLayerImpl::rest(torch::Tensor x, const torch::Tensor& memor
     cross = cross_attn->single_key(memory.squeeze(1), x.size(1));
   else
     cross = cross_attn(x, memory, torch::Tensor());
-  x = norm2(x + torch::dropout(cross, dropout, train));
-  auto h = linear2(torch::dropout(torch::gelu(linear1(x)), dropout, train));
-  return norm3(x + torch::dropout(h, dropout, train));
+  x = norm2(x + noise_dropout(cross, dropout, train));
+  auto h = linear2(noise_dropout(torch::gelu(linear1(x)), dropout, train));
+  return norm3(x + noise_dropout(h, dropout, train));
 }
 
 torch::Tensor DecoderLayerImpl::forward(torch::Tensor x, const torch::Tensor& valid,

@@ -45,10 +45,13 @@ int main(int argc, char** argv) {
     if (!exclude_pairs.empty()) p.exclude_pairs = sinc::content_pairs_read(exclude_pairs);
     sinc::Model model = sinc::Model::load(model_path);
     const sinc::Dataset data = sinc::dataset_load(data_path);
-    sinc::train_latent_prior(model, data, p, [](int64_t step, double loss) {
-      if (step % 100 == 0) std::fprintf(stderr, "\rprior step %lld loss %.4f   ", static_cast<long long>(step), loss);
+    const bool writer = p.parallel.rank == 0;  // the other ranks of a parallel job print nothing
+    sinc::train_latent_prior(model, data, p, [&](int64_t step, double loss) {
+      if (writer && step % 100 == 0)
+        std::fprintf(stderr, "\rprior step %lld loss %.4f   ", static_cast<long long>(step), loss);
       return true;
     });
+    if (!writer) return 0;
     std::fprintf(stderr, "\n");
     model.save(out_path);
     std::fprintf(stderr, "wrote %s (%lld parameters)\n", out_path.c_str(), static_cast<long long>(model.parameter_count()));

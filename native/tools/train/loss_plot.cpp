@@ -1,6 +1,7 @@
 #include "loss_plot.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -51,7 +52,7 @@ struct Series {
 // One chart of `series` over steps [0, xmax] in the image band [top, top + height): a log
 // scale with grid lines at 1, 2, 5 x 10^k, or a linear one from 0 with "nice" ticks.
 void draw_panel(sinc::RgbImage& img, int top, int height, double xmax, const std::vector<Series>& series,
-                bool log_scale, const std::string& title) {
+                bool log_scale, const std::string& title, const std::string& x_label = "STEP") {
   const int W = img.width(), L = 60, R = 20, T = top + 30, B = top + height - 40;
   const unsigned ink = 0x202020, grey = 0x707070;
   img.text(L, top + 8, title, ink);
@@ -95,7 +96,7 @@ void draw_panel(sinc::RgbImage& img, int top, int height, double xmax, const std
     const std::string label = short_number(st);
     img.text(static_cast<int>(X(st)) - sinc::RgbImage::text_width(label) / 2, B + 8, label, grey);
   }
-  img.text(W - R - sinc::RgbImage::text_width("STEP"), B + 28, "STEP", ink);
+  img.text(W - R - sinc::RgbImage::text_width(x_label), B + 28, x_label, ink);
   img.line(L, T, L, B, 1, ink);
   img.line(L, B, W - R, B, 1, ink);
   for (const auto& s : series) {
@@ -125,10 +126,17 @@ std::vector<std::pair<double, double>> smoothed(const std::vector<std::pair<doub
 }
 }  // namespace
 
-void write_loss_curve(const std::string& jsonl_path, const std::string& png_path) {
+namespace {
+// The series of one train.jsonl: training loss per logged step (with the run's elapsed seconds),
+// validation loss per epoch, the health lines' thigh swings.
+struct RunLog {
+  std::vector<std::pair<double, double>> train, train_by_time, val, swing_real, swing_recon, swing_text;
+};
+
+RunLog read_run_log(const std::string& jsonl_path) {
   std::ifstream f(jsonl_path);
   if (!f) throw sinc::Error(jsonl_path + ": cannot open training log");
-  std::vector<std::pair<double, double>> train, val, swing_real, swing_recon, swing_text;
+  RunLog run;
   std::string line;
   while (std::getline(f, line)) {
     const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
@@ -137,25 +145,65 @@ void write_loss_curve(const std::string& jsonl_path, const std::string& png_path
     if (!std::isfinite(s)) continue;
     const std::string type = j["type"].get<std::string>();
     if (type == "step") {
-      const double l = number_at(j, {"loss", "total"});
-      if (std::isfinite(l) && l > 0) train.emplace_back(s, l);
+      const double l = number_at(j, {"loss", "total"}), t = number_at(j, {"elapsed_s"});
+      if (std::isfinite(l) && l > 0) {
+        run.train.emplace_back(s, l);
+        if (std::isfinite(t)) run.train_by_time.emplace_back(t, l);
+      }
     } else if (type == "epoch") {
       const double l = number_at(j, {"val", "total"});
-      if (std::isfinite(l) && l > 0) val.emplace_back(s, l);
+      if (std::isfinite(l) && l > 0) run.val.emplace_back(s, l);
     } else if (type == "health") {
       auto add = [&](std::vector<std::pair<double, double>>& to, double v) {
         if (std::isfinite(v)) to.emplace_back(s, v);
       };
-      add(swing_real, number_at(j, {"real", "thigh_swing_deg"}));
-      add(swing_recon, number_at(j, {"reconstructed", "thigh_swing_deg"}));
-      add(swing_text, number_at(j, {"text", "walk forward", "thigh_swing_deg"}));
+      add(run.swing_real, number_at(j, {"real", "thigh_swing_deg"}));
+      add(run.swing_recon, number_at(j, {"reconstructed", "thigh_swing_deg"}));
+      add(run.swing_text, number_at(j, {"text", "walk forward", "thigh_swing_deg"}));
     }
   }
+  return run;
+}
+
+double largest_x(std::initializer_list<const std::vector<std::pair<double, double>>*> series) {
+  double xmax = 1;
+  for (auto* v : series)
+    for (auto [x, y] : *v) xmax = std::max(xmax, x);
+  return xmax;
+}
+}  // namespace
+
+void write_loss_comparison(const std::vector<std::pair<std::string, std::string>>& runs, const std::string& png_path) {
+  static const unsigned colours[] = {0x1F4FA0, 0xD03030, 0x2E8B3A, 0x9A4FB0};
+  std::vector<RunLog> logs;
+  std::vector<std::string> labels;  // the chart's font has capitals only
+  for (const auto& [label, path] : runs) {
+    logs.push_back(read_run_log(path));
+    labels.push_back(label);
+    for (char& ch : labels.back()) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  }
+  std::vector<Series> by_step, by_time;
+  double steps = 1, seconds = 1;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const unsigned c = colours[i % 4];
+    by_step.push_back({smoothed(logs[i].train), c, 2.5 - i * 0.8, false, labels[i].c_str()});
+    by_time.push_back({smoothed(logs[i].train_by_time), c, 2.5, false, labels[i].c_str()});
+    steps = std::max(steps, largest_x({&logs[i].train}));
+    seconds = std::max(seconds, largest_x({&logs[i].train_by_time}));
+  }
+  sinc::RgbImage img(900, 900);
+  draw_panel(img, 0, 450, steps, by_step, true, "TRAINING LOSS (MOVING AVERAGE) BY STEP");
+  draw_panel(img, 450, 450, seconds, by_time, true, "... BY WALL-CLOCK TIME", "SECONDS");
+  img.write_png(png_path);
+}
+
+void write_loss_curve(const std::string& jsonl_path, const std::string& png_path) {
+  const RunLog run = read_run_log(jsonl_path);
+  const auto& [train, train_by_time, val, swing_real, swing_recon, swing_text] = run;
+  (void)train_by_time;
   const int W = 900, H = 860;
   sinc::RgbImage img(W, H);
-  double xmax = 1;
-  for (auto* v : {&train, &val, &swing_text})
-    for (auto [x, y] : *v) xmax = std::max(xmax, x);
+  const double xmax = largest_x({&train, &val, &swing_text});
   draw_panel(img, 0, 500, xmax,
              {{train, 0xA8C4EC, 1, false, "TRAIN"}, {smoothed(train), 0x1F4FA0, 2.5, false, "TRAIN AVG"},
               {val, 0xD03030, 2.5, true, "VAL / EPOCH"}},

@@ -2,7 +2,8 @@
 //   sinc-train --data DATASET --out DIR [--resume] [--init-from M.sinc] [--focus LABEL[:K],...] ...
 //   sinc-train --plot-only --out DIR
 // Progress on stderr; DIR gets model.sinc, model-best.sinc, train.jsonl, config.txt,
-// loss-curve.png and resume.* files.
+// loss-curve.png and resume.* files. Data-parallel: N processes with --world-size N --rank R
+// (or torchrun's environment; scripts/train-parallel.sh), rank 0 writing.
 #include <ATen/Parallel.h>
 
 #include <cmath>
@@ -69,10 +70,16 @@ int main(int argc, char** argv) {
   app.add_option("--geometric-root-path-weight", params.geometric_root_path_weight, "R");
   app.add_option("--hard-clip-gamma", params.hard_clip_gamma,
                  "G: a clip weighs (its reconstruction error / the batch's)^G (0: all alike)");
+  app.add_option("--hard-frame-gamma", params.hard_frame_gamma,
+                 "G: a frame weighs (its error / its clip's)^G on top (0: all alike)");
   app.add_option("--learning-rate", params.learning_rate, "LR")->capture_default_str();
   app.add_option("--checkpoint-minutes", params.checkpoint_minutes, "M between checkpoints")->capture_default_str();
+  app.add_option("--log-every", params.log_every_steps, "N: a train.jsonl line every N steps")->capture_default_str();
   app.add_flag("--resume", params.resume, "continue DIR's run from its resume state");
   app.add_flag("--plot-only", plot_only, "redraw DIR/loss-curve.png from DIR/train.jsonl and stop");
+  std::vector<std::string> compare;
+  sinc_tools::add_list(app, "--compare", compare,
+                       "DIR2,...: with --plot-only, DIR/loss-comparison.png of DIR's run beside these");
   app.add_option("--device", params.device, "cpu|cuda")->capture_default_str();
   if (const int code = sinc_tools::parse(app, argc, argv); code >= 0) return code;
   return sinc_tools::run("sinc-train", [&]() {
@@ -84,6 +91,14 @@ int main(int argc, char** argv) {
     if (plot_only) {
       sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
       std::fprintf(stderr, "wrote %s/loss-curve.png\n", params.out_dir.c_str());
+      if (!compare.empty()) {
+        std::vector<std::pair<std::string, std::string>> runs;
+        runs.emplace_back(std::filesystem::path(params.out_dir).filename().string(), params.out_dir + "/train.jsonl");
+        for (const std::string& dir : compare)
+          runs.emplace_back(std::filesystem::path(dir).filename().string(), dir + "/train.jsonl");
+        sinc_tools::write_loss_comparison(runs, params.out_dir + "/loss-comparison.png");
+        std::fprintf(stderr, "wrote %s/loss-comparison.png\n", params.out_dir.c_str());
+      }
       return 0;
     }
     sinc::ModelConfig config = sinc::model_config_by_name(config_name);
@@ -94,7 +109,9 @@ int main(int argc, char** argv) {
                  data.clips.size(), data.fps, vectors->size());
     std::filesystem::create_directories(params.out_dir);
 
+    const bool writer = params.parallel.rank == 0;  // the other ranks of a parallel job print nothing
     auto callback = [&](const sinc::TrainProgress& p) {
+      if (!writer) return true;
       if (p.epoch_end) {
         std::fprintf(stderr, "\repoch %d done: train %.4f (recons text %.4f motion %.4f)  val %.4f (recons text %.4f)  %.1f clips/s  %s elapsed\n",
                      p.epoch + 1, p.loss.total, p.loss.recons_text, p.loss.recons_motion, p.val_loss.total,
@@ -111,6 +128,7 @@ int main(int argc, char** argv) {
       return true;
     };
     sinc::Model model = sinc::train_model(data, config, params, vectors, callback);
+    if (!writer) return 0;
     std::fprintf(stderr, "\nsaved %s/model.sinc (%lld parameters)\n", params.out_dir.c_str(),
                  static_cast<long long>(model.parameter_count()));
     sinc_tools::write_loss_curve(params.out_dir + "/train.jsonl", params.out_dir + "/loss-curve.png");
