@@ -134,13 +134,20 @@ def object_name(text: str, index: int, count: int) -> str:
     return base if count == 1 else f"{base} #{index + 1}"
 
 
-def add_motions(context, motions, text: str, *, spacing: float = 1.5, with_mesh: bool = True):
+def add_motions(context, motions, text: str, *, spacing: float = 1.5, with_mesh: bool = True,
+                frame_start: int | None = None, set_scene_timing: bool = False):
     """Creates one keyed armature per motion, side by side along X, in a new collection named
-    after the text; sets the scene fps and frame range. On any error nothing stays behind.
+    after the text, keyed from frame_start (None: the playhead). The scene's frame rate and range
+    stay as they are: the motions are resampled to the scene's rate (changing a scene's rate would
+    retime all its other animation); with set_scene_timing the motions keep their own rate and the
+    scene takes it and their range. On any error nothing stays behind.
 
     Returns the armature objects."""
     from . import keyframes
     scene = context.scene
+    start = scene.frame_current if frame_start is None else int(frame_start)
+    if not set_scene_timing:
+        motions = [keyframes.at_rate(m, keyframes.scene_rate(scene)) for m in motions]
     collection = bpy.data.collections.new(object_name(text, 0, 1))
     scene.collection.children.link(collection)
     created, armatures = [], []
@@ -152,10 +159,10 @@ def add_motions(context, motions, text: str, *, spacing: float = 1.5, with_mesh:
             created.extend(objs)
             obj["sinc_text"] = text
             obj["sinc_fps"] = float(motion.fps)
-            keyframes.write_motion(obj, motion, action_name=f"{name}_action")
+            keyframes.write_motion(obj, motion, action_name=f"{name}_action", frame_start=start)
             armatures.append(obj)
-        if motions:
-            keyframes.set_scene_timing(scene, motions[0].fps, max(m.frames for m in motions))
+        if motions and set_scene_timing:
+            keyframes.set_scene_timing(scene, motions[0].fps, max(m.frames for m in motions), start)
     except Exception:
         remove_objects(created)
         bpy.data.collections.remove(collection)

@@ -34,6 +34,9 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--model", default=None, help="model checkpoint (default: the shipped model)")
     p.add_argument("--no-foot-lock", action="store_true", help="the model's raw legs (no foot-contact clean-up)")
     p.add_argument("--spacing", type=float, default=1.5)
+    p.add_argument("--keep-scene-timing", action="store_true",
+                   help="resample to the scene's frame rate and key from its current frame (default: the new "
+                        "scene takes the motion's rate and range)")
     p.add_argument("--out", required=True, help="the .blend to write")
     p.add_argument("--npz", help="also write AMASS .npz")
     p.add_argument("--bvh", help="also write BVH")
@@ -181,7 +184,10 @@ def run(args: argparse.Namespace) -> None:
                                                     seed=args.seed, method=args.method, model_path=args.model,
                                                     foot_lock=not args.no_foot_lock)
     t1 = time.perf_counter()
-    armatures = armature.add_motions(context, motions, text, spacing=args.spacing)
+    # The batch makes its own scene: by default it takes the motion's rate and range.
+    armatures = armature.add_motions(context, motions, text, spacing=args.spacing,
+                                     frame_start=None if args.keep_scene_timing else 1,
+                                     set_scene_timing=not args.keep_scene_timing)
     t2 = time.perf_counter()
     print(f"sinc batch: {len(motions)} motion(s) '{text}' ({motions[0].frames} frames at {motions[0].fps:g} fps); "
           f"motion {t1 - t0:.2f} s, scene {t2 - t1:.2f} s")

@@ -137,6 +137,37 @@ def read_motion(obj, fps: float):
     return sinc.motion_from_armature_channels(quaternions, root_location, fps, 24)
 
 
+def scene_rate(scene) -> float:
+    """The scene's frame rate (fractional rates such as 29.97 through fps_base)."""
+    return scene.render.fps / scene.render.fps_base
+
+
+def at_rate(motion, fps: float):
+    """The motion at `fps` with as many frames as its length asks (frames / fps seconds, so 5 s
+    at 24 fps is 120 frames): frame k is the pose at k / fps, the last pose held past the end."""
+    import sinc
+    if abs(motion.fps - fps) < 1e-9:
+        return motion
+    out = motion.resample(fps)
+    want = max(1, int(round(motion.frames * fps / motion.fps)))
+    if out.frames > want:
+        return out.slice(0, want)
+    if out.frames < want:
+        extra = want - out.frames
+        poses, trans = np.asarray(out.poses), np.asarray(out.trans)
+        out = sinc.Motion(np.concatenate([poses, np.repeat(poses[-1:], extra, axis=0)]),
+                          np.concatenate([trans, np.repeat(trans[-1:], extra, axis=0)]), fps)
+    return out
+
+
+def first_frame(obj) -> int:
+    """The frame of an SMPL armature's first key (where its motion starts)."""
+    import sinc
+    fcurves = fcurves_of(obj)
+    fc = None if fcurves is None else next((f for f in fcurves if f.data_path == quat_path(sinc.JOINT_NAMES[0])), None)
+    return int(round(fc.keyframe_points[0].co[0])) if fc is not None and len(fc.keyframe_points) else 1
+
+
 def set_scene_timing(scene, fps: float, frames: int, frame_start: int = 1) -> None:
     """Scene fps (non-integer rates through fps_base) and frame range for a motion."""
     rate = max(1, round(fps))

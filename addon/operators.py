@@ -8,7 +8,7 @@ import threading
 import time
 
 import bpy
-from bpy.props import EnumProperty, FloatProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 from . import prefs
@@ -39,6 +39,13 @@ def generate_settings(context) -> dict:
                 threads=(p.threads if p else None))
 
 
+def placement(context) -> dict:
+    """Where the panel puts a result in time, as keywords of armature.add_motions: from the
+    playhead (or its Start frame), at the scene's frame rate unless "Set scene timing" is on."""
+    s = context.scene.sinc
+    return dict(frame_start=None if s.use_playhead else s.start_frame, set_scene_timing=s.use_scene_timing)
+
+
 def run_generation(settings: dict):
     """(text, motions) for generate_settings()'s keywords: a timeline or simultaneous actions."""
     from . import generation
@@ -63,19 +70,24 @@ def unknown_words_warning(motions):
     return "SINC: " + " | ".join(parts) if parts else None
 
 
-def generate_to_scene(context, *, spacing=1.5, with_mesh=True, report=None, **settings):
-    """Generates and adds one keyed SMPL armature per sample. Returns the armatures.
-    report(levels, message), e.g. an operator's, gets the unknown-words warning."""
+def generate_to_scene(context, *, spacing=1.5, with_mesh=True, report=None, frame_start=None,
+                      set_scene_timing=False, **settings):
+    """Generates and adds one keyed SMPL armature per sample (placed as armature.add_motions
+    says). Returns the armatures. report(levels, message), e.g. an operator's, gets the
+    unknown-words warning."""
     from . import armature
     text, motions = run_generation(settings)
     warning = unknown_words_warning(motions)
     if warning and report:
         report({'WARNING'}, warning)
-    return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh)
+    return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh,
+                                frame_start=frame_start, set_scene_timing=set_scene_timing)
 
 
-def import_to_scene(context, filepath: str, *, fps: float = 0.0, with_mesh: bool = True):
-    """Loads a motion file (.npz, .bvh, .amc) onto a new SMPL armature. Returns the armature."""
+def import_to_scene(context, filepath: str, *, fps: float = 0.0, with_mesh: bool = True, frame_start=None,
+                    set_scene_timing: bool = False):
+    """Loads a motion file (.npz, .bvh, .amc) onto a new SMPL armature (placed as
+    armature.add_motions says). Returns the armature."""
     import os
     import sinc
     from . import armature
@@ -92,7 +104,8 @@ def import_to_scene(context, filepath: str, *, fps: float = 0.0, with_mesh: bool
     else:
         raise sinc.SincError(f"{path}: unsupported motion file (use .npz, .bvh or .amc)")
     name = os.path.splitext(os.path.basename(path))[0]
-    return armature.add_motions(context, [motion], name, with_mesh=with_mesh)[0]
+    return armature.add_motions(context, [motion], name, with_mesh=with_mesh, frame_start=frame_start,
+                                set_scene_timing=set_scene_timing)[0]
 
 
 def compose_to_scene(context, base, overlay, parts_base, parts_overlay, *, with_mesh=True):
@@ -107,7 +120,9 @@ def compose_to_scene(context, base, overlay, parts_base, parts_overlay, *, with_
     named = lambda flags: {n: bool(v) for n, v in zip(sinc.PART_NAMES, flags)}  # noqa: E731
     result = sinc.compose(motion_a, motion_b, named(parts_base), named(parts_overlay))
     text = f"{base.get('sinc_text', base.name)} + {overlay.get('sinc_text', overlay.name)}"
-    return armature.add_motions(context, [result], text, with_mesh=with_mesh)[0]
+    # Where the base starts, at the rate it was keyed at (its sinc_fps: no resampling).
+    return armature.add_motions(context, [result], text, with_mesh=with_mesh, frame_start=keyframes.first_frame(base),
+                                set_scene_timing=False)[0]
 
 
 def export_armature(context, obj, filepath: str, file_format: str) -> str:
@@ -223,7 +238,8 @@ class SINC_OT_generate(bpy.types.Operator):
     def execute(self, context):
         s = context.scene.sinc
         return _reported(self, lambda: generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin,
-                                                         report=self.report, **generate_settings(context)),
+                                                         report=self.report, **placement(context),
+                                                         **generate_settings(context)),
                          lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
 
     def invoke(self, context, event):
@@ -280,7 +296,8 @@ class SINC_OT_generate(bpy.types.Operator):
             self.report({'WARNING'}, warning)
         s = context.scene.sinc
         try:
-            armature.add_motions(context, motions, text, spacing=s.spacing, with_mesh=s.use_mannequin)
+            armature.add_motions(context, motions, text, spacing=s.spacing, with_mesh=s.use_mannequin,
+                                 **placement(context))
         except Exception as exc:  # noqa: BLE001 - add_motions already cleaned up
             self.report({'ERROR'}, _error_text(exc))
             return {'CANCELLED'}
@@ -295,12 +312,18 @@ class SINC_OT_import_motion(bpy.types.Operator, ImportHelper):
     bl_options = {'REGISTER', 'UNDO'}
 
     filter_glob: StringProperty(default="*.npz;*.bvh;*.amc", options={'HIDDEN'})
-    fps: FloatProperty(name="Frame rate", description="Resample to this rate (0 keeps the file's)",
+    fps: FloatProperty(name="Frame rate", description="Read the file at this rate (0 keeps the file's)",
                        default=0.0, min=0.0, max=240.0)
+    # As Blender's own BVH importer (update_scene_fps / update_scene_duration, off by default).
+    use_scene_timing: BoolProperty(name="Set scene frame rate and range",
+                                   description="The scene takes the motion's frame rate and range (off: the motion "
+                                               "is resampled to the scene's rate and keyed from the playhead)",
+                                   default=False)
 
     def execute(self, context):
         return _reported(self, lambda: import_to_scene(context, self.filepath, fps=self.fps,
-                                                       with_mesh=context.scene.sinc.use_mannequin),
+                                                       with_mesh=context.scene.sinc.use_mannequin,
+                                                       set_scene_timing=self.use_scene_timing),
                          lambda obj: f"SINC: imported '{obj.name}'")
 
 

@@ -109,6 +109,12 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         layout.prop(s, "spacing")
         layout.prop(s, "use_foot_lock")
         layout.prop(s, "use_mannequin")
+        row = layout.row(align=True)
+        row.prop(s, "use_playhead")
+        sub = row.row(align=True)
+        sub.enabled = not s.use_playhead
+        sub.prop(s, "start_frame", text="")
+        layout.prop(s, "use_scene_timing")
         layout.operator("sinc.generate", icon='PLAY')
         layout.operator("sinc.import_motion", icon='IMPORT')
 

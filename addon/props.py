@@ -117,6 +117,17 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                                 default=True)
     use_mannequin: BoolProperty(name="Mannequin", description="Add a skinned mannequin mesh coloured by body part",
                                 default=True)
+    # Where a result lands in time. The scene's own rate and range stay unless the user asks:
+    # changing a scene's frame rate retimes all of its other animation.
+    use_playhead: BoolProperty(name="Start at playhead", description="Key the motion from the current frame "
+                                                                     "(off: from Start frame)", default=True)
+    start_frame: IntProperty(name="Start frame", description="First keyed frame when not starting at the playhead",
+                             default=1)
+    use_scene_timing: BoolProperty(name="Set scene frame rate and range",
+                                   description="The scene takes the motion's frame rate (20 fps) and its frame range "
+                                               "(off: the motion is resampled to the scene's rate and the scene's "
+                                               "rate and range stay as they are)",
+                                   default=False)
     # Compose panel
     armature_a: PointerProperty(name="Base", description="SMPL armature that provides the base motion",
                                 type=bpy.types.Object, poll=_is_smpl_armature, update=_on_armature_a)

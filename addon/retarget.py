@@ -64,7 +64,8 @@ def retarget_to_armature(context, source, target, overrides=None):
     for name in names:
         target.pose.bones[name].rotation_mode = 'QUATERNION'
     action = keyframes.write_channels(target, quaternions, result["root_location"].astype(np.float32), names,
-                                      action_name=f"{target.name}_{source.get('sinc_text', source.name)}"[:63])
+                                      action_name=f"{target.name}_{source.get('sinc_text', source.name)}"[:63],
+                                      frame_start=keyframes.first_frame(source))
     target["sinc_retarget_map"] = result["map"]
     return action, result
 

@@ -40,6 +40,9 @@ def addon():
     bpy.ops.wm.read_factory_settings(use_empty=False)
     module = addon_utils.enable(ADDON, default_set=True, handle_error=None)
     assert module is not None, "the add-on failed to enable"
+    # A scene at the model's 20 fps: keyed frames compare one to one with the model's (the tests
+    # of other scene rates set theirs).
+    bpy.context.scene.render.fps, bpy.context.scene.render.fps_base = 20, 1.0
     yield module
     addon_utils.disable(ADDON, default_set=True)
 

@@ -83,9 +83,9 @@ def test_fcurves_hold_the_native_channels(addon, bandai_bvh):
     # quaternions are sign-continuous: no frame-to-frame flip through the long way round
     q = quats.astype(np.float64)
     assert (np.einsum("tbi,tbi->tb", q[1:], q[:-1]) >= 0).all()
-    scene = bpy.context.scene
+    scene = bpy.context.scene  # a 20 fps scene keeps its rate and its own range (1-250)
     assert scene.render.fps / scene.render.fps_base == pytest.approx(20.0)
-    assert (scene.frame_start, scene.frame_end) == (1, motion.frames)
+    assert (scene.frame_start, scene.frame_end) == (1, 250)
 
 
 def test_native_forward_kinematics_equals_blender_bone_heads(addon, bandai_bvh):
@@ -268,7 +268,9 @@ def test_timeline_generates_one_armature_spanning_the_tracks(addon, model_path):
     assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
     (obj,) = _armatures()
     scene = bpy.context.scene
-    assert scene.frame_end - scene.frame_start + 1 == 80  # 4 s at the model's 20 fps
+    import importlib
+    pelvis = importlib.import_module(addon.__name__ + ".keyframes").fcurves_of(obj)[0]
+    assert len(pelvis.keyframe_points) == 80  # 4 s at the scene's (the model's) 20 fps
     expected = sinc.generate_timeline([{"text": "walk forward", "start": 0, "end": 4, "track": 0},
                                        {"text": "wave with the right hand", "start": 1, "end": 3, "track": 1}],
                                       seed=2)[0]
@@ -296,3 +298,60 @@ def test_unknown_words_are_a_warning_and_no_known_word_an_error(addon, model_pat
     with pytest.raises(RuntimeError, match="no word is known"):
         bpy.ops.sinc.generate()
     assert scene_snapshot() == before
+
+
+def test_generate_fits_the_animators_scene_and_leaves_its_timing(addon, model_path):
+    """A 24 fps scene (frames 1001-1240, playhead 1010) with another animated object: Generate
+    for 5 s keys the motion from the playhead at the scene's rate (120 frames) and changes
+    neither the scene's rate and range nor the other object's keys."""
+    import importlib
+    keyframes = importlib.import_module(addon.__name__ + ".keyframes")
+    scene = bpy.context.scene
+    scene.render.fps, scene.render.fps_base = 24, 1.0
+    scene.frame_start, scene.frame_end = 1001, 1240
+    scene.frame_set(1010)
+    cube = bpy.data.objects["Cube"]
+    for frame, x in ((1001, 0.0), (1100, 2.0), (1240, -1.0)):
+        cube.location.x = x
+        cube.keyframe_insert("location", index=0, frame=frame)
+    cube_keys = [tuple(k.co) for k in cube.animation_data.action.fcurves[0].keyframe_points]
+    bpy.ops.sinc.action_add(text="walk forward")
+    s = scene.sinc
+    s.seconds, s.samples = 5.0, 1
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    assert (scene.render.fps, scene.render.fps_base, scene.frame_start, scene.frame_end) == (24, 1.0, 1001, 1240)
+    assert scene.frame_current == 1010
+    assert [tuple(k.co) for k in cube.animation_data.action.fcurves[0].keyframe_points] == cube_keys
+    arm = _armatures()[0]
+    pelvis = next(fc for fc in keyframes.fcurves_of(arm) if fc.data_path == keyframes.quat_path(sinc.JOINT_NAMES[0]))
+    frames = [k.co[0] for k in pelvis.keyframe_points]
+    assert frames[0] == 1010 and len(frames) == 120 and frames[-1] == 1129
+    assert arm["sinc_fps"] == 24.0
+    # Its joints are the model's 20 fps motion at 24 fps (frame k at k / 24 s).
+    motion = sinc.generate(["walk forward"], seconds=5.0)[0]
+    expected = keyframes.at_rate(motion, 24.0)
+    assert expected.frames == 120
+    for k in (0, 37, 119):
+        scene.frame_set(1010 + k)
+        np.testing.assert_allclose(_bone_heads(arm)[:22], expected.joints(22)[k], atol=1e-3)
+    # The same sample read at 20 fps differs: the resampling is real (a frame at 1/24 s steps).
+    assert np.abs(expected.joints(22)[37] - motion.joints(22)[37]).max() > 1e-3
+    # Asked for, the scene takes the motion's own rate and range, from a chosen start frame.
+    s.use_scene_timing, s.use_playhead, s.start_frame = True, False, 5
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    assert (scene.render.fps, scene.frame_start, scene.frame_end) == (20, 5, 104)
+
+
+@pytest.mark.parametrize("rate", [25.0, 30000 / 1001, 60.0])
+def test_motions_land_at_any_scene_rate(addon, bandai_bvh, rate):
+    import importlib
+    keyframes = importlib.import_module(addon.__name__ + ".keyframes")
+    scene = bpy.context.scene
+    scene.render.fps = round(rate)
+    scene.render.fps_base = round(rate) / rate
+    obj = _ops(addon).import_to_scene(bpy.context, bandai_bvh, fps=20)
+    source = sinc.load_bvh(bandai_bvh, fps=20)
+    back = keyframes.read_motion(obj, keyframes.scene_rate(scene))
+    assert back.frames == round(source.frames * rate / 20)
+    np.testing.assert_allclose(back.joints(22), keyframes.at_rate(source, rate).joints(22), atol=1e-5)
+    assert abs(keyframes.scene_rate(scene) - rate) < 1e-5  # the scene kept its rate (fps_base is a float32)
