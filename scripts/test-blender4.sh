@@ -40,6 +40,7 @@ module=$(cd "$HERE/python/sinc" && ls _native.cpython-313-*.so)
 say "built python/sinc/$module"
 
 say "tier 1: tests/blender on Blender 4.3"
+in_root "rm -rf /tmp/sinc-home /tmp/sinc-ext"  # a previous run's installed extension would shadow the source tree
 in_root "cd /src && SINC_DATA_CACHE=/src/build/data-cache bash scripts/run-blender-tests.sh $*" ||
   { echo "test-blender4: FAILED: in-Blender tests on 4.3" >&2; exit 1; }
 
