@@ -32,14 +32,16 @@ done
 trap 'kill "${pids[@]}" 2>/dev/null; exit 130' INT TERM
 
 status=0
-remaining=$ranks
-while ((remaining > 0)); do
-  wait -n -p done_pid "${pids[@]}"
+running=("${pids[@]}")
+while ((${#running[@]} > 0)); do
+  wait -n -p done_pid "${running[@]}"
   code=$?
-  remaining=$((remaining - 1))
+  left=()
+  for p in "${running[@]}"; do [[ $p == "$done_pid" ]] || left+=("$p"); done
+  running=("${left[@]}")
   if ((code != 0 && status == 0)); then
     status=$code
-    for p in "${pids[@]}"; do [[ $p == "$done_pid" ]] || kill "$p" 2>/dev/null; done
+    for p in "${running[@]}"; do kill "$p" 2>/dev/null; done
   fi
 done
 exit $status
