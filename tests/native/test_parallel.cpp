@@ -18,17 +18,14 @@
 #include "sinc/error.h"
 #include "model/model_impl.h"
 #include "sinc/model.h"
+#include "test_support.h"
 #include "tiny_model.h"
 
 namespace {
 using namespace sinc_test_tiny;
 
-std::string temp_dir(const std::string& name) {
-  auto p = std::filesystem::temp_directory_path() / ("sinc-test-parallel-" + name + "-" + std::to_string(getpid()));
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p.string();
-}
+// A fresh folder per test (sinc_test::scratch_dir: per process).
+std::string temp_dir(const std::string& name) { return sinc_test::scratch_dir("parallel_" + name).string(); }
 
 int free_port() {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);

@@ -93,13 +93,13 @@ void validate_params(const PriorTrainParams& p) {
   check(p.focus_repeat >= 1 && p.focus_repeat <= 100, "train_latent_prior: focus_repeat must be in [1, 100]");
   check(p.content_floor >= 0 && p.content_floor <= 100000, "train_latent_prior: content_floor must be in [0, 100000]");
   check(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60, "train_latent_prior: loop_gaits_seconds must be in [0, 60]");
+  parallel_params_validate(p.parallel);
 }
 }  // namespace
 
 void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParams& p,
                         const std::function<bool(int64_t, double)>& progress) {
   validate_params(p);
-  parallel_params_validate(p.parallel);
   std::unique_ptr<detail::ProcessGroup> group;  // data-parallel ranks (sinc/parallel.h)
   if (p.parallel.world_size > 1) group = std::make_unique<detail::ProcessGroup>(p.parallel, "train_latent_prior");
   const int world = p.parallel.world_size, rank = p.parallel.rank;
@@ -133,12 +133,17 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat, p.content_floor);
   const auto t0 = Clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  // The run's flags: logged by rank 0, and what every rank of a parallel job must share.
+  const nlohmann::ordered_json flags = {
+      {"hidden", p.hidden}, {"blocks", p.blocks}, {"sample_steps", p.sample_steps}, {"guidance", p.guidance},
+      {"passes", p.passes}, {"steps", p.steps}, {"batch_size", p.batch_size}, {"learning_rate", p.learning_rate},
+      {"p_unconditional", p.p_unconditional}, {"max_minutes", p.max_minutes}, {"min_crop_seconds", p.min_crop_seconds},
+      {"max_crop_seconds", p.max_crop_seconds}, {"crop_from_start", p.crop_from_start}, {"p_synthetic", p.p_synthetic},
+      {"random_compose", p.random_compose}, {"focus_contents", p.focus_contents}, {"focus_repeat", p.focus_repeat},
+      {"content_floor", p.content_floor}, {"augment_locomotion", p.augment_locomotion},
+      {"loop_gaits_seconds", p.loop_gaits_seconds}, {"straight_jogs", p.straight_jogs}, {"world_size", world},
+      {"seed", p.seed}};
   if (group) {
-    nlohmann::ordered_json flags = {p.hidden, p.blocks, p.sample_steps, p.guidance, p.passes, p.steps, p.batch_size,
-                                    p.learning_rate, p.p_unconditional, p.max_minutes, p.min_crop_seconds,
-                                    p.max_crop_seconds, p.crop_from_start, p.p_synthetic, p.random_compose,
-                                    p.focus_contents, p.focus_repeat, p.content_floor, p.augment_locomotion,
-                                    p.loop_gaits_seconds, p.straight_jogs, p.seed};
     group->check_same("prior training flags", detail::text_hash(flags.dump()));
     group->check_same("VAEs (model files)", detail::weights_fingerprint(impl.vae->parameters()) ^
                                                   detail::text_hash(model_config_to_text(impl.config)));
@@ -171,16 +176,12 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   if (writer && !p.log_path.empty()) {
     log.open(p.log_path, std::ios::trunc);
     if (!log) throw Error(p.log_path + ": cannot write prior training log");
-    log << nlohmann::ordered_json{{"type", "prior_config"}, {"hidden", p.hidden}, {"blocks", p.blocks},
-                                  {"passes", p.passes}, {"pool", pool.size()}, {"val_pool", val_pool.size()},
-                                  {"steps", p.steps}, {"batch_size", p.batch_size}, {"learning_rate", p.learning_rate},
-                                  {"p_unconditional", p.p_unconditional}, {"p_synthetic", p.p_synthetic},
-                                  {"random_compose", p.random_compose}, {"straight_jogs", p.straight_jogs},
-                                  {"crop_from_start", p.crop_from_start}, {"focus_contents", p.focus_contents},
-                                  {"content_floor", p.content_floor}, {"world_size", world}, {"seed", p.seed},
-                                  {"pool_s", elapsed()}}
-               .dump()
-        << "\n";
+    nlohmann::ordered_json line = {{"type", "prior_config"}};
+    line.update(flags);
+    line["pool"] = pool.size();
+    line["val_pool"] = val_pool.size();
+    line["pool_s"] = elapsed();
+    log << line.dump() << "\n";
   }
   at::Generator gen = at::detail::createCPUGenerator(p.seed + 2);
   prior->train();
