@@ -4,16 +4,12 @@
 #include "sinc/gait.h"
 #include "sinc/locomotion_augment.h"
 #include "sinc/metrics.h"
+#include "sinc/skeleton.h"
 
 namespace sinc_py {
 
 void bind_gait(py::module_& mod) {
-  mod.def("gait_figures", [](const sinc::Motion& m) {
-    sinc::GaitFigures g;
-    {
-      py::gil_scoped_release release;
-      g = sinc::gait_figures(sinc::joint_track_from_motion(m));
-    }
+  auto figures_dict = [](const sinc::GaitFigures& g) {
     py::dict d;
     d["stance_slip"] = g.stance_slip;
     d["cadence"] = g.cadence;
@@ -24,9 +20,33 @@ void bind_gait(py::module_& mod) {
     d["moving_frames"] = g.moving_frames;
     d["seconds"] = g.seconds;
     return d;
+  };
+  mod.def("gait_figures", [figures_dict](const sinc::Motion& m) {
+    sinc::GaitFigures g;
+    {
+      py::gil_scoped_release release;
+      g = sinc::gait_figures(sinc::joint_track_from_motion(m));
+    }
+    return figures_dict(g);
   }, py::arg("motion"),
      "Do the legs step? stance_slip (lower ankle speed / pelvis speed while moving, median; ~0 planted,\n"
      "1 gliding, nan when never moving), cadence (steps/s), thigh_swing_deg, travel_along_facing_m, turn_deg.");
+  mod.def("gait_figures", [figures_dict](const py::object& joints, double fps) {
+    const auto a = require_array<double>(joints, "joints", {-1, sinc::kNumBodyJoints, 3});
+    sinc::JointTrack t;
+    t.fps = fps;
+    t.frames = static_cast<int>(a.shape(0));
+    t.joints = sinc::kNumBodyJoints;
+    for (py::ssize_t i = 0; i < a.shape(0) * sinc::kNumBodyJoints; ++i)
+      t.xyz.emplace_back(a.data()[i * 3], a.data()[i * 3 + 1], a.data()[i * 3 + 2]);
+    sinc::GaitFigures g;
+    {
+      py::gil_scoped_release release;
+      g = sinc::gait_figures(t);
+    }
+    return figures_dict(g);
+  }, py::arg("joints"), py::arg("fps"),
+     "The same figures for world joint positions (T, 22, 3), SMPL order, Z up, e.g. a retargeted rig's bones.");
   mod.def("facing_headings", [](const sinc::Motion& m) {
     std::vector<double> h(static_cast<size_t>(m.frames()));
     {

@@ -31,6 +31,7 @@ SINC_BIND(bind_dataset);
 SINC_BIND(bind_model);
 SINC_BIND(bind_timeline);
 SINC_BIND(bind_rig_retarget);
+SINC_BIND(bind_character);
 }  // namespace sinc_py
 
 PYBIND11_MODULE(_native, m) {
@@ -59,4 +60,5 @@ PYBIND11_MODULE(_native, m) {
   bind_model(m);
   bind_timeline(m);
   bind_rig_retarget(m);
+  bind_character(m);
 }

@@ -150,7 +150,13 @@ TEST(RigRetarget, LongerLegsScaleTheRootAndKeepTheFeetDown) {
   const RigMotion r = retarget_to_rig(walk, rig, map);
   EXPECT_NEAR(r.scale, 1.3, 0.01);
   const RigRetargetQuality q = rig_retarget_quality(walk, rig, map, r);
-  EXPECT_LT(q.mean_angle_deg, 0.1);
+  // The leg fit turns the legs a little (the hips keep SMPL's width, the reach is scaled 1.3);
+  // without it every bone points exactly where SMPL's does.
+  EXPECT_LT(q.mean_angle_deg, 1.0);
+  RigRetargetOptions directions_only;
+  directions_only.leg_ik = false;
+  const RigMotion pure = retarget_to_rig(walk, rig, map, directions_only);
+  EXPECT_LT(rig_retarget_quality(walk, rig, map, pure).mean_angle_deg, 0.1);
   // Feet on the rig's floor as the SMPL feet are on theirs (scaled): within 2 cm on average,
   // and never more than 5 cm below it.
   EXPECT_NEAR(q.mean_lowest_foot, q.smpl_mean_lowest_foot, 0.02);
@@ -167,6 +173,10 @@ TEST(RigRetarget, NamingSchemesAreDetectedAndGapsNamed) {
                          "DEF-spine.002", "DEF-foot.L", "DEF-foot.R", "DEF-spine.003", "DEF-toe.L", "DEF-toe.R",
                          "DEF-spine.004", "DEF-shoulder.L", "DEF-shoulder.R", "DEF-spine.006", "DEF-upper_arm.L",
                          "DEF-upper_arm.R", "DEF-forearm.L", "DEF-forearm.R", "DEF-hand.L", "DEF-hand.R"}},
+      {"rigify-game", {"DEF-hips", "DEF-thigh.L", "DEF-thigh.R", "DEF-spine.001", "DEF-shin.L", "DEF-shin.R",
+                       "DEF-spine.002", "DEF-foot.L", "DEF-foot.R", "DEF-spine.003", "DEF-toe.L", "DEF-toe.R",
+                       "DEF-neck", "DEF-shoulder.L", "DEF-shoulder.R", "DEF-head", "DEF-upper_arm.L",
+                       "DEF-upper_arm.R", "DEF-forearm.L", "DEF-forearm.R", "DEF-hand.L", "DEF-hand.R"}},
   };
   for (const auto& [name, bones] : schemes) EXPECT_EQ(detect_rig_map(other_rig(bones)).name, name);
   // Case and namespace do not matter.

@@ -19,9 +19,10 @@
 //    times its rest inverse and R_b the bone's rest frame; so b points where SMPL's bone points.
 //  - unmapped bones (twist, finger, extra spine bones) follow their parent rigidly.
 //  - pose rotation (Blender's matrix_basis) = R_b^T R_p W_p^T W_b (p: the parent).
-//  - the pelvis bone's head: its rest head + scale F (p(t) - p_rest), scale = rig leg length /
-//    SMPL leg length (hip -> knee -> ankle), p_rest = SMPL's standing pelvis; so the feet of a
-//    rig with other proportions stay on its floor.
+//  - the pelvis bone's head is placed so that the rig's hip centre c follows SMPL's: its rest
+//    value + scale F (c_smpl(t) - c_rest), scale = rig leg length / SMPL leg length (hip -> knee
+//    -> ankle), c_rest = SMPL's standing hip centre; so the feet of a rig with other proportions,
+//    or with its pelvis bone's head elsewhere than SMPL's pelvis joint, stay on its floor.
 #pragma once
 #include <array>
 #include <string>
@@ -90,9 +91,18 @@ struct RigMotion {
   double facing_deg = 0.0;            // F: the rig's rest facing relative to SMPL's
 };
 
+struct RigRetargetOptions {
+  // Re-aim each thigh and shin so the rig's ankle sits where SMPL's is relative to its hip
+  // (scaled by the leg ratio): with other thigh / shin proportions than SMPL's, pure bone
+  // directions move a planted foot as the knee bends (measured on the mannequin: stance slip
+  // +0.06 in circles, docs/RETARGET.md). Costs the thigh and shin a few degrees of direction.
+  bool leg_ik = true;
+};
+
 // Throws sinc::Error for a rig with no bones, parents out of order, bones of zero length in the
 // map, or a map naming bones the rig lacks.
-RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& map);
+RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& map,
+                          const RigRetargetOptions& options = RigRetargetOptions());
 
 // Rig forward kinematics of pose channels: world heads (frames * bones) and frames.
 struct RigPose {
@@ -100,6 +110,8 @@ struct RigPose {
   std::vector<Mat3> frames;
 };
 RigPose rig_pose(const Rig& rig, const RigMotion& channels);
+// The rest pose in the same terms (one frame): world heads and orthonormal rest frames.
+RigPose rig_rest_pose(const Rig& rig);
 
 struct RigRetargetQuality {
   int bones_compared = 0;           // mapped bones with a mapped direction child

@@ -3,60 +3,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 
-#ifdef SINC_TINYGLTF_HEADER_ONLY  // no tinygltf library on this system: its implementation here
-#define TINYGLTF_IMPLEMENTATION
-#define TINYGLTF_NO_STB_IMAGE
-#define TINYGLTF_NO_STB_IMAGE_WRITE
-#define TINYGLTF_NO_EXTERNAL_IMAGE
-#else
-#define TINYGLTF_NO_INCLUDE_STB_IMAGE
-#define TINYGLTF_NO_INCLUDE_STB_IMAGE_WRITE
-#endif
-#include <tiny_gltf.h>
-
+#include "gltf_common.h"
 #include "sinc/error.h"
 
 namespace sinc {
 namespace {
 
-std::shared_ptr<const tinygltf::Model> load(const std::string& path) {
-  auto model = std::make_shared<tinygltf::Model>();
-  tinygltf::TinyGLTF loader;
-  // Images are not needed for motion: skip decoding them.
-  loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                           void*) { return true; }, nullptr);
-  std::string err, warn;
-  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
-  const bool ok = binary ? loader.LoadBinaryFromFile(model.get(), &err, &warn, path)
-                         : loader.LoadASCIIFromFile(model.get(), &err, &warn, path);
-  check(ok, path + ": cannot read glTF (" + (err.empty() ? std::string("unknown error") : err) + ")");
-  return model;
-}
-
 // The float values of an accessor (components per element in `width`).
 std::vector<float> floats(const tinygltf::Model& m, int index, int* width, const std::string& where) {
-  check(index >= 0 && index < static_cast<int>(m.accessors.size()), where + ": accessor " + std::to_string(index) + " out of range");
-  const tinygltf::Accessor& a = m.accessors[index];
-  check(a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT, where + ": only float animation data is supported");
-  const int n = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
-  check(n >= 1 && n <= 16, where + ": unsupported accessor type");
-  *width = n;
-  std::vector<float> out(a.count * n, 0.0f);
-  if (a.bufferView < 0) return out;  // all zeros (glTF: an accessor without a view)
-  check(a.bufferView < static_cast<int>(m.bufferViews.size()), where + ": buffer view out of range");
-  const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
-  check(v.buffer >= 0 && v.buffer < static_cast<int>(m.buffers.size()), where + ": buffer out of range");
-  const auto& data = m.buffers[v.buffer].data;
-  const size_t stride = v.byteStride ? v.byteStride : n * sizeof(float);
-  const size_t begin = v.byteOffset + a.byteOffset;
-  check(a.count == 0 || begin + (a.count - 1) * stride + n * sizeof(float) <= data.size(),
-        where + ": accessor runs past the end of its buffer");
-  for (size_t i = 0; i < a.count; ++i) std::memcpy(&out[i * n], &data[begin + i * stride], n * sizeof(float));
-  for (float x : out) check(std::isfinite(x), where + ": non-finite value");
-  return out;
+  const std::vector<double> values = gltf::accessor(m, index, width, where);
+  return std::vector<float>(values.begin(), values.end());
 }
 
 struct Trs {
@@ -106,7 +64,7 @@ Eigen::Vector4d sample(const Channel& c, double time) {
 }  // namespace
 
 std::vector<std::string> gltf_animation_names(const std::string& path) {
-  const auto m = load(path);
+  const auto m = gltf::load(path);
   std::vector<std::string> names;
   for (const auto& a : m->animations) names.push_back(a.name);
   return names;
@@ -114,7 +72,7 @@ std::vector<std::string> gltf_animation_names(const std::string& path) {
 
 SourceMotion read_gltf_animation(const std::string& path, const std::string& animation, double fps) {
   check(std::isfinite(fps) && fps > 0 && fps <= 1000, path + ": fps must be in (0, 1000]");
-  const auto model = load(path);
+  const auto model = gltf::load(path);
   const tinygltf::Model& m = *model;
   const std::string where = path + ": animation '" + animation + "'";
   const tinygltf::Animation* anim = nullptr;
@@ -124,12 +82,7 @@ SourceMotion read_gltf_animation(const std::string& path, const std::string& ani
 
   const size_t N = m.nodes.size();
   check(N > 0, path + ": no nodes");
-  std::vector<int> parent(N, -1);
-  for (size_t i = 0; i < N; ++i)
-    for (int c : m.nodes[i].children) {
-      check(c >= 0 && c < static_cast<int>(N) && parent[c] < 0 && c != static_cast<int>(i), path + ": broken node tree");
-      parent[c] = static_cast<int>(i);
-    }
+  const std::vector<int> parent = gltf::node_parents(m, path);
   // Rest TRS of every node; a node given as a matrix keeps it (animations of such nodes are
   // not allowed by glTF).
   std::vector<Trs> rest(N);
@@ -139,7 +92,7 @@ SourceMotion read_gltf_animation(const std::string& path, const std::string& ani
     const auto& n = m.nodes[i];
     if (n.matrix.size() == 16) {
       has_matrix[i] = true;
-      for (int k = 0; k < 16; ++k) fixed[i](k % 4, k / 4) = n.matrix[k];  // column-major
+      fixed[i] = gltf::rest_local(n);
     }
     if (n.translation.size() == 3) rest[i].t = Vec3(n.translation[0], n.translation[1], n.translation[2]);
     if (n.rotation.size() == 4) rest[i].r = Eigen::Quaterniond(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]).normalized();
@@ -178,15 +131,7 @@ SourceMotion read_gltf_animation(const std::string& path, const std::string& ani
     sm.skeleton.parents.push_back(parent[i]);
   }
   // glTF lists parents anywhere; positions need a parent-first order.
-  std::vector<int> order;
-  std::vector<int> depth(N, 0);
-  for (size_t i = 0; i < N; ++i)
-    for (int p = parent[i], guard = 0; p >= 0; p = parent[p], ++guard) {
-      check(guard < static_cast<int>(N), path + ": node tree has a cycle");
-      ++depth[i];
-    }
-  for (size_t i = 0; i < N; ++i) order.push_back(static_cast<int>(i));
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+  const std::vector<int> order = gltf::parent_first(parent, path);
 
   sm.frames = static_cast<int>(std::floor((t1 - t0) * fps + 1e-9)) + 1;
   sm.positions.resize(static_cast<size_t>(sm.frames) * N);

@@ -51,6 +51,12 @@ const std::vector<RigMap>& builtin_rig_maps() {
       rigify("rigify-deform", "DEF-"),
       rigify("rigify-org", "ORG-"),
       rigify("rigify-metarig", ""),
+      // Game rigs cut from Rigify's deform bones (Quaternius' Universal Animation Library and its
+      // Mannequin, models/characters/): the spine chain renamed hips, spine.001-.003, neck, head.
+      make("rigify-game", {"DEF-hips", "DEF-thigh.L", "DEF-thigh.R", "DEF-spine.001", "DEF-shin.L", "DEF-shin.R",
+                           "DEF-spine.002", "DEF-foot.L", "DEF-foot.R", "DEF-spine.003", "DEF-toe.L", "DEF-toe.R",
+                           "DEF-neck", "DEF-shoulder.L", "DEF-shoulder.R", "DEF-head", "DEF-upper_arm.L",
+                           "DEF-upper_arm.R", "DEF-forearm.L", "DEF-forearm.R", "DEF-hand.L", "DEF-hand.R"}),
       // Unreal Mannequin (UE4 and UE5: UE5's spine_04/05 and neck_02 follow their parents).
       make("unreal", {"pelvis", "thigh_l", "thigh_r", "spine_01", "calf_l", "calf_r", "spine_02", "foot_l", "foot_r",
                       "spine_03", "ball_l", "ball_r", "neck_01", "clavicle_l", "clavicle_r", "head", "upperarm_l",

@@ -134,7 +134,11 @@ struct Alignment {
   std::array<Mat3, kNumBodyJoints> correction{};  // A_j (world)
   Mat3 facing = Mat3::Identity();                 // F
   double facing_deg = 0, scale = 1;
-  Vec3 standing_pelvis = Vec3::Zero();            // SMPL's pelvis when standing on z = 0
+  Vec3 standing_hips = Vec3::Zero();              // SMPL's hip centre when standing on z = 0
+  Vec3 rig_hips = Vec3::Zero();                   // the rig's hip centre at rest (world)
+  Vec3 rig_standing_hips = Vec3::Zero();          // where it is when the rig stands as SMPL does
+  std::array<double, 2> ankle_lift{};             // rig ankle height - scaled SMPL's, standing (m)
+  std::array<double, 2> toe_floor{};              // each toe bone's tip height at rest (world), NaN: none
 };
 
 Alignment align(const Rig& rig, const RigMap& map) {
@@ -192,8 +196,95 @@ Alignment align(const Rig& rig, const RigMap& map) {
   a.scale = leg_length(rig_joints) / leg_length(s);
   double lowest = 0;
   for (int j : kFootJoints) lowest = std::min(lowest, s[j].z());
-  a.standing_pelvis = Vec3(0, 0, -lowest);
+  a.standing_hips = 0.5 * (s[SMPL_LEFT_HIP] + s[SMPL_RIGHT_HIP]) + Vec3(0, 0, -lowest);
+  a.rig_hips = 0.5 * (rig_point(SMPL_LEFT_HIP) + rig_point(SMPL_RIGHT_HIP));
+  // Standing as SMPL stands: the rig's ankles at their rest height and its thighs and shins
+  // pointing where SMPL's rest legs point (SMPL stands with bent knees and its feet apart; a rig
+  // at rest is usually straighter) put its hip centre at this height (both legs' mean).
+  const Vec3 smpl_centre = 0.5 * (s[SMPL_LEFT_HIP] + s[SMPL_RIGHT_HIP]);
+  double hips_z = 0;
+  for (const auto& leg : {std::array<int, 3>{SMPL_LEFT_HIP, SMPL_LEFT_KNEE, SMPL_LEFT_ANKLE},
+                          std::array<int, 3>{SMPL_RIGHT_HIP, SMPL_RIGHT_KNEE, SMPL_RIGHT_ANKLE}}) {
+    double z = rig_point(leg[2]).z();
+    for (int k = 1; k < 3; ++k)
+      z -= (rig_point(leg[k]) - rig_point(leg[k - 1])).norm() * (s[leg[k]] - s[leg[k - 1]]).normalized().z();
+    hips_z += 0.5 * z;
+  }
+  a.rig_standing_hips = Vec3(a.rig_hips.x(), a.rig_hips.y(), hips_z);
+  // A rig's ankle sits higher above its sole than SMPL's (the mannequin's 9 cm, SMPL's 6): each
+  // ankle keeps its own standing height, scaled SMPL ankle motion on top.
+  for (int leg = 0; leg < 2; ++leg) {
+    const int ankle = leg == 0 ? SMPL_LEFT_ANKLE : SMPL_RIGHT_ANKLE, toe = leg == 0 ? SMPL_LEFT_FOOT : SMPL_RIGHT_FOOT;
+    a.ankle_lift[leg] = rig_point(ankle).z() - hips_z - a.scale * (s[ankle].z() - smpl_centre.z());
+    // Only a toe bone lying forward at rest has a tip on the floor (SMPL's own armature's
+    // bones all point up, and are left alone).
+    a.toe_floor[leg] = std::numeric_limits<double>::quiet_NaN();
+    if (a.bone[toe] >= 0) {
+      const RigBone& t = rig.bones[a.bone[toe]];
+      const Vec3 along = rig.to_world * (t.tail - t.head);
+      if (std::abs(along.z()) < 0.5 * along.norm()) a.toe_floor[leg] = (rig.to_world * t.tail).z();
+    }
+  }
   return a;
+}
+
+// Two-bone leg IK: hip, knee, ankle of each leg (SMPL joints).
+constexpr int kLegs[2][3] = {{SMPL_LEFT_HIP, SMPL_LEFT_KNEE, SMPL_LEFT_ANKLE},
+                             {SMPL_RIGHT_HIP, SMPL_RIGHT_KNEE, SMPL_RIGHT_ANKLE}};
+
+constexpr int kToes[2] = {SMPL_LEFT_FOOT, SMPL_RIGHT_FOOT};
+
+// SMPL's toe joint rarely bends (mocap has no toes), so at toe-off a rig's toe bone points
+// down through the floor: this turns it up about its own lateral axis until its tip is no
+// lower than at rest. `toe` is the bone's head-to-tail vector in the world, `head` its head.
+Mat3 toe_above_floor(const Vec3& toe, const Vec3& head, double floor) {
+  const double length = toe.norm(), rise = floor - head.z();  // the tip's lowest allowed z - head z
+  if (length < 1e-9 || toe.z() >= rise) return Mat3::Identity();
+  const Vec3 ground(toe.x(), toe.y(), 0.0);
+  if (ground.norm() < 1e-9) return Mat3::Identity();
+  const double z = std::clamp(rise, -length, length);
+  const Vec3 wanted = ground.normalized() * std::sqrt(length * length - z * z) + Vec3(0, 0, z);
+  return rotation_between(toe, wanted);
+}
+
+struct LegFit {
+  std::array<double, 2> thigh{}, shin{};  // the rig's segment lengths (world, metres)
+};
+
+LegFit leg_fit(const Alignment& a) {
+  LegFit f;
+  const auto& h = a.rest.heads;
+  for (int leg = 0; leg < 2; ++leg) {
+    f.thigh[leg] = (h[a.bone[kLegs[leg][1]]] - h[a.bone[kLegs[leg][0]]]).norm();
+    f.shin[leg] = (h[a.bone[kLegs[leg][2]]] - h[a.bone[kLegs[leg][1]]]).norm();
+  }
+  return f;
+}
+
+// The rotations that re-aim the rig's thigh and shin (which point where SMPL's do) from its hip
+// to `ankle`: SMPL's ankle scaled about the hip centre as the root is (so a planted SMPL foot
+// is a planted rig foot). A rig whose hips are wider or whose thigh and shin differ in
+// proportion from SMPL's would otherwise move a planted foot as the pelvis turns or the knee
+// bends. The knee stays in the plane of SMPL's knee; out of reach, the leg straightens.
+void fit_leg(const LegFit& f, int leg, const Vec3* J, const Vec3& hip, const Vec3& ankle, const Mat3& F, Mat3* thigh_fix,
+             Mat3* shin_fix) {
+  *thigh_fix = *shin_fix = Mat3::Identity();
+  const Vec3 hip_s = J[kLegs[leg][0]], knee_s = J[kLegs[leg][1]], ankle_s = J[kLegs[leg][2]];
+  const Vec3 d1 = (F * (knee_s - hip_s)).normalized(), d2 = (F * (ankle_s - knee_s)).normalized();
+  const Vec3 reach = ankle - hip;
+  const double L1 = f.thigh[leg], L2 = f.shin[leg];
+  double D = reach.norm();
+  if (D < 1e-6 || L1 < 1e-6 || L2 < 1e-6) return;
+  const Vec3 u = reach / D;
+  Vec3 v = d1 - d1.dot(u) * u;  // towards the knee
+  if (v.norm() < 1e-6) v = -(d2 - d2.dot(u) * u);
+  if (v.norm() < 1e-6) return;  // a straight leg: nothing to bend
+  v.normalize();
+  D = std::clamp(D, std::abs(L1 - L2) + 1e-6, L1 + L2 - 1e-9);
+  const double c = std::clamp((L1 * L1 + D * D - L2 * L2) / (2 * L1 * D), -1.0, 1.0);
+  const Vec3 knee = L1 * (c * u + std::sqrt(1 - c * c) * v);
+  *thigh_fix = rotation_between(d1, knee / L1);
+  *shin_fix = rotation_between(d2, (D * u - knee) / L2);
 }
 
 Quat quat_of(const Mat3& m) {
@@ -280,7 +371,7 @@ RigMap detect_rig_map(const Rig& rig, const std::vector<std::pair<std::string, s
               " (pick those bones by hand)");
 }
 
-RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& map) {
+RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& map, const RigRetargetOptions& options) {
   motion.validate("retarget_to_rig");
   if (motion.frames() == 0) throw Error("retarget_to_rig: the motion has no frames");
   const Alignment a = align(rig, map);
@@ -302,6 +393,8 @@ RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& ma
   std::vector<Quat> previous(B, Quat::Identity());
   const auto& R = a.rest.frames;
   const auto& H = a.rest.heads;
+  const LegFit legs = leg_fit(a);
+  std::array<Mat3, 2> shin_fix{Mat3::Identity(), Mat3::Identity()};  // this frame's, per leg
   for (int t = 0; t < T; ++t) {
     for (int b = 0; b < B; ++b) {
       const int p = rig.bones[b].parent, j = a.joint_of[b];
@@ -312,9 +405,32 @@ RigMotion retarget_to_rig(const Motion& motion, const Rig& rig, const RigMap& ma
                    : Mat3(F * global[static_cast<size_t>(t) * kNumBodyJoints + j] * rest_inverse * F.transpose() *
                           a.correction[j] * R[b]);
       head[b] = carried_head;
+      if (options.leg_ik && j >= 0) {
+        const Vec3* J = &joints[static_cast<size_t>(t) * kNumBodyJoints];
+        for (int leg = 0; leg < 2; ++leg) {
+          if (j == kLegs[leg][0]) {
+            Mat3 thigh_fix;
+            const Vec3 ankle = a.rig_standing_hips + a.scale * (F * (J[kLegs[leg][2]] - a.standing_hips)) +
+                               Vec3(0, 0, a.ankle_lift[leg]);
+            fit_leg(legs, leg, J, head[b], ankle, F, &thigh_fix, &shin_fix[leg]);
+            W[b] = thigh_fix * W[b];
+          } else if (j == kLegs[leg][1]) {
+            W[b] = shin_fix[leg] * W[b];
+          } else if (j == kToes[leg] && !std::isnan(a.toe_floor[leg])) {
+            const Vec3 toe = W[b] * R[b].transpose() * (rig.to_world * (rig.bones[b].tail - rig.bones[b].head));
+            W[b] = toe_above_floor(toe, head[b], a.toe_floor[leg]) * W[b];
+          }
+        }
+      }
       if (b == out.root_bone) {
-        const Vec3 pelvis = joints[static_cast<size_t>(t) * kNumBodyJoints + SMPL_PELVIS];
-        const Vec3 target = H[b] + a.scale * (F * (pelvis - a.standing_pelvis));
+        // The legs hang from the hips, so the hips' centre follows SMPL's (scaled, turned), not
+        // the pelvis joint: rigs put their pelvis bone's head anywhere from SMPL's (8 cm above
+        // the hip line) to level with the hips and behind them (Rigify's DEF-hips), and a
+        // pelvis-anchored root floats or sinks such a rig's feet when the pelvis tilts.
+        const Vec3* J = &joints[static_cast<size_t>(t) * kNumBodyJoints];
+        const Vec3 hips = 0.5 * (J[SMPL_LEFT_HIP] + J[SMPL_RIGHT_HIP]);
+        const Vec3 target = a.rig_standing_hips + a.scale * (F * (hips - a.standing_hips)) -
+                            W[b] * R[b].transpose() * (a.rig_hips - H[b]);
         const Vec3 loc = carried.transpose() * (target - carried_head) / a.rest.scale;
         for (int k = 0; k < 3; ++k) out.root_location[static_cast<size_t>(t) * 3 + k] = loc[k];
         head[b] = target;
@@ -352,6 +468,11 @@ RigPose rig_pose(const Rig& rig, const RigMotion& c) {
       pose.heads[i] = h;
     }
   return pose;
+}
+
+RigPose rig_rest_pose(const Rig& rig) {
+  WorldRest rest = world_rest(rig);
+  return RigPose{std::move(rest.heads), std::move(rest.frames)};
 }
 
 RigRetargetQuality rig_retarget_quality(const Motion& motion, const Rig& rig, const RigMap& map, const RigMotion& c) {
