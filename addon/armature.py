@@ -134,16 +134,24 @@ def object_name(text: str, index: int, count: int) -> str:
     return base if count == 1 else f"{base} #{index + 1}"
 
 
+CHARACTERS = ("mannequin", "boxes", "none")  # what stands on each motion
+
+
 def add_motions(context, motions, text: str, *, spacing: float = 1.5, with_mesh: bool = True,
-                frame_start: int | None = None, set_scene_timing: bool = False):
+                frame_start: int | None = None, set_scene_timing: bool = False, character: str = "boxes"):
     """Creates one keyed armature per motion, side by side along X, in a new collection named
     after the text, keyed from frame_start (None: the playhead). The scene's frame rate and range
     stay as they are: the motions are resampled to the scene's rate (changing a scene's rate would
     retime all its other animation); with set_scene_timing the motions keep their own rate and the
-    scene takes it and their range. On any error nothing stays behind.
+    scene takes it and their range. character: "mannequin" adds the skinned CC0 mannequin keyed
+    through the rig retargeting (the SMPL armature, hidden, keeps the motion), "boxes" the SMPL
+    armature's box mesh (when with_mesh), "none" the bare armature. On any error nothing stays
+    behind.
 
-    Returns the armature objects."""
+    Returns the SMPL armature objects."""
     from . import keyframes
+    if character not in CHARACTERS:
+        raise ValueError(f"character must be one of {', '.join(CHARACTERS)}, got '{character}'")
     scene = context.scene
     start = scene.frame_current if frame_start is None else int(frame_start)
     if not set_scene_timing:
@@ -154,13 +162,17 @@ def add_motions(context, motions, text: str, *, spacing: float = 1.5, with_mesh:
     try:
         for i, motion in enumerate(motions):
             name = object_name(text, i, len(motions))
-            obj, objs = create_smpl_armature(context, name, collection=collection, with_mesh=with_mesh,
+            boxes = with_mesh and character == "boxes"
+            obj, objs = create_smpl_armature(context, name, collection=collection, with_mesh=boxes,
                                              location=(i * spacing, 0.0, 0.0))
             created.extend(objs)
             obj["sinc_text"] = text
             obj["sinc_fps"] = float(motion.fps)
             keyframes.write_motion(obj, motion, action_name=f"{name}_action", frame_start=start)
             armatures.append(obj)
+            if character == "mannequin":
+                from . import character as characters
+                created.extend(characters.add_driven_character(context, obj, collection))
         if motions and set_scene_timing:
             keyframes.set_scene_timing(scene, motions[0].fps, max(m.frames for m in motions), start)
     except Exception:

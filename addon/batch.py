@@ -34,6 +34,9 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--model", default=None, help="model checkpoint (default: the shipped model)")
     p.add_argument("--no-foot-lock", action="store_true", help="the model's raw legs (no foot-contact clean-up)")
     p.add_argument("--spacing", type=float, default=1.5)
+    p.add_argument("--character", default="mannequin", choices=("mannequin", "boxes", "none"),
+                   help="what performs the motion: the skinned CC0 mannequin (default), the SMPL armature's box "
+                        "mesh, or the bare SMPL armature")
     p.add_argument("--keep-scene-timing", action="store_true",
                    help="resample to the scene's frame rate and key from its current frame (default: the new "
                         "scene takes the motion's rate and range)")
@@ -187,7 +190,7 @@ def run(args: argparse.Namespace) -> None:
     # The batch makes its own scene: by default it takes the motion's rate and range.
     armatures = armature.add_motions(context, motions, text, spacing=args.spacing,
                                      frame_start=None if args.keep_scene_timing else 1,
-                                     set_scene_timing=not args.keep_scene_timing)
+                                     set_scene_timing=not args.keep_scene_timing, character=args.character)
     t2 = time.perf_counter()
     print(f"sinc batch: {len(motions)} motion(s) '{text}' ({motions[0].frames} frames at {motions[0].fps:g} fps); "
           f"motion {t1 - t0:.2f} s, scene {t2 - t1:.2f} s")

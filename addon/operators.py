@@ -39,11 +39,42 @@ def generate_settings(context) -> dict:
                 threads=(p.threads if p else None))
 
 
+CHARACTER_IDS = {'MANNEQUIN': "mannequin", 'BOXES': "boxes", 'ARMATURE': "none", 'RIG': "none"}
+
+
 def placement(context) -> dict:
-    """Where the panel puts a result in time, as keywords of armature.add_motions: from the
-    playhead (or its Start frame), at the scene's frame rate unless "Set scene timing" is on."""
+    """Where the panel puts a result in time and what performs it, as keywords of
+    armature.add_motions: from the playhead (or its Start frame), at the scene's frame rate unless
+    "Set scene timing" is on, on the chosen character."""
     s = context.scene.sinc
-    return dict(frame_start=None if s.use_playhead else s.start_frame, set_scene_timing=s.use_scene_timing)
+    return dict(frame_start=None if s.use_playhead else s.start_frame, set_scene_timing=s.use_scene_timing,
+                character=CHARACTER_IDS[s.character])
+
+
+def add_to_scene(context, motions, text: str, **place):
+    """armature.add_motions with the panel's spacing, then, for the "My rig" character, the
+    motion retargeted onto the Retarget panel's target. Returns the SMPL armatures."""
+    import sinc
+    from . import armature, retarget
+    s = context.scene.sinc
+    if s.character == 'RIG':
+        if s.retarget_target is None:
+            raise sinc.SincError("character 'My rig': pick the Target armature in the Retarget panel first")
+        if len(motions) != 1:
+            raise sinc.SincError(f"character 'My rig': one rig takes one motion; set Samples to 1 (it is {len(motions)})")
+    armatures = armature.add_motions(context, motions, text, spacing=s.spacing, **place)
+    if s.character == 'RIG':
+        try:
+            retarget.retarget_to_armature(context, armatures[0], s.retarget_target)
+        except Exception:
+            collections = list(armatures[0].users_collection)
+            armature.remove_objects(armatures)
+            for c in collections:
+                if c.name != "Scene Collection" and not c.objects:
+                    bpy.data.collections.remove(c)
+            raise
+        armatures[0].hide_set(True)
+    return armatures
 
 
 def run_generation(settings: dict):
@@ -71,17 +102,17 @@ def unknown_words_warning(motions):
 
 
 def generate_to_scene(context, *, spacing=1.5, with_mesh=True, report=None, frame_start=None,
-                      set_scene_timing=False, **settings):
-    """Generates and adds one keyed SMPL armature per sample (placed as armature.add_motions
-    says). Returns the armatures. report(levels, message), e.g. an operator's, gets the
-    unknown-words warning."""
+                      set_scene_timing=False, character="boxes", **settings):
+    """Generates and adds one keyed SMPL armature per sample (placed, and with the character,
+    as armature.add_motions says). Returns the armatures. report(levels, message), e.g. an
+    operator's, gets the unknown-words warning."""
     from . import armature
     text, motions = run_generation(settings)
     warning = unknown_words_warning(motions)
     if warning and report:
         report({'WARNING'}, warning)
     return armature.add_motions(context, motions, text, spacing=spacing, with_mesh=with_mesh,
-                                frame_start=frame_start, set_scene_timing=set_scene_timing)
+                                frame_start=frame_start, set_scene_timing=set_scene_timing, character=character)
 
 
 def import_to_scene(context, filepath: str, *, fps: float = 0.0, with_mesh: bool = True, frame_start=None,
@@ -237,10 +268,14 @@ class SINC_OT_generate(bpy.types.Operator):
 
     def execute(self, context):
         s = context.scene.sinc
-        return _reported(self, lambda: generate_to_scene(context, spacing=s.spacing, with_mesh=s.use_mannequin,
-                                                         report=self.report, **placement(context),
-                                                         **generate_settings(context)),
+        return _reported(self, lambda: self._add(context, *run_generation(generate_settings(context))),
                          lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
+
+    def _add(self, context, text, motions):
+        warning = unknown_words_warning(motions)
+        if warning:
+            self.report({'WARNING'}, warning)
+        return add_to_scene(context, motions, text, **placement(context))
 
     def invoke(self, context, event):
         # The UI stays responsive: the native work (GIL released) runs in a thread; scene
@@ -289,16 +324,10 @@ class SINC_OT_generate(bpy.types.Operator):
         if "error" in self._result:
             self.report({'ERROR'}, _error_text(self._result["error"]))
             return {'CANCELLED'}
-        from . import armature
         text, motions = self._result["value"]
-        warning = unknown_words_warning(motions)
-        if warning:
-            self.report({'WARNING'}, warning)
-        s = context.scene.sinc
         try:
-            armature.add_motions(context, motions, text, spacing=s.spacing, with_mesh=s.use_mannequin,
-                                 **placement(context))
-        except Exception as exc:  # noqa: BLE001 - add_motions already cleaned up
+            self._add(context, text, motions)
+        except Exception as exc:  # noqa: BLE001 - add_to_scene already cleaned up
             self.report({'ERROR'}, _error_text(exc))
             return {'CANCELLED'}
         self.report({'INFO'}, f"SINC: {len(motions)} motion(s) in {time.monotonic() - self._started:.1f} s")
@@ -322,7 +351,7 @@ class SINC_OT_import_motion(bpy.types.Operator, ImportHelper):
 
     def execute(self, context):
         return _reported(self, lambda: import_to_scene(context, self.filepath, fps=self.fps,
-                                                       with_mesh=context.scene.sinc.use_mannequin,
+                                                       with_mesh=context.scene.sinc.character == 'BOXES',
                                                        set_scene_timing=self.use_scene_timing),
                          lambda obj: f"SINC: imported '{obj.name}'")
 
@@ -336,7 +365,7 @@ class SINC_OT_compose(bpy.types.Operator):
     def execute(self, context):
         s = context.scene.sinc
         return _reported(self, lambda: compose_to_scene(context, s.armature_a, s.armature_b, tuple(s.parts_a),
-                                                        tuple(s.parts_b), with_mesh=s.use_mannequin),
+                                                        tuple(s.parts_b), with_mesh=s.character == 'BOXES'),
                          lambda obj: f"SINC: composed '{obj.name}'")
 
 

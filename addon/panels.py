@@ -108,7 +108,7 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         layout.prop(s, "method")
         layout.prop(s, "spacing")
         layout.prop(s, "use_foot_lock")
-        layout.prop(s, "use_mannequin")
+        layout.prop(s, "character")
         row = layout.row(align=True)
         row.prop(s, "use_playhead")
         sub = row.row(align=True)

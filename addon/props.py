@@ -94,6 +94,15 @@ class SINC_PG_bone_pick(bpy.types.PropertyGroup):
     bone: StringProperty(name="Bone", description="The target armature's bone for this joint")
 
 
+CHARACTER_ITEMS = (
+    ('MANNEQUIN', "Mannequin", "Quaternius' skinned CC0 mannequin, driven through the rig retargeting (the SMPL "
+                               "armature that holds the motion is hidden)"),
+    ('BOXES', "SMPL boxes", "The SMPL armature with a box mannequin coloured by body part"),
+    ('ARMATURE', "SMPL armature", "The SMPL armature alone"),
+    ('RIG', "My rig", "Retarget onto the Retarget panel's Target armature (one sample)"),
+)
+
+
 class SINC_PG_settings(bpy.types.PropertyGroup):
     actions: CollectionProperty(type=SINC_PG_action)
     active_action: IntProperty(name="Active action", default=0, min=0)
@@ -115,8 +124,8 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                                 description="Pin the feet where the model predicts ground contact (leg IK); "
                                             "off shows the model's raw legs",
                                 default=True)
-    use_mannequin: BoolProperty(name="Mannequin", description="Add a skinned mannequin mesh coloured by body part",
-                                default=True)
+    character: EnumProperty(name="Character", items=CHARACTER_ITEMS, default='MANNEQUIN',
+                            description="What performs the motion")
     # Where a result lands in time. The scene's own rate and range stay unless the user asks:
     # changing a scene's frame rate retimes all of its other animation.
     use_playhead: BoolProperty(name="Start at playhead", description="Key the motion from the current frame "
