@@ -9,15 +9,26 @@ PKGS=(
   pybind11-dev python3-dev python3-numpy python3-pytest python3-setuptools python3-pip python3-venv
   libgtest-dev libgmock-dev libbenchmark-dev
   blender patchelf
-  # npm (only for scripts/build-word-vectors.sh; the store is committed) is not installed here:
-  # machines with Node.js from elsewhere already have it and Debian's package would conflict.
+  # Node.js and npm (three.js reads our glTF in tests/js; scripts/build-word-vectors.sh) are
+  # installed from Debian only where no node is on the PATH: machines with Node.js from elsewhere
+  # already have it and Debian's package would conflict.
 )
+command -v node >/dev/null 2>&1 || PKGS+=(nodejs npm)
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# three.js for the glTF test, at the version package-lock.json pins (after the packages below).
+npm_packages() {
+  if [ ! -d "$ROOT/tests/js/node_modules/three" ]; then
+    echo "install-deps: npm ci in tests/js (three.js)"
+    npm ci --prefix "$ROOT/tests/js" --no-audit --no-fund --loglevel=error
+  fi
+}
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all packages present"
+  npm_packages
   exit 0
 fi
 SUDO=""
@@ -26,3 +37,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_packages

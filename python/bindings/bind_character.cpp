@@ -107,6 +107,15 @@ void bind_character(py::module_& mod) {
      "and quality, plus heads (T, B, 3) of every bone in the world, smpl_joints (T, 22, 3) of the motion,\n"
      "and with vertices=True the skinned mesh (T, V, 3) (linear blend skinning, as Blender's armature\n"
      "modifier).");
+  mod.def("write_character_gltf", [](const sinc::Motion& motion, const std::string& out, const std::string& path,
+                                     const std::string& animation) {
+    py::gil_scoped_release release;
+    const sinc::Character c = sinc::read_character(character_path(path));
+    const sinc::RigMotion r = sinc::retarget_to_rig(motion, c.rig, sinc::detect_rig_map(c.rig));
+    sinc::write_character_gltf(c, r, out, animation);
+  }, py::arg("motion"), py::arg("out"), py::arg("path") = "", py::arg("animation") = "SINC",
+     "Writes the motion retargeted onto a character (empty path: the mannequin) as glTF 2.0: .glb, or\n"
+     ".gltf with its buffer embedded; a skinned mesh, its joints and one animation (Y up).");
 }
 
 }  // namespace sinc_py

@@ -5,6 +5,7 @@ the file, retargets and skins (native/include/sinc/character.h); this module for
     c = sinc.load_character()                  # rig arrays + mesh + skin weights, Z up, metres
     p = sinc.pose_character(motion)            # p["heads"] (T, B, 3) bone heads in the world
     p = sinc.pose_character(motion, vertices=True)   # + p["vertices"] (T, V, 3), skinned
+    sinc.write_gltf(motion, "walk.glb")        # the mannequin performing it, for web and engines
 """
 from __future__ import annotations
 
@@ -29,3 +30,10 @@ def pose_character(motion: Motion, path: str | PathLike | None = None, vertices:
     ``retarget_to_rig``), quality, the world heads of every bone per frame, the SMPL joints, and
     with ``vertices`` the skinned mesh per frame."""
     return _native.pose_character(motion, str(path) if path else "", bool(vertices))
+
+
+def write_gltf(motion: Motion, path: str | PathLike, character: str | PathLike | None = None,
+               animation: str = "SINC") -> None:
+    """The motion on the character (None: the mannequin) as one glTF 2.0 file: .glb, or .gltf
+    with its buffer embedded; a skinned mesh with its joints and one animation, Y up."""
+    _native.write_character_gltf(motion, str(path), str(character) if character else "", animation)

@@ -65,19 +65,22 @@ def _numbered(path: Path, count: int, index: int) -> Path:
     return path if count == 1 else path.with_name(f"{path.stem}_{index + 1}{path.suffix}")
 
 
+KINDS = ("npz", "bvh", "png", "glb")
+
+
 def _generate_outputs(args, count: int, index: int) -> list[tuple[str, Path]]:
-    """(kind, path) pairs for sample `index`: --npz/--bvh/--png name files; --out is a file when it
-    ends in .npz/.bvh/.png, else a prefix for every --format."""
+    """(kind, path) pairs for sample `index`: --npz/--bvh/--png/--glb name files; --out is a file
+    when it ends in .npz/.bvh/.png/.glb/.gltf, else a prefix for every --format."""
     import sinc
-    outputs = [(kind, Path(getattr(args, kind))) for kind in ("npz", "bvh", "png") if getattr(args, kind)]
+    outputs = [(kind, Path(getattr(args, kind))) for kind in KINDS if getattr(args, kind, None)]
     out = Path(args.out) if args.out else None
-    if out is not None and out.suffix.lower() in (".npz", ".bvh", ".png"):
-        outputs.append((out.suffix.lower()[1:], out))
+    if out is not None and out.suffix.lower() in (".npz", ".bvh", ".png", ".glb", ".gltf"):
+        outputs.append(("glb" if out.suffix.lower() == ".gltf" else out.suffix.lower()[1:], out))
     elif out is not None or not outputs:
         prefix = out or Path("sinc-motion")
         for kind in (f.strip() for f in args.format.split(",") if f.strip()):
-            if kind not in ("npz", "bvh", "png"):
-                raise sinc.SincError(f"--format: unknown format '{kind}' (use npz, bvh, png)")
+            if kind not in KINDS:
+                raise sinc.SincError(f"--format: unknown format '{kind}' (use npz, bvh, png, glb)")
             outputs.append((kind, prefix.with_name(prefix.name + "." + kind)))
     return [(kind, _numbered(path, count, index)) for kind, path in outputs]
 
@@ -100,6 +103,7 @@ def cmd_generate(args) -> int:
 
 
 def _write_outputs(args, motions, write_strip) -> None:
+    import sinc
     for i, m in enumerate(motions):
         for kind, path in _generate_outputs(args, len(motions), i):
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -107,6 +111,8 @@ def _write_outputs(args, motions, write_strip) -> None:
                 m.save_npz(path)
             elif kind == "bvh":
                 m.save_bvh(path)
+            elif kind == "glb":
+                sinc.write_gltf(m, path, getattr(args, "character", None))
             else:
                 write_strip(m, path)
             print(path)
@@ -212,6 +218,9 @@ def _add_model_and_outputs(p, png_help: str) -> None:
     p.add_argument("--npz", help="write the motion as AMASS .npz here")
     p.add_argument("--bvh", help="write the motion as BVH here")
     p.add_argument("--png", help=png_help)
+    p.add_argument("--glb", help="write the motion on the mannequin (skinned mesh + animation) as glTF here "
+                                 "(.glb, or .gltf with the buffer embedded)")
+    p.add_argument("--character", help="a .sincchar character for --glb (default: the shipped CC0 mannequin)")
     p.add_argument("--allow-unknown", action="store_true",
                    help="accept an action with no known word (a generic motion) instead of failing")
 

@@ -16,6 +16,7 @@
 #include "sinc/locomotion_augment.h"
 #include "sinc/gait.h"
 #include "sinc/io_character.h"
+#include "sinc/io_gltf.h"
 #include "sinc/load.h"
 #include "sinc/metrics.h"
 #include "sinc/rotations.h"
@@ -231,4 +232,38 @@ TEST(Character, RealWalkOnTheMannequinKeepsItsFeet) {
     near_floor += std::abs(low) < 0.03;
   }
   EXPECT_GE(near_floor, 0.9 * ((r.frames + 4) / 5));
+}
+
+TEST(Character, GltfExportReadsBackThroughOurReaders) {
+  const std::string walk_path =
+      cache_dir() + "/bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh";
+  if (!std::ifstream(walk_path)) GTEST_SKIP() << "Bandai-Namco set 2 not unpacked";
+  const Motion walk = load_bvh_smpl(walk_path, 20.0).slice(0, 30);
+  const Character c = read_character(shipped_mannequin());
+  const RigMotion r = retarget_to_rig(walk, c.rig, detect_rig_map(c.rig));
+  const std::string path = (sinc_test::scratch_dir("character") / "walk.glb").string();
+  write_character_gltf(c, r, path, "walk");
+  // The skinned mesh comes back as it went (Z up again, bind pose = rest).
+  const Character back = character_from_gltf(path);
+  ASSERT_EQ(back.vertex_count(), c.vertex_count());
+  ASSERT_EQ(back.rig.bones.size(), c.rig.bones.size());
+  double worst = 0;
+  for (size_t i = 0; i < c.vertices.size(); ++i) worst = std::max(worst, double(std::abs(back.vertices[i] - c.vertices[i])));
+  EXPECT_LT(worst, 1e-5);
+  for (size_t b = 0; b < c.rig.bones.size(); ++b)
+    EXPECT_LT((back.rig.bones[b].head - c.rig.bones[b].head).norm(), 1e-5) << c.rig.bones[b].name;
+  // The animation's node positions are the retargeted pose's bone heads (glTF Y up).
+  const SourceMotion sm = read_gltf_animation(path, "walk", walk.fps);
+  ASSERT_EQ(sm.frames, walk.frames());
+  const RigPose pose = rig_pose(c.rig, r);
+  const Mat3 to_y_up = y_up_to_z_up().transpose();
+  worst = 0;
+  for (int t = 0; t < sm.frames; ++t)
+    for (size_t b = 0; b < c.rig.bones.size(); ++b) {
+      const int node = sm.skeleton.index(c.rig.bones[b].name);
+      ASSERT_GE(node, 0);
+      worst = std::max(worst, (sm.at(t, node) - to_y_up * pose.heads[t * c.rig.bones.size() + b]).norm());
+    }
+  EXPECT_LT(worst, 1e-4);
+  sinc_test::expect_error_with([&] { write_character_gltf(c, RigMotion(), path, "x"); }, {"not for this character"});
 }

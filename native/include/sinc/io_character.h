@@ -25,6 +25,15 @@ void write_character(const Character& c, const std::string& path);
 // the part (no such mesh, no skin, no triangles, a joint outside the skin, ...).
 Character character_from_gltf(const std::string& path, const std::string& mesh = "");
 
+// The character performing `channels` (retarget_to_rig onto c.rig) as one glTF 2.0 file: .glb
+// (binary) or .gltf (JSON, buffer embedded). Y up as glTF wants: a root node turns our Z-up
+// world; below it one node per bone with its rest transform, the skinned mesh (positions,
+// normals, 4 joints and weights per vertex, one primitive per material with its base colour),
+// inverse bind matrices of the rest pose, and one animation `animation` (a LINEAR key per frame:
+// every bone's rotation, the root bone's translation). Written whole or not at all.
+void write_character_gltf(const Character& c, const RigMotion& channels, const std::string& path,
+                          const std::string& animation = "SINC");
+
 // models_dir()/characters/mannequin.sincchar (sinc/paths.h).
 std::string default_character_path();
 

@@ -125,10 +125,14 @@ Character character_from_gltf(const std::string& path, const std::string& mesh_n
   // The mesh in its bind pose: sum_i w_i bind_i inverse_bind_i v (v itself when the file's
   // inverse bind matrices are the bind pose's).
   std::map<int, uint8_t> material_of;
+  std::map<int, uint32_t> first_vertex_of;  // POSITION accessor -> its first vertex (primitives may share one)
   for (const tinygltf::Primitive& p : mesh.primitives) {
     const Primitive prim = read_primitive(m, p, where);
-    const uint32_t first = static_cast<uint32_t>(c.vertices.size() / 3);
-    const size_t V = prim.positions.size() / 3;
+    const int position_accessor = p.attributes.at("POSITION");
+    const auto shared = first_vertex_of.find(position_accessor);
+    const uint32_t first = shared != first_vertex_of.end() ? shared->second : static_cast<uint32_t>(c.vertices.size() / 3);
+    first_vertex_of.emplace(position_accessor, first);
+    const size_t V = shared != first_vertex_of.end() ? 0 : prim.positions.size() / 3;
     for (size_t v = 0; v < V; ++v) {
       // The 4 influences, renormalised; unused slots weigh 0 and name bone 0.
       double sum = 0;
