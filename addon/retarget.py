@@ -105,6 +105,7 @@ def add_skeleton_armature(context, path: str, frame: int = 0, name: str | None =
 DIRECTION_CHILD = {1: 4, 2: 5, 3: 6, 4: 7, 5: 8, 6: 9, 7: 10, 8: 11, 9: 12, 12: 15, 13: 16, 14: 17, 16: 18, 17: 19,
                    18: 20, 19: 21}
 FOOT_JOINTS = (7, 8, 10, 11)
+TORSO_JOINTS = (0, 3, 6, 9, 12, 15)  # they keep the rig's own carriage (rig_retarget.h)
 
 
 def _evaluated_heads(context, obj) -> dict:
@@ -115,13 +116,14 @@ def _evaluated_heads(context, obj) -> dict:
 def measure(context, source, target, result: dict, frames) -> dict:
     """Blender's own evaluation of a retarget: degrees between the SMPL source's bone directions
     (turned by the rig's facing, as the retargeter turns the motion) and the target's mapped
-    bones, and the lowest foot head of each (world z) per frame. result: sinc.retarget_to_rig's."""
+    bones (all, and the arms' and legs' alone), and the lowest foot head of each (world z) per
+    frame. result: sinc.retarget_to_rig's."""
     import sinc
     bones = result["bones"]
     a = np.radians(result["facing_deg"])
     facing = np.array([[np.cos(a), -np.sin(a), 0.0], [np.sin(a), np.cos(a), 0.0], [0.0, 0.0, 1.0]])
     names = sinc.JOINT_NAMES
-    errors, feet = [], []
+    errors, limbs, feet = [], [], []
     scene = context.scene
     current = scene.frame_current
     try:
@@ -134,8 +136,10 @@ def measure(context, source, target, result: dict, frames) -> dict:
                     v = dst[bones[names[c]]] - dst[bones[names[j]]]
                     cos = float(np.dot(u, v) / (np.linalg.norm(u) * np.linalg.norm(v)))
                     errors.append(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
+                    if j not in TORSO_JOINTS:
+                        limbs.append(errors[-1])
             mapped = [bones[names[j]] for j in FOOT_JOINTS if names[j] in bones]
             feet.append((min(src[names[j]][2] for j in FOOT_JOINTS), min(dst[b][2] for b in mapped)))
     finally:
         scene.frame_set(current)
-    return {"angles_deg": np.array(errors), "lowest_feet": np.array(feet)}
+    return {"angles_deg": np.array(errors), "limb_angles_deg": np.array(limbs), "lowest_feet": np.array(feet)}

@@ -2,7 +2,8 @@
 """How well a SINC motion lands on a skinned character of other proportions than SMPL (the
 shipped mannequin by default): the gait prompts (scripts/gait.py) and the everyday prompts
 (sinc.everyday), each generated and retargeted (sinc.pose_character), with per prompt:
-- bone directions: mean / max angle (deg) between each SMPL bone and its rig bone, every frame;
+- bone directions: mean / max angle (deg) between each SMPL bone and its rig bone, every frame,
+  over the arms and legs and over all bones (the torso keeps the rig's own carriage);
 - feet: the rig's lowest foot head per frame above its rest floor against the SMPL motion's
   (scaled by the rig's leg length): mean difference and the largest gap (m); the lowest skinned
   sole vertex over the clip (m, the floor is 0);
@@ -52,6 +53,7 @@ def figures(motion, character):
     slip_smpl = sinc.gait_figures(motion)["stance_slip"]
     return {
         "mean_angle_deg": p["quality"]["mean_angle_deg"], "max_angle_deg": p["quality"]["max_angle_deg"],
+        "limb_mean_angle_deg": p["quality"]["limb_mean_angle_deg"], "limb_max_angle_deg": p["quality"]["limb_max_angle_deg"],
         "foot_gap_mean_m": float(np.mean(rig_low - smpl_low)), "foot_gap_max_m": float(np.max(np.abs(rig_low - smpl_low))),
         "lowest_vertex_m": float(p["vertices"][..., 2].min()),
         "slip_rig": float(slip_rig), "slip_smpl": float(slip_smpl),
@@ -71,9 +73,9 @@ def main() -> int:
     model = sinc.load_model(args.model)
     prompts = GAIT_PROMPTS + [actions for actions, _ in everyday.PROMPTS if actions not in GAIT_PROMPTS]
     rows = []
-    print("| prompt | bone angle ° mean / max | lowest foot vs SMPL m: mean / max gap | lowest sole vertex m "
+    print("| prompt | limb angle ° mean / max | all bones ° mean / max | lowest foot vs SMPL m: mean / max gap | lowest sole vertex m "
           "| stance slip rig / SMPL | wrist vs SMPL cm: mean / max |")
-    print("|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|")
     for actions in prompts:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -81,12 +83,14 @@ def main() -> int:
         per = [figures(m, args.character) for m in motions]
         row = {k: float(np.nanmean([r[k] for r in per])) for k in per[0]}
         row["max_angle_deg"] = max(r["max_angle_deg"] for r in per)
+        row["limb_max_angle_deg"] = max(r["limb_max_angle_deg"] for r in per)
         row["foot_gap_max_m"] = max(r["foot_gap_max_m"] for r in per)
         row["lowest_vertex_m"] = min(r["lowest_vertex_m"] for r in per)
         row["hand_error_max_cm"] = max(r["hand_error_max_cm"] for r in per)
         row["prompt"] = " + ".join(actions)
         rows.append(row)
-        print(f"| {row['prompt']} | {row['mean_angle_deg']:.3f} / {row['max_angle_deg']:.3f} "
+        print(f"| {row['prompt']} | {row['limb_mean_angle_deg']:.2f} / {row['limb_max_angle_deg']:.2f} "
+              f"| {row['mean_angle_deg']:.2f} / {row['max_angle_deg']:.2f} "
               f"| {row['foot_gap_mean_m']:+.3f} / {row['foot_gap_max_m']:.3f} | {row['lowest_vertex_m']:+.3f} "
               f"| {row['slip_rig']:.3f} / {row['slip_smpl']:.3f} "
               f"| {row['hand_error_mean_cm']:.1f} / {row['hand_error_max_cm']:.1f} |", flush=True)

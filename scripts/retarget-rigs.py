@@ -71,7 +71,7 @@ def main():
     args = ap.parse_args(argv)
     addon = _addon()
     addon.register()
-    from addon import armature, retarget
+    from addon import armature, character, retarget
     cache = os.environ["SINC_DATA_CACHE"]
     for obj in list(bpy.context.scene.objects):  # no startup cube, camera or light
         bpy.data.objects.remove(obj, do_unlink=True)
@@ -87,6 +87,8 @@ def main():
          lambda: retarget.add_skeleton_armature(bpy.context, os.path.join(cache, "cmu-subset/cmu/subjects/007/007_03.bvh"))),
         ("HDM05 ASF (HDM_mm.asf rest pose)",
          lambda: retarget.add_skeleton_armature(bpy.context, os.path.join(cache, "hdm05-subset/hdm05/test/3/HDM_mm.asf"))),
+        ("Quaternius Mannequin (models/characters, skinned, CC0)",
+         lambda: character.create_character(bpy.context, "mannequin")[0]),
         ("Bandai-Namco (walk_normal_001.bvh, frame 0)",
          lambda: retarget.add_skeleton_armature(bpy.context, os.path.join(
              cache, "bandai-namco-2/Bandai-Namco-Research-Motiondataset-2/data/dataset-2_walk_normal_001.bvh"))),
@@ -104,6 +106,8 @@ def main():
         row = {"rig": label, "map": r["map"], "bones_mapped": len(r["bones"]), "scale": round(r["scale"], 3),
                "facing_deg": round(r["facing_deg"], 1), "mean_angle_deg": round(float(m["angles_deg"].mean()), 3),
                "max_angle_deg": round(float(m["angles_deg"].max()), 3),
+               "limb_mean_angle_deg": round(float(m["limb_angles_deg"].mean()), 3),
+               "limb_max_angle_deg": round(float(m["limb_angles_deg"].max()), 3),
                "lowest_foot_m": round(float((low_dst - rest_floor).mean()), 4),
                "smpl_lowest_foot_m_scaled": round(float(r["scale"] * low_src.mean()), 4),
                "min_foot_m": round(float((low_dst - rest_floor).min()), 4)}

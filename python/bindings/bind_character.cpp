@@ -5,6 +5,7 @@
 #include "sinc/kinematics.h"
 
 #include "common.h"
+#include "rig_convert.h"
 
 namespace sinc_py {
 namespace {
@@ -78,25 +79,16 @@ void bind_character(py::module_& mod) {
           for (const auto& v : sinc::skin_vertices(c, pose, t)) vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
     }
     const py::ssize_t T = r.frames, B = static_cast<py::ssize_t>(c.rig.bones.size());
-    py::dict bones;
-    for (int j = 0; j < sinc::kNumBodyJoints; ++j)
-      if (!map.bones[j].empty()) bones[py::str(sinc::smpl_joint_names()[j])] = map.bones[j];
-    py::dict quality;
-    quality["mean_angle_deg"] = q.mean_angle_deg;
-    quality["max_angle_deg"] = q.max_angle_deg;
-    quality["mean_lowest_foot"] = q.mean_lowest_foot;
-    quality["smpl_mean_lowest_foot"] = q.smpl_mean_lowest_foot;
-    quality["min_foot_height"] = q.min_foot_height;
     py::dict out;
     out["map"] = map.name;
-    out["bones"] = bones;
+    out["bones"] = map_dict(map);
     out["names"] = [&] { std::vector<std::string> n; for (const auto& b : c.rig.bones) n.push_back(b.name); return n; }();
     out["root_bone"] = r.root_bone;
     out["quaternions"] = to_numpy(std::move(r.quaternions), {T, B, 4});
     out["root_location"] = to_numpy(std::move(r.root_location), {T, 3});
     out["scale"] = r.scale;
     out["facing_deg"] = r.facing_deg;
-    out["quality"] = quality;
+    out["quality"] = quality_dict(q);
     out["heads"] = to_numpy(std::move(heads), {T, B, 3});
     out["smpl_joints"] = to_numpy(std::move(smpl), {T, sinc::kNumBodyJoints, 3});
     out["vertices"] = with_vertices ? py::object(to_numpy(std::move(vertices), {T, static_cast<py::ssize_t>(c.vertex_count()), 3}))

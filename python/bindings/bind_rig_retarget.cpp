@@ -4,6 +4,7 @@
 #include "sinc/rig_retarget.h"
 
 #include "common.h"
+#include "rig_convert.h"
 
 namespace sinc_py {
 namespace {
@@ -33,13 +34,6 @@ sinc::Rig rig_from_arrays(const std::vector<std::string>& names, const std::vect
   return rig;
 }
 
-py::dict map_dict(const sinc::RigMap& map) {
-  py::dict bones;
-  for (int j = 0; j < sinc::kNumBodyJoints; ++j)
-    if (!map.bones[j].empty()) bones[py::str(sinc::smpl_joint_names()[j])] = map.bones[j];
-  return bones;
-}
-
 }  // namespace
 
 void bind_rig_retarget(py::module_& mod) {
@@ -67,18 +61,7 @@ void bind_rig_retarget(py::module_& mod) {
     out["root_location"] = to_numpy(std::move(r.root_location), {T, 3});
     out["scale"] = r.scale;
     out["facing_deg"] = r.facing_deg;
-    if (with_quality) {
-      py::dict quality;
-      quality["mean_angle_deg"] = q.mean_angle_deg;
-      quality["max_angle_deg"] = q.max_angle_deg;
-      quality["bones_compared"] = q.bones_compared;
-      quality["mean_lowest_foot"] = q.mean_lowest_foot;
-      quality["smpl_mean_lowest_foot"] = q.smpl_mean_lowest_foot;
-      quality["min_foot_height"] = q.min_foot_height;
-      out["quality"] = quality;
-    } else {
-      out["quality"] = py::none();
-    }
+    out["quality"] = with_quality ? py::object(quality_dict(q)) : py::object(py::none());
     return out;
   }, py::arg("motion"), py::arg("names"), py::arg("parents"), py::arg("heads"), py::arg("tails"), py::arg("rests"),
      py::arg("to_world"), py::arg("overrides") = std::map<std::string, std::string>(), py::arg("quality") = true,

@@ -204,7 +204,8 @@ TEST(Character, RealWalkOnTheMannequinKeepsItsFeet) {
   const RigMap map = detect_rig_map(c.rig);
   const RigMotion r = retarget_to_rig(walk, c.rig, map);
   const RigRetargetQuality q = rig_retarget_quality(walk, c.rig, map, r);
-  EXPECT_LT(q.mean_angle_deg, 1.5);  // the leg fit's few degrees; everything else exact
+  EXPECT_LT(q.limb_mean_angle_deg, 1.5);  // the leg fit's few degrees; the other limbs exact
+  EXPECT_LT(q.mean_angle_deg, 4.0);       // with the torso's own carriage (its neck leans 19 degrees less)
   EXPECT_NEAR(q.mean_lowest_foot, q.smpl_mean_lowest_foot, 0.02);
   const RigPose pose = rig_pose(c.rig, r);
   const GaitFigures rig_gait = gait_figures(mapped_track(c.rig, map, pose, r.frames, walk.fps));

@@ -225,7 +225,10 @@ void expect_real_rig(const Rig& rig, const std::string& map_name, const Motion& 
   EXPECT_EQ(map.name, map_name);
   const RigMotion r = retarget_to_rig(walk, rig, map);
   const RigRetargetQuality q = rig_retarget_quality(walk, rig, map, r);
-  EXPECT_LT(q.mean_angle_deg, 3.0) << map_name;
+  // Limbs point where SMPL's do (up to the leg fit); the torso keeps the skeleton's own
+  // carriage, so its angles are the two skeletons' anatomy (a few degrees per spine joint).
+  EXPECT_LT(q.limb_mean_angle_deg, 3.0) << map_name;
+  EXPECT_LT(q.mean_angle_deg, 8.0) << map_name;
   EXPECT_GT(q.bones_compared, 12) << map_name;
   EXPECT_NEAR(q.mean_lowest_foot, q.smpl_mean_lowest_foot, 0.05) << map_name;
 }

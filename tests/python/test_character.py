@@ -36,7 +36,7 @@ def test_walk_posed_on_the_mannequin():
     travel = np.linalg.norm(p["heads"][-1, p["root_bone"], :2] - p["heads"][0, p["root_bone"], :2])
     smpl_travel = np.linalg.norm(p["smpl_joints"][-1, 0, :2] - p["smpl_joints"][0, 0, :2])
     assert travel == pytest.approx(p["scale"] * smpl_travel, rel=0.1)
-    assert p["quality"]["mean_angle_deg"] < 2.0
+    assert p["quality"]["limb_mean_angle_deg"] < 2.0
 
 
 def test_bad_character_files(tmp_path):

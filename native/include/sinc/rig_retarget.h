@@ -11,10 +11,12 @@
 // there, e.g. Blender's object matrix of a Y-up FBX rig). Each mapped bone b (SMPL joint j):
 //  - F: the yaw between the rig's rest facing (from its hip line) and SMPL's; the SMPL motion
 //    is turned by F, so a rig facing +Y walks where it faces.
-//  - A_b: the rest-pose correction taking b's rest direction (its head to the head of the bone
-//    mapped to j's child) onto SMPL's rest bone direction; the pelvis aligns its hip line and
-//    up direction (two vectors), spine3 its neck direction and collar line. T-pose vs A-pose,
-//    bone rolls and rest twists are absorbed here.
+//  - A_b: for limbs (collars, arms, legs, feet) the rest-pose correction taking b's rest
+//    direction (its head to the head of the bone mapped to j's child) onto SMPL's rest bone
+//    direction: T-pose vs A-pose, bone rolls and rest twists are absorbed here. For the torso
+//    (pelvis, spine, neck, head) the identity: both rest poses stand upright, so the torso turns
+//    by SMPL's rotations from rest and keeps the rig's own carriage (where a skeleton puts its
+//    neck and head joints is anatomy: matching SMPL's directions bent a Rigify neck 19 degrees).
 //  - world frame W_b(t) = F D_j(t) F^T A_b R_b, with D_j(t) = SMPL global rotation of j at t
 //    times its rest inverse and R_b the bone's rest frame; so b points where SMPL's bone points.
 //  - unmapped bones (twist, finger, extra spine bones) follow their parent rigidly.
@@ -117,6 +119,9 @@ struct RigRetargetQuality {
   int bones_compared = 0;           // mapped bones with a mapped direction child
   double mean_angle_deg = 0;        // SMPL bone direction (turned by F) vs the rig bone's
   double max_angle_deg = 0;
+  double limb_mean_angle_deg = 0;   // the same over the arms and legs only: the torso (pelvis to
+  double limb_max_angle_deg = 0;    //   head) keeps the rig's own rest carriage, not SMPL's joint
+                                    //   directions, so its angles are the skeletons' anatomy
   double min_foot_height = 0;       // lowest foot-joint head over the motion, above the rig's
   double mean_lowest_foot = 0;      //   rest floor (its lowest foot head at rest), metres
   double smpl_mean_lowest_foot = 0; // the same for the SMPL motion (its floor z = 0), scaled

@@ -141,6 +141,11 @@ struct Alignment {
   std::array<double, 2> toe_floor{};              // each toe bone's tip height at rest (world), NaN: none
 };
 
+bool torso_joint(int j) {
+  return j == SMPL_PELVIS || j == SMPL_SPINE1 || j == SMPL_SPINE2 || j == SMPL_SPINE3 || j == SMPL_NECK ||
+         j == SMPL_HEAD;
+}
+
 Alignment align(const Rig& rig, const RigMap& map) {
   Alignment a;
   a.rest = world_rest(rig);
@@ -174,16 +179,16 @@ Alignment align(const Rig& rig, const RigMap& map) {
   for (int j = 0; j < kNumBodyJoints; ++j) {
     if (a.bone[j] < 0) continue;
     const int c = kDirectionChild[j];
-    if (j == SMPL_PELVIS) {
-      const Vec3 up = direction(SMPL_PELVIS, SMPL_SPINE1, "pelvis to spine");
-      a.correction[j] = rotation_align_two(rig_hips, up, F * smpl_hips, F * (s[SMPL_SPINE1] - s[SMPL_PELVIS]));
+    if (torso_joint(j)) {
+      // Both rest poses stand upright and look ahead: where a skeleton puts its pelvis, spine,
+      // neck and head joints is anatomy, not pose (SMPL's head joint sits 30 degrees forward of
+      // its neck, a Rigify rig's 11; SMPL's spine1 behind its pelvis). Matching those bone
+      // directions bent the mannequin's neck 19 degrees down and tilted its hips 31; the torso
+      // instead turns by SMPL's rotations from rest and keeps the rig's own carriage.
+      a.correction[j] = Mat3::Identity();
+      (void)rig_hips;
     } else if (c >= 0 && a.bone[c] >= 0) {
-      const Vec3 d = direction(j, c, "bone direction");
-      if (j == SMPL_SPINE3 && a.bone[SMPL_LEFT_COLLAR] >= 0 && a.bone[SMPL_RIGHT_COLLAR] >= 0)
-        a.correction[j] = rotation_align_two(d, direction(SMPL_LEFT_COLLAR, SMPL_RIGHT_COLLAR, "collar line"),
-                                             F * (s[c] - s[j]), F * (s[SMPL_RIGHT_COLLAR] - s[SMPL_LEFT_COLLAR]));
-      else
-        a.correction[j] = rotation_between(d, F * (s[c] - s[j]));
+      a.correction[j] = rotation_between(direction(j, c, "bone direction"), F * (s[c] - s[j]));
     } else {  // a leaf: the correction of the nearest mapped SMPL ancestor
       int p = parents[j];
       while (p >= 0 && !done[p]) p = parents[p];
@@ -481,8 +486,8 @@ RigRetargetQuality rig_retarget_quality(const Motion& motion, const Rig& rig, co
   const auto joints = forward_kinematics(motion, kNumBodyJoints);
   const int B = static_cast<int>(rig.bones.size());
   RigRetargetQuality q;
-  double sum = 0, floor = std::numeric_limits<double>::infinity();
-  int count = 0, feet = 0;
+  double sum = 0, limb_sum = 0, floor = std::numeric_limits<double>::infinity();
+  int count = 0, limb_count = 0, feet = 0;
   for (int j : kFootJoints)
     if (a.bone[j] >= 0) floor = std::min(floor, a.rest.heads[a.bone[j]].z()), ++feet;
   q.min_foot_height = std::numeric_limits<double>::infinity();
@@ -500,6 +505,10 @@ RigRetargetQuality rig_retarget_quality(const Motion& motion, const Rig& rig, co
       const double e = angle_deg(rig_dir, a.facing * (joints[s + ch] - joints[s + j]));
       sum += e, ++count;
       q.max_angle_deg = std::max(q.max_angle_deg, e);
+      if (!torso_joint(j)) {
+        limb_sum += e, ++limb_count;
+        q.limb_max_angle_deg = std::max(q.limb_max_angle_deg, e);
+      }
     }
     double lowest = std::numeric_limits<double>::infinity(), smpl_lowest = lowest;
     for (int j : kFootJoints) {
@@ -513,6 +522,7 @@ RigRetargetQuality rig_retarget_quality(const Motion& motion, const Rig& rig, co
     q.smpl_mean_lowest_foot += a.scale * smpl_lowest / c.frames;
   }
   q.mean_angle_deg = count ? sum / count : 0.0;
+  q.limb_mean_angle_deg = limb_count ? limb_sum / limb_count : 0.0;
   if (!feet) q.min_foot_height = 0;
   return q;
 }
