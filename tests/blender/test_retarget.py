@@ -107,8 +107,11 @@ def test_real_cc_base_and_hdm05_skeletons_as_armatures(addon, bandai_bvh):
         target.location = (3.0, 0.0, 0.0)
         _, result = rt.retarget_to_armature(bpy.context, source, target)
         assert result["map"] == expected
-        errors = _direction_errors(addon, source, target, result, range(1, 120, 13))
-        assert errors.mean() < 3.0, (expected, errors.mean(), errors.max())
+        # The limbs point where SMPL's do; the torso keeps the skeleton's own carriage (its
+        # angles are where the two skeletons put their spine and neck joints).
+        m = _module(addon, "retarget").measure(bpy.context, source, target, result, range(1, 120, 13))
+        assert m["limb_angles_deg"].mean() < 3.0, (expected, m["limb_angles_deg"].mean())
+        assert m["angles_deg"].mean() < 8.0, (expected, m["angles_deg"].mean())
 
 
 def test_unknown_rig_names_its_gaps_and_takes_picked_bones(addon, bandai_bvh):
