@@ -111,7 +111,7 @@ def _stage(scene, armatures, motions) -> None:
     low, high = np.min(lows, axis=0), np.max(highs, axis=0)
     centre = (low + high) / 2
     size = high - low
-    extent = max(size[0], size[1], size[2] * 1.6, 1.5)
+    extent = max(size[0], size[1], size[2] * 1.9, 1.5)  # room above a raised hand
     bpy.ops.mesh.primitive_plane_add(size=float(max(size[0], size[1]) + 8),
                                      location=(float(centre[0]), float(centre[1]), 0.0))
     sun = bpy.data.objects.new("SINC_sun", bpy.data.lights.new("SINC_sun", 'SUN'))

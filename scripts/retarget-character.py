@@ -7,7 +7,8 @@ shipped mannequin by default): the gait prompts (scripts/gait.py) and the everyd
 - feet: the rig's lowest foot head per frame above its rest floor against the SMPL motion's
   (scaled by the rig's leg length): mean difference and the largest gap (m); the lowest skinned
   sole vertex over the clip (m, the floor is 0);
-- stance slip (sinc.gait_figures) of the rig's mapped bone heads against the SMPL motion's own;
+- stance slip (sinc.gait_figures) of the rig's mapped bone heads against the SMPL motion's own,
+  both with the hip centre standing in for the pelvis joint;
 - hands: the rig's wrist relative to its pelvis (divided by the leg scale) against SMPL's, mean
   and max distance (cm).
 
@@ -49,8 +50,13 @@ def figures(motion, character):
     hand_rig = (rig[:, WRISTS] - rig[:, :1]) / scale
     hand_smpl = (smpl[:, WRISTS] - smpl[:, :1]) @ turn.T
     hand_error = np.linalg.norm(hand_rig - hand_smpl, axis=-1) * 100
-    slip_rig = sinc.gait_figures(rig, motion.fps)["stance_slip"]
-    slip_smpl = sinc.gait_figures(motion)["stance_slip"]
+    # Stance slip against each skeleton's hip centre (its "pelvis" for the ratio): the
+    # mannequin's pelvis bone head sits 5 cm behind its hips, SMPL's 8 cm above them, and a
+    # lying or tilting body moves those points differently while the feet do the same.
+    rig_c, smpl_c = rig.copy(), smpl.copy()
+    rig_c[:, 0], smpl_c[:, 0] = rig[:, 1:3].mean(axis=1), smpl[:, 1:3].mean(axis=1)
+    slip_rig = sinc.gait_figures(rig_c, motion.fps)["stance_slip"]
+    slip_smpl = sinc.gait_figures(smpl_c, motion.fps)["stance_slip"]
     return {
         "mean_angle_deg": p["quality"]["mean_angle_deg"], "max_angle_deg": p["quality"]["max_angle_deg"],
         "limb_mean_angle_deg": p["quality"]["limb_mean_angle_deg"], "limb_max_angle_deg": p["quality"]["limb_max_angle_deg"],
