@@ -18,7 +18,8 @@ from setuptools.command.build_ext import build_ext
 
 ROOT = Path(__file__).resolve().parent
 # Shipped beside the package so an installed `sinc` (and the add-on zip) finds them.
-MODEL_FILES = ["word-vectors-100d.bin", "default/model.sinc", "default/README.md", "default/config.txt"]
+# What pip and the add-on zip ship of models/ (one list: scripts/build-addon.sh reads it too).
+MODEL_FILES = (ROOT / "models" / "shipped-files.txt").read_text().split()
 
 
 class CMakeExtension(Extension):

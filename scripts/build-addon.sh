@@ -32,7 +32,7 @@ if [ "$SELF_CONTAINED" = 1 ]; then
   bash "$ROOT/scripts/bundle-native-libs.sh" "$PKG/vendor/sinc/$(basename "${native[0]}")"
 fi
 models=0
-for f in word-vectors-100d.bin default/model.sinc default/README.md default/config.txt; do
+for f in $(cat "$ROOT/models/shipped-files.txt"); do  # the list setup.py ships too
   if [ -f "$ROOT/models/$f" ]; then
     mkdir -p "$(dirname "$PKG/vendor/sinc/models/$f")"
     cp "$ROOT/models/$f" "$PKG/vendor/sinc/models/$f"

@@ -34,6 +34,10 @@ if model is not None and model.is_file():
     scene.seconds = 2.0
     assert bpy.ops.sinc.generate() == {"FINISHED"}
     print("generated with", model)
+    # the default character, the skinned mannequin, comes from the zip too
+    assert sinc.default_character_path().startswith(os.environ["BLENDER_USER_SCRIPTS"]), sinc.default_character_path()
+    assert any(o.get("sinc_character") for o in bpy.data.objects), "no mannequin after Generate"
+    print("mannequin from", sinc.default_character_path())
 else:
     print("no default model in the zip: Generate not checked")
 torch_libs = sorted({l.split()[-1] for l in open("/proc/self/maps") if "libtorch_cpu" in l})
