@@ -8,7 +8,10 @@ shipped mannequin by default): the gait prompts (scripts/gait.py) and the everyd
   (scaled by the rig's leg length): mean difference and the largest gap (m); the lowest skinned
   sole vertex over the clip (m, the floor is 0);
 - stance slip (sinc.gait_figures) of the rig's mapped bone heads against the SMPL motion's own,
-  both with the hip centre standing in for the pelvis joint;
+  both with the hip centre standing in for the pelvis joint (a ratio over the frames the pelvis
+  moves faster than 0.3 m/s: their count is given; with few, and both feet level, which ankle is
+  "lower" flips on a millimetre); and by contact: the foot joints' horizontal speed (m/s, the
+  rig's divided by the leg scale) on the frames SMPL's contact labels call them planted;
 - hands: the rig's wrist relative to its pelvis (divided by the leg scale) against SMPL's, mean
   and max distance (cm).
 
@@ -57,7 +60,17 @@ def figures(motion, character):
     rig_c[:, 0], smpl_c[:, 0] = rig[:, 1:3].mean(axis=1), smpl[:, 1:3].mean(axis=1)
     slip_rig = sinc.gait_figures(rig_c, motion.fps)["stance_slip"]
     slip_smpl = sinc.gait_figures(smpl_c, motion.fps)["stance_slip"]
+    # Planted feet, by contact: each foot joint's horizontal speed (m/s, the rig's divided by the
+    # leg scale) over the frames SMPL's own contact labels call it planted.
+    contacts = sinc.foot_contact_labels(motion) > 0.5                     # (T, 4) for FEET
+    planted = contacts[1:] & contacts[:-1]
+    speed = lambda J, k: np.linalg.norm(np.diff(J[:, FEET[k], :2], axis=0), axis=1) * motion.fps
+    rig_planted = np.concatenate([speed(rig, k)[planted[:, k]] / scale for k in range(4)])
+    smpl_planted = np.concatenate([speed(smpl, k)[planted[:, k]] for k in range(4)])
     return {
+        "planted_rig_m_s": float(rig_planted.mean()) if rig_planted.size else float("nan"),
+        "planted_smpl_m_s": float(smpl_planted.mean()) if smpl_planted.size else float("nan"),
+        "moving_frames": int(sinc.gait_figures(smpl_c, motion.fps)["moving_frames"]),
         "mean_angle_deg": p["quality"]["mean_angle_deg"], "max_angle_deg": p["quality"]["max_angle_deg"],
         "limb_mean_angle_deg": p["quality"]["limb_mean_angle_deg"], "limb_max_angle_deg": p["quality"]["limb_max_angle_deg"],
         "foot_gap_mean_m": float(np.mean(rig_low - smpl_low)), "foot_gap_max_m": float(np.max(np.abs(rig_low - smpl_low))),
@@ -80,8 +93,8 @@ def main() -> int:
     prompts = GAIT_PROMPTS + [actions for actions, _ in everyday.PROMPTS if actions not in GAIT_PROMPTS]
     rows = []
     print("| prompt | limb angle ° mean / max | all bones ° mean / max | lowest foot vs SMPL m: mean / max gap | lowest sole vertex m "
-          "| stance slip rig / SMPL | wrist vs SMPL cm: mean / max |")
-    print("|---|---|---|---|---|---|---|")
+          "| stance slip rig / SMPL (moving frames) | planted-foot speed m/s rig / SMPL | wrist vs SMPL cm: mean / max |")
+    print("|---|---|---|---|---|---|---|---|")
     for actions in prompts:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -98,7 +111,8 @@ def main() -> int:
         print(f"| {row['prompt']} | {row['limb_mean_angle_deg']:.2f} / {row['limb_max_angle_deg']:.2f} "
               f"| {row['mean_angle_deg']:.2f} / {row['max_angle_deg']:.2f} "
               f"| {row['foot_gap_mean_m']:+.3f} / {row['foot_gap_max_m']:.3f} | {row['lowest_vertex_m']:+.3f} "
-              f"| {row['slip_rig']:.3f} / {row['slip_smpl']:.3f} "
+              f"| {row['slip_rig']:.3f} / {row['slip_smpl']:.3f} ({row['moving_frames']:.0f}) "
+              f"| {row['planted_rig_m_s']:.3f} / {row['planted_smpl_m_s']:.3f} "
               f"| {row['hand_error_mean_cm']:.1f} / {row['hand_error_max_cm']:.1f} |", flush=True)
     if args.json:
         with open(args.json, "w") as f:
