@@ -40,8 +40,8 @@ endif()
 
 # --- core: one static library per folder of native/src, each linking only the layers below it,
 # so a call against the layering fails to link (base < motion < analysis, text, render, retarget
-# < io, compose < data < model). sinc_core is all of them (no LibTorch).
-set(SINC_CORE_LAYERS base motion analysis text render retarget io compose data)
+# < io, compose, control < data < model). sinc_core is all of them (no LibTorch).
+set(SINC_CORE_LAYERS base motion analysis text render retarget io compose control data)
 set(SINC_LAYER_DEPS_base "")
 set(SINC_LAYER_DEPS_motion sinc_base)
 set(SINC_LAYER_DEPS_analysis sinc_motion)
@@ -50,6 +50,7 @@ set(SINC_LAYER_DEPS_render sinc_motion)
 set(SINC_LAYER_DEPS_retarget sinc_motion)
 set(SINC_LAYER_DEPS_io sinc_retarget ZLIB::ZLIB nlohmann_json::nlohmann_json ${SINC_TINYGLTF})
 set(SINC_LAYER_DEPS_compose sinc_motion)
+set(SINC_LAYER_DEPS_control sinc_motion)
 set(SINC_LAYER_DEPS_data sinc_io sinc_analysis sinc_text)
 foreach(layer ${SINC_CORE_LAYERS})
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/src/${layer}/*.cpp)

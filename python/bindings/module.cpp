@@ -32,6 +32,7 @@ SINC_BIND(bind_model);
 SINC_BIND(bind_timeline);
 SINC_BIND(bind_rig_retarget);
 SINC_BIND(bind_character);
+SINC_BIND(bind_control);
 }  // namespace sinc_py
 
 PYBIND11_MODULE(_native, m) {
@@ -61,4 +62,5 @@ PYBIND11_MODULE(_native, m) {
   bind_timeline(m);
   bind_rig_retarget(m);
   bind_character(m);
+  bind_control(m);
 }

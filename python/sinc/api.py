@@ -199,7 +199,7 @@ def warn_outside_repertoire(texts: Iterable[str], model) -> list[dict]:
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
              temperature: float | None = None, allow_unknown: bool = False,
-             parts: Sequence[Parts] | None = None) -> list[Motion]:
+             parts: Sequence[Parts] | None = None, path=None, waypoints=None) -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -213,6 +213,9 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              (then it gives a generic motion). Partly unknown text gives a SincWarning.
     parts:   method "compose": each action's body parts (a dict, a list of names or an action text
              per action) instead of the labeler's; the add-on's part toggles use this.
+    path:    a ground path [[x, y], ...] (metres, Z up) walked from its first point to its last
+             over the clip; waypoints: [{"time": s, "position": [x, y]}, ...] the pelvis passes at
+             their times (sinc.control: root warping, then foot lock when foot_lock).
     Returns ``samples`` motions at the model's frame rate; each has ``text``, ``unknown_words``
     (words that were skipped) and ``outside_repertoire`` (actions whose words no training clip
     shows, each with the nearest known actions; each also a SincWarning) attributes."""
@@ -230,8 +233,20 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         if isinstance(parts, (str, dict)) or len(parts) != len(actions):
             raise SincError(f"parts: give one part set per action ({len(actions)})")
         part_names = [involved_parts(p) for p in parts]
+    if path is not None and waypoints is not None:
+        raise SincError("path and waypoints: give one of them")
+    controlled = path is not None or waypoints is not None
+    if controlled:  # checked before the model runs
+        from . import control
+        if path is not None:
+            _native.validate_path(control._points(path))
     motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
-                             bool(foot_lock), check_temperature(temperature), bool(allow_unknown), part_names)
+                             bool(foot_lock) and not controlled, check_temperature(temperature), bool(allow_unknown),
+                             part_names)
+    if path is not None:
+        motions = [control.follow_path(m, path, foot_lock=foot_lock) for m in motions]
+    elif waypoints is not None:
+        motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock) for m in motions]
     unknown = warn_unknown_words(actions, model)
     outside = warn_outside_repertoire(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]

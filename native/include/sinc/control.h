@@ -1,0 +1,54 @@
+// Spatial control of a motion (issue "Control"): a ground path walked from its first point to
+// its last over the clip, or ground waypoints at times. This is the baseline the issue names:
+// root warping. The motion's own pelvis track is laid along the path (its progress kept in
+// proportion, its sway about its smoothed track kept), and the whole body turns about the
+// pelvis by the difference between the path's direction and the track's; foot lock afterwards
+// plants the feet the warp moved (the Python API does both, sinc.generate(..., path=...)).
+//
+//   Motion walked = follow_path(motion, {{0, 0}, {3, 0}, {3, 3}});
+//   PathFit fit = path_fit(walked, {{0, 0}, {3, 0}, {3, 3}});   // fit.mean_m, fit.max_m, fit.end_m
+//
+// Positions in metres in the output's world (Z up), the path on the ground (x, y).
+#pragma once
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sinc/motion.h"
+
+namespace sinc {
+
+using Vec2 = Eigen::Vector2d;
+
+struct Waypoint {
+  double time = 0;  // seconds from the clip's first frame
+  Vec2 position = Vec2::Zero();
+};
+
+struct PathFollowInfo {
+  double path_m = 0;        // the path's length
+  double track_m = 0;       // the motion's own pelvis ground track's length
+  double speed_ratio = 1;   // path / track: how much faster (> 1) the body must travel
+};
+
+// Throws sinc::Error naming the problem: fewer than 2 points, a non-finite coordinate, a path
+// shorter than 1 cm, two consecutive points in one place.
+void validate_path(const std::vector<Vec2>& path);
+// Waypoints: at least one, finite, times in [0, the clip's length] and increasing.
+void validate_waypoints(const std::vector<Waypoint>& waypoints, double seconds);
+
+// The motion re-laid along the path, from its first point (frame 0) to its last (the last
+// frame). A motion that barely travels (a track under 5 cm) is carried along the path at a
+// constant speed. info (optional) says how much the speed had to change.
+Motion follow_path(const Motion& m, const std::vector<Vec2>& path, PathFollowInfo* info = nullptr);
+// The motion through ground waypoints at their times (the pelvis exactly on each; between and
+// around them moved as a path through them, progress by time).
+Motion follow_waypoints(const Motion& m, const std::vector<Waypoint>& waypoints);
+
+struct PathFit {
+  double mean_m = 0, max_m = 0;  // pelvis ground distance from the path (polyline), per frame
+  double end_m = 0;              // last frame's pelvis from the path's last point
+};
+PathFit path_fit(const Motion& m, const std::vector<Vec2>& path);
+
+}  // namespace sinc

@@ -1,0 +1,60 @@
+// Spatial control (sinc/control.h): a motion laid along a ground path or through waypoints.
+#include "sinc/control.h"
+
+#include "common.h"
+
+namespace sinc_py {
+namespace {
+
+std::vector<sinc::Vec2> points_of(const py::object& obj, const std::string& name) {
+  const auto a = require_array<double>(obj, name, {-1, 2});
+  std::vector<sinc::Vec2> out;
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.emplace_back(a.at(i, 0), a.at(i, 1));
+  return out;
+}
+
+}  // namespace
+
+void bind_control(py::module_& mod) {
+  mod.def("follow_path", [](const sinc::Motion& m, const py::object& path) {
+    const auto points = points_of(path, "path");
+    sinc::PathFollowInfo info;
+    sinc::Motion out;
+    {
+      py::gil_scoped_release release;
+      out = sinc::follow_path(m, points, &info);
+    }
+    py::dict d;
+    d["path_m"] = info.path_m;
+    d["track_m"] = info.track_m;
+    d["speed_ratio"] = info.speed_ratio;
+    return py::make_tuple(out, d);
+  }, py::arg("motion"), py::arg("path"),
+     "The motion laid along a ground path (N, 2) in metres, from its first point to its last over the\n"
+     "clip (root warping: progress in proportion, sway kept, the body turned with the path). Returns\n"
+     "(motion, {path_m, track_m, speed_ratio}). SincError names a bad path.");
+  mod.def("follow_waypoints", [](const sinc::Motion& m, const py::object& times, const py::object& positions) {
+    const auto t = require_array<double>(times, "times", {-1});
+    const auto p = points_of(positions, "positions");
+    if (static_cast<size_t>(t.shape(0)) != p.size()) throw sinc::Error("waypoints: times and positions differ in count");
+    std::vector<sinc::Waypoint> w;
+    for (size_t i = 0; i < p.size(); ++i) w.push_back({t.at(i), p[i]});
+    py::gil_scoped_release release;
+    return sinc::follow_waypoints(m, w);
+  }, py::arg("motion"), py::arg("times"), py::arg("positions"),
+     "The motion through ground waypoints: positions (K, 2) in metres at times (K,) in seconds.");
+  mod.def("validate_path", [](const py::object& path) { sinc::validate_path(points_of(path, "path")); },
+          py::arg("path"), "Raises SincError naming what is wrong with a ground path (N, 2).");
+  mod.def("path_fit", [](const sinc::Motion& m, const py::object& path) {
+    const auto points = points_of(path, "path");
+    const sinc::PathFit f = sinc::path_fit(m, points);
+    py::dict d;
+    d["mean_m"] = f.mean_m;
+    d["max_m"] = f.max_m;
+    d["end_m"] = f.end_m;
+    return d;
+  }, py::arg("motion"), py::arg("path"),
+     "The pelvis ground track's distance from a path: mean_m and max_m per frame, end_m from its last point.");
+}
+
+}  // namespace sinc_py

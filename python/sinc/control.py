@@ -1,0 +1,93 @@
+"""Spatial control: a motion along a ground path or through waypoints (issue "Control").
+
+The native core lays the motion along the path (``native/include/sinc/control.h``: root warping,
+the baseline); this module checks the request, keeps the speed feasible and plants the feet the
+warp moved (foot lock with contacts read from the motion before the warp).
+
+    walk = sinc.generate(["walk forward"], seconds=8, path=[[0, 0], [3, 0], [3, 3]])[0]
+    sinc.path_fit(walk, [[0, 0], [3, 0], [3, 3]])   # {'mean_m': ..., 'max_m': ..., 'end_m': ...}
+"""
+from __future__ import annotations
+
+import warnings
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from . import _native
+from ._native import Motion, SincError
+
+# A path this many times longer than the distance the motion itself covers is cut there: faster
+# than that the legs no longer match the travel (the closest feasible motion, with a warning).
+MAX_SPEED_RATIO = 1.5
+
+
+def _points(path, what: str = "path") -> np.ndarray:
+    try:
+        p = np.asarray(path, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise SincError(f"{what}: expected a list of [x, y] points in metres") from None
+    if p.ndim != 2 or p.shape[1] != 2:
+        raise SincError(f"{what}: expected a list of [x, y] points in metres, got shape {p.shape}")
+    return p
+
+
+def _cut(path: np.ndarray, length: float) -> np.ndarray:
+    """The first `length` metres of a polyline."""
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1)
+    out, walked = [path[0]], 0.0
+    for i, d in enumerate(seg):
+        if walked + d >= length:
+            out.append(path[i] + (path[i + 1] - path[i]) * (length - walked) / d)
+            return np.array(out)
+        out.append(path[i + 1])
+        walked += d
+    return np.array(out)
+
+
+def path_fit(motion: Motion, path) -> dict:
+    """How far the pelvis' ground track is from the path: mean_m, max_m, end_m."""
+    return _native.path_fit(motion, _points(path))
+
+
+def follow_path(motion: Motion, path, foot_lock: bool = True, contacts=None) -> Motion:
+    """The motion laid along `path` ([[x, y], ...] metres, the output's world, Z up), from its
+    first point to its last over the clip. A path more than MAX_SPEED_RATIO times longer than the
+    distance the motion covers is followed only that far (a SincWarning says so). foot_lock
+    plants the feet (contacts: (T, 4) labels, default read from the motion itself)."""
+    p = _points(path)
+    if contacts is None and foot_lock:
+        contacts = _native.foot_contact_labels(motion)
+    out, info = _native.follow_path(motion, p)
+    if np.isfinite(info["speed_ratio"]) and info["speed_ratio"] > MAX_SPEED_RATIO:
+        feasible = MAX_SPEED_RATIO * info["track_m"]
+        warnings.warn(SincWarning(
+            f"path: {info['path_m']:.2f} m in {motion.frames / motion.fps:.2f} s is {info['speed_ratio']:.1f} times "
+            f"the {info['track_m']:.2f} m '{getattr(motion, 'text', 'the motion')}' covers; followed for "
+            f"{feasible:.2f} m (give more seconds or a faster action to reach its end)"), stacklevel=2)
+        out, info = _native.follow_path(motion, _cut(p, feasible))
+    if foot_lock:
+        out = _native.foot_lock(out, contacts)
+    out.path_info = info
+    return out
+
+
+def follow_waypoints(motion: Motion, waypoints: Sequence[Mapping], foot_lock: bool = True, contacts=None) -> Motion:
+    """The motion through ground waypoints [{"time": s, "position": [x, y]}, ...]: the pelvis at
+    each at its time."""
+    if isinstance(waypoints, Mapping) or not isinstance(waypoints, Iterable):
+        raise SincError('waypoints: expected a list of {"time": s, "position": [x, y]}')
+    times, positions = [], []
+    for i, w in enumerate(waypoints):
+        if not isinstance(w, Mapping) or "time" not in w or "position" not in w:
+            raise SincError(f'waypoints: waypoint {i} needs "time" and "position"')
+        times.append(float(w["time"]))
+        positions.append(w["position"])
+    if contacts is None and foot_lock:
+        contacts = _native.foot_contact_labels(motion)
+    out = _native.follow_waypoints(motion, np.asarray(times, dtype=np.float64),
+                                   _points(positions, "waypoints") if positions else np.zeros((0, 2)))
+    return _native.foot_lock(out, contacts) if foot_lock else out
+
+
+from .api import SincWarning  # noqa: E402 - api imports this module's functions lazily

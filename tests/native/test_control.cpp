@@ -1,0 +1,96 @@
+// Root warping onto paths and waypoints (sinc/control.h): a straight synthetic walk laid onto a
+// circle, a corner and waypoints stays on them, keeps its pose and ends where the path ends;
+// bad paths and waypoints are clear errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sinc/control.h"
+#include "sinc/error.h"
+#include "sinc/kinematics.h"
+#include "test_support.h"
+
+using namespace sinc;
+
+namespace {
+
+// 4 s at 20 fps along +x at 1 m/s with a 2 cm sideways sway at 1 Hz; limbs still.
+Motion straight_walk() {
+  Motion m(81, 20.0);
+  for (int t = 0; t < m.frames(); ++t) m.set_translation(t, Vec3(t / 20.0, 0.02 * std::sin(2 * M_PI * t / 20.0), 0.9));
+  return m;
+}
+
+std::vector<Vec2> circle(double r, int n = 65) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / (n - 1);
+    p.emplace_back(r * std::sin(a), r - r * std::cos(a));
+  }
+  return p;
+}
+
+double yaw(const Motion& m, int t) {
+  const Mat3 R = m.rotation(t, 0);
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+}  // namespace
+
+TEST(Control, AWalkLaidOntoACircleStaysOnIt) {
+  const Motion walk = straight_walk();
+  PathFollowInfo info;
+  const Motion out = follow_path(walk, circle(1.0), &info);
+  EXPECT_NEAR(info.path_m, 2 * M_PI, 0.01);
+  EXPECT_NEAR(info.track_m, 4.0, 0.05);
+  const PathFit fit = path_fit(out, circle(1.0));
+  EXPECT_LT(fit.mean_m, 0.03);
+  EXPECT_LT(fit.max_m, 0.06);
+  EXPECT_LT(fit.end_m, 1e-6);
+  // The body turns with the circle: a full turn over the clip (less the path direction's 0.5 m
+  // averaging at the two ends, about 14 degrees each on a 1 m circle), the height and pose kept.
+  double turned = 0;
+  for (int t = 1; t < out.frames(); ++t) turned += std::remainder(yaw(out, t) - yaw(out, t - 1), 2 * M_PI);
+  EXPECT_NEAR(turned, 2 * M_PI, 0.6);
+  EXPECT_DOUBLE_EQ(out.translation(40).z(), walk.translation(40).z());
+  for (int j = 1; j < 22; ++j) EXPECT_TRUE(out.rotation(40, j).isApprox(walk.rotation(40, j)));
+}
+
+TEST(Control, ACornerAndWaypoints) {
+  const Motion walk = straight_walk();
+  const std::vector<Vec2> corner = {{0, 0}, {2, 0}, {2, 2}};
+  const PathFit fit = path_fit(follow_path(walk, corner), corner);
+  EXPECT_LT(fit.mean_m, 0.05);
+  EXPECT_LT(fit.max_m, 0.15);
+  const std::vector<Waypoint> w = {{0.0, {0, 0}}, {2.0, {1, 1}}, {4.0, {3, 1}}};
+  const Motion through = follow_waypoints(walk, w);
+  for (const Waypoint& p : w) {
+    const Vec3 at = through.translation(static_cast<int>(std::lround(p.time * walk.fps)));
+    EXPECT_LT((Vec2(at.x(), at.y()) - p.position).norm(), 0.1) << p.time;
+  }
+  // One waypoint moves the motion there without turning it.
+  const Motion moved = follow_waypoints(walk, {{1.0, {5, 5}}});
+  EXPECT_NEAR(moved.translation(20).x(), 5.0, 1e-9);
+  EXPECT_NEAR(yaw(moved, 20), yaw(walk, 20), 1e-12);
+}
+
+TEST(Control, AMotionThatStaysIsCarriedAlong) {
+  Motion still(41, 20.0);
+  for (int t = 0; t < still.frames(); ++t) still.set_translation(t, Vec3(0, 0, 0.9));
+  PathFollowInfo info;
+  const Motion out = follow_path(still, {{0, 0}, {2, 0}}, &info);
+  EXPECT_TRUE(std::isinf(info.speed_ratio));
+  EXPECT_NEAR(out.translation(20).x(), 1.0, 1e-6);  // constant speed
+}
+
+TEST(Control, BadPathsAndWaypointsAreClearErrors) {
+  const Motion walk = straight_walk();
+  sinc_test::expect_error_with([&] { follow_path(walk, {{0, 0}}); }, {"path", "at least 2 points"});
+  sinc_test::expect_error_with([&] { follow_path(walk, {{0, 0}, {NAN, 1}}); }, {"point 1", "finite"});
+  sinc_test::expect_error_with([&] { follow_path(walk, {{0, 0}, {0, 0}, {1, 0}}); }, {"point 1 repeats point 0"});
+  sinc_test::expect_error_with([&] { follow_path(walk, {{0, 0}, {0.001, 0}}); }, {"shorter than 1 cm"});
+  sinc_test::expect_error_with([&] { follow_waypoints(walk, {}); }, {"at least one"});
+  sinc_test::expect_error_with([&] { follow_waypoints(walk, {{9.0, {0, 0}}}); }, {"waypoint 0", "outside the clip"});
+  sinc_test::expect_error_with([&] { follow_waypoints(walk, {{1.0, {0, 0}}, {1.0, {1, 0}}}); }, {"waypoint 1", "not after"});
+  sinc_test::expect_error_with([&] { follow_path(Motion(1, 20.0), {{0, 0}, {1, 0}}); }, {"at least 2 frames"});
+}

@@ -1,0 +1,59 @@
+"""Paths and waypoints through the Python API (sinc.generate(..., path=/waypoints=), root warping):
+a walk along the committed path set stays within 5 cm of each path on average and 15 cm at most,
+ends at its end and still steps; waypoints are met at their times; an infeasible speed is cut with
+a warning; bad paths are clear errors, checked before the model runs."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+import sinc
+
+PATHS = json.load(open(os.path.join(os.path.dirname(__file__), "..", "data", "control-paths.json")))["paths"]
+
+
+@pytest.mark.parametrize("name", ["S-curve 6 m, 1 m sway", "circle radius 1.5 m", "figure 8, 1.2 m loops",
+                                  "sharp corner 90 deg"])
+def test_a_walk_follows_the_path_and_still_steps(model, name):
+    path = np.array(PATHS[name])
+    length = np.linalg.norm(np.diff(path, axis=0), axis=1).sum()
+    m = sinc.generate(["walk forward", "wave with the right hand"], seconds=length / 0.9, seed=1, model=model,
+                      path=path)[0]
+    fit = sinc.path_fit(m, path)
+    assert fit["mean_m"] < 0.05 and fit["max_m"] < 0.15 and fit["end_m"] < 0.01, fit
+    g = sinc.gait_figures(m)
+    assert g["thigh_swing_deg"] >= 10 and 1.5 <= g["cadence"] <= 2.3, g
+    assert g["stance_slip"] < 0.05, g  # foot lock after the warp
+
+
+def test_waypoints_are_met_at_their_times(model):
+    w = [{"time": 0.0, "position": [0, 0]}, {"time": 3.0, "position": [2, 1]}, {"time": 6.0, "position": [4, 0]}]
+    m = sinc.generate(["walk forward"], seconds=6.0, model=model, waypoints=w)[0]
+    for p in w:
+        f = min(int(round(p["time"] * m.fps)), m.frames - 1)
+        assert np.linalg.norm(m.trans[f, :2] - np.array(p["position"])) < 0.10, p
+
+
+def test_a_path_too_long_for_the_action_is_cut_with_a_warning(model):
+    with pytest.warns(sinc.SincWarning, match="times the .* covers; followed for"):
+        m = sinc.generate(["walk forward"], seconds=2.0, model=model, path=[[0, 0], [20, 0]])[0]
+    assert 0.5 < m.trans[-1, 0] < 5.0  # the closest feasible: as far as 1.5x its own walk
+
+
+@pytest.mark.parametrize("path, message", [([[0, 0]], "at least 2 points"), ([[0, 0], [float("nan"), 1]], "finite"),
+                                           ([[0, 0], [0, 0]], "repeats"), ("north", "list of \\[x, y\\]"),
+                                           ([[0, 0, 0], [1, 0, 0]], "shape")])
+def test_bad_paths_are_clear_errors(model, path, message):
+    with pytest.raises(sinc.SincError, match=message):
+        sinc.generate(["walk forward"], seconds=2.0, model=model, path=path)
+
+
+def test_bad_waypoints_are_clear_errors(model):
+    with pytest.raises(sinc.SincError, match="outside the clip"):
+        sinc.generate(["walk forward"], seconds=2.0, model=model, waypoints=[{"time": 5.0, "position": [1, 0]}])
+    with pytest.raises(sinc.SincError, match="needs \"time\" and \"position\""):
+        sinc.generate(["walk forward"], seconds=2.0, model=model, waypoints=[{"t": 1}])
+    with pytest.raises(sinc.SincError, match="give one of them"):
+        sinc.generate(["walk forward"], seconds=2.0, model=model, path=[[0, 0], [1, 0]],
+                      waypoints=[{"time": 1.0, "position": [1, 0]}])
