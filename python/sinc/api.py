@@ -243,13 +243,15 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
     motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
                              bool(foot_lock) and not controlled, check_temperature(temperature), bool(allow_unknown),
                              part_names)
+    unknown = warn_unknown_words(actions, model)
+    outside = warn_outside_repertoire(actions, model)
+    text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
+    for m in motions:
+        m.text = text
     if path is not None:
         motions = [control.follow_path(m, path, foot_lock=foot_lock) for m in motions]
     elif waypoints is not None:
         motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock) for m in motions]
-    unknown = warn_unknown_words(actions, model)
-    outside = warn_outside_repertoire(actions, model)
-    text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
     for i, m in enumerate(motions):
         m.text = text
         m.sample = i
