@@ -15,7 +15,9 @@ def test_a_motion_onto_a_real_bvh_skeleton(walk_bvh):
     assert result["quaternions"].shape == (T, B, 4)
     assert np.allclose(np.linalg.norm(result["quaternions"], axis=2), 1.0, atol=1e-6)
     q = result["quality"]
-    assert q["bones_compared"] >= 12 and q["mean_angle_deg"] < 0.1, q  # the walk onto its own skeleton
+    # the walk onto its own skeleton: the limbs point where they pointed (the leg fit moves the
+    # thighs and shins a little); the torso keeps the skeleton's carriage (its frame 0, the rig's rest)
+    assert q["bones_compared"] >= 12 and q["limb_mean_angle_deg"] < 0.5 and q["mean_angle_deg"] < 3.0, q
     # quality=False skips the per-frame comparison and leaves the channels as they were
     fast = sinc.retarget_to_rig(walk, rig, quality=False)
     assert fast["quality"] is None
