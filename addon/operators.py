@@ -36,7 +36,22 @@ def generate_settings(context) -> dict:
     return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
                 samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
                 model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
-                threads=(p.threads if p else None))
+                threads=(p.threads if p else None), path=curve_path(context, s.path_object))
+
+
+def curve_path(context, obj):
+    """A Curve object's evaluated points on the ground, world space, in the curve's order
+    ([[x, y], ...]), or None without one."""
+    if obj is None:
+        return None
+    evaluated = obj.evaluated_get(context.evaluated_depsgraph_get())
+    mesh = evaluated.to_mesh()
+    try:
+        points = [tuple(obj.matrix_world @ v.co)[:2] for v in mesh.vertices]
+    finally:
+        evaluated.to_mesh_clear()
+    # consecutive duplicates (a spline's joins) are one point
+    return [list(p) for i, p in enumerate(points) if i == 0 or p != points[i - 1]]
 
 
 CHARACTER_IDS = {'MANNEQUIN': "mannequin", 'BOXES': "boxes", 'ARMATURE': "none", 'RIG': "none"}
@@ -62,7 +77,9 @@ def add_to_scene(context, motions, text: str, **place):
             raise sinc.SincError("character 'My rig': pick the Target armature in the Retarget panel first")
         if len(motions) != 1:
             raise sinc.SincError(f"character 'My rig': one rig takes one motion; set Samples to 1 (it is {len(motions)})")
-    armatures = armature.add_motions(context, motions, text, spacing=s.spacing, **place)
+    # Samples following a path stay on it, not side by side.
+    spacing = 0.0 if s.path_object is not None and not s.use_timeline else s.spacing
+    armatures = armature.add_motions(context, motions, text, spacing=spacing, **place)
     if s.character == 'RIG':
         try:
             retarget.retarget_to_armature(context, armatures[0], s.retarget_target)

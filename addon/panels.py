@@ -109,6 +109,9 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         layout.prop(s, "spacing")
         layout.prop(s, "use_foot_lock")
         layout.prop(s, "character")
+        row = layout.row()
+        row.enabled = not s.use_timeline  # a timeline's entries take no path yet
+        row.prop(s, "path_object")
         row = layout.row(align=True)
         row.prop(s, "use_playhead")
         sub = row.row(align=True)

@@ -88,6 +88,10 @@ def _is_other_armature(self, obj):
     return obj.type == 'ARMATURE' and not obj.get("sinc_smpl")
 
 
+def _is_curve(self, obj):
+    return obj.type == 'CURVE'
+
+
 class SINC_PG_bone_pick(bpy.types.PropertyGroup):
     """A bone of the target armature picked by hand for an SMPL joint no map found."""
     joint: StringProperty(name="Joint", description="SMPL joint")
@@ -126,6 +130,9 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                                 default=True)
     character: EnumProperty(name="Character", items=CHARACTER_ITEMS, default='MANNEQUIN',
                             description="What performs the motion")
+    path_object: PointerProperty(name="Path", description="A Curve the motion walks along, from its start to its "
+                                 "end over the clip (its evaluated points on the ground, world space; samples all "
+                                 "follow it)", type=bpy.types.Object, poll=_is_curve)
     # Where a result lands in time. The scene's own rate and range stay unless the user asks:
     # changing a scene's frame rate retimes all of its other animation.
     use_playhead: BoolProperty(name="Start at playhead", description="Key the motion from the current frame "

@@ -85,6 +85,32 @@ def _generate_outputs(args, count: int, index: int) -> list[tuple[str, Path]]:
     return [(kind, _numbered(path, count, index)) for kind, path in outputs]
 
 
+def _json_arg(value: str | None, flag: str):
+    """A flag's JSON: inline, or a file holding it."""
+    import sinc
+    if not value:
+        return None
+    text = Path(value).read_text() if Path(value).is_file() else value
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise sinc.SincError(f"{flag}: not JSON, nor a JSON file ({exc})") from None
+
+
+def _path_arg(value: str | None):
+    """--path "x,y x,y ..." (metres), or JSON [[x, y], ...] inline or in a file."""
+    import sinc
+    if not value:
+        return None
+    stripped = value.strip()
+    if stripped.startswith("[") or Path(value).is_file():
+        return _json_arg(value, "--path")
+    try:
+        return [[float(c) for c in point.split(",")] for point in stripped.replace(";", " ").split()]
+    except ValueError:
+        raise sinc.SincError(f"--path: expected \"x,y x,y ...\" in metres, got {value!r}") from None
+
+
 def cmd_generate(args) -> int:
     import sinc
     model = sinc.load_model(args.model) if args.model else sinc.load_model()
@@ -94,7 +120,8 @@ def cmd_generate(args) -> int:
     motions = sinc.generate(args.actions, seconds=args.seconds, samples=args.samples, seed=args.seed,
                             method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock,
                             temperature=args.temperature, allow_unknown=args.allow_unknown,
-                            parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None)
+                            parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None,
+                            path=_path_arg(args.path), waypoints=_json_arg(args.waypoints, "--waypoints"))
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -375,6 +402,9 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--temperature", type=float, help="sampling noise scale (default: the model's)")
     g.add_argument("--no-foot-lock", action="store_true",
                    help="the model's raw legs (default: feet pinned where the model predicts contact)")
+    g.add_argument("--path", help='a ground path walked over the clip: "x,y x,y ..." in metres, or JSON [[x, y], ...] '
+                                  "(inline or a file; docs/CONTROL.md)")
+    g.add_argument("--waypoints", help='ground waypoints: JSON [{"time": s, "position": [x, y]}, ...] inline or a file')
     _add_model_and_outputs(g, "write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
 

@@ -115,3 +115,22 @@ def test_my_rig_puts_the_motion_on_the_target(addon, model_path):
     s.samples = 2  # one rig takes one motion
     with pytest.raises(RuntimeError, match="Samples to 1"):
         bpy.ops.sinc.generate('EXEC_DEFAULT', True)
+
+
+def test_a_curve_is_the_path(addon, model_path):
+    """A Bezier curve in the scene as the panel's Path: the generated pelvis follows its points."""
+    bpy.ops.curve.primitive_bezier_circle_add(radius=1.5, location=(2.0, 1.0, 0.0))
+    curve = bpy.context.active_object
+    s = bpy.context.scene.sinc
+    s.character, s.path_object = 'ARMATURE', curve
+    bpy.ops.sinc.action_add(text="walk forward")
+    s.seconds, s.samples = 10.0, 2
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    ops = __import__("importlib").import_module(addon.__name__ + ".operators")
+    path = ops.curve_path(bpy.context, curve)
+    assert len(path) > 8 and abs(np.linalg.norm(np.array(path[0]) - [2.0, 1.0]) - 1.5) < 0.01
+    for arm in (o for o in bpy.data.objects if o.get("sinc_smpl")):
+        assert tuple(arm.location) == (0.0, 0.0, 0.0)  # on the path, not spaced out
+        motion = __import__("importlib").import_module(addon.__name__ + ".keyframes").read_motion(arm, float(arm["sinc_fps"]))
+        fit = sinc.path_fit(motion, path)
+        assert fit["mean_m"] < 0.05 and fit["max_m"] < 0.15, fit

@@ -57,3 +57,22 @@ def test_bad_waypoints_are_clear_errors(model):
     with pytest.raises(sinc.SincError, match="give one of them"):
         sinc.generate(["walk forward"], seconds=2.0, model=model, path=[[0, 0], [1, 0]],
                       waypoints=[{"time": 1.0, "position": [1, 0]}])
+
+
+def test_command_line_path_and_waypoints(tmp_path):
+    import subprocess
+    import sys
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    env = dict(os.environ, PYTHONPATH=os.path.join(root, "python"))
+    out = tmp_path / "p.npz"
+    run = lambda *a: subprocess.run([sys.executable, "-m", "sinc", "generate", "walk forward", "--seconds", "6", *a],
+                                    capture_output=True, text=True, env=env, timeout=120)
+    r = run("--path", "0,0 3,0 3,3", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    fit = sinc.path_fit(sinc.load(str(out)), [[0, 0], [3, 0], [3, 3]])
+    assert fit["mean_m"] < 0.05 and fit["end_m"] < 0.01
+    way = tmp_path / "w.json"
+    way.write_text(json.dumps([{"time": 0, "position": [0, 0]}, {"time": 6, "position": [4, 2]}]))
+    assert run("--waypoints", str(way), "--out", str(tmp_path / "w.npz")).returncode == 0
+    bad = run("--path", "0,0 x", "--out", str(tmp_path / "b.npz"))
+    assert bad.returncode == 1 and "--path: expected" in bad.stderr
