@@ -7,6 +7,8 @@ the native side (``sinc.armature_rest_heads``, ``sinc.mannequin_mesh``).
 """
 from __future__ import annotations
 
+import contextlib
+
 import bpy
 
 # Mannequin colours per body part, in sinc.PART_NAMES order (global, torso, arms, legs).
@@ -25,21 +27,37 @@ def is_smpl_armature(obj) -> bool:
     return obj is not None and obj.type == 'ARMATURE' and bool(obj.get(SMPL_ARMATURE_TAG))
 
 
+def material(name: str, colour, roughness: float = 0.6):
+    """The named material, made once with this base colour (viewport and Principled BSDF)."""
+    mat = bpy.data.materials.get(name)
+    if mat is None:
+        mat = bpy.data.materials.new(name)
+        mat.diffuse_color = colour
+        mat.use_nodes = True
+        bsdf = mat.node_tree.nodes.get("Principled BSDF")
+        if bsdf is not None:
+            bsdf.inputs["Base Color"].default_value = colour
+            bsdf.inputs["Roughness"].default_value = roughness
+    return mat
+
+
+@contextlib.contextmanager
+def edit_mode(context, obj):
+    """obj's edit mode (its edit bones), back to object mode and the previous active object after."""
+    view_layer = context.view_layer
+    previous = view_layer.objects.active
+    view_layer.objects.active = obj
+    bpy.ops.object.mode_set(mode='EDIT')
+    try:
+        yield obj.data
+    finally:
+        bpy.ops.object.mode_set(mode='OBJECT')
+        view_layer.objects.active = previous
+
+
 def _part_materials():
     import sinc
-    mats = []
-    for name, colour in zip(sinc.PART_NAMES, PART_COLOURS):
-        mat = bpy.data.materials.get(f"SINC_{name}")
-        if mat is None:
-            mat = bpy.data.materials.new(f"SINC_{name}")
-            mat.diffuse_color = colour
-            mat.use_nodes = True
-            bsdf = mat.node_tree.nodes.get("Principled BSDF")
-            if bsdf is not None:
-                bsdf.inputs["Base Color"].default_value = colour
-                bsdf.inputs["Roughness"].default_value = 0.6
-        mats.append(mat)
-    return mats
+    return [material(f"SINC_{name}", colour) for name, colour in zip(sinc.PART_NAMES, PART_COLOURS)]
 
 
 def _build_bones(context, obj) -> None:
@@ -47,12 +65,8 @@ def _build_bones(context, obj) -> None:
     heads = sinc.armature_rest_heads()
     lengths = sinc.armature_bone_lengths()
     parents = sinc.joint_parents()
-    view_layer = context.view_layer
-    previous_active = view_layer.objects.active
-    view_layer.objects.active = obj
-    bpy.ops.object.mode_set(mode='EDIT')
-    try:
-        edit_bones = obj.data.edit_bones
+    with edit_mode(context, obj) as data:
+        edit_bones = data.edit_bones
         bones = []
         for j, name in enumerate(sinc.JOINT_NAMES):
             bone = edit_bones.new(name)
@@ -65,9 +79,6 @@ def _build_bones(context, obj) -> None:
             if p >= 0:
                 bones[j].parent = bones[p]
                 bones[j].use_connect = False
-    finally:
-        bpy.ops.object.mode_set(mode='OBJECT')
-        view_layer.objects.active = previous_active
 
 
 def _build_mannequin(obj, name: str, collection):

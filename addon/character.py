@@ -11,34 +11,19 @@ CHARACTER_TAG = "sinc_character"  # custom property: the character file's name o
 
 
 def _materials(data) -> list:
-    mats = []
-    for name, colour in data["materials"]:
-        mat = bpy.data.materials.get(f"SINC_{data['name']}_{name}")
-        if mat is None:
-            mat = bpy.data.materials.new(f"SINC_{data['name']}_{name}")
-            mat.diffuse_color = colour
-            mat.use_nodes = True
-            bsdf = mat.node_tree.nodes.get("Principled BSDF")
-            if bsdf is not None:
-                bsdf.inputs["Base Color"].default_value = colour
-                bsdf.inputs["Roughness"].default_value = 0.5
-        mats.append(mat)
-    return mats
+    from .armature import material
+    return [material(f"SINC_{data['name']}_{name}", colour, roughness=0.5) for name, colour in data["materials"]]
 
 
 def _build_bones(context, obj, data) -> None:
     from mathutils import Matrix
-    view_layer = context.view_layer
-    previous = view_layer.objects.active
-    view_layer.objects.active = obj
-    bpy.ops.object.mode_set(mode='EDIT')
-    try:
+    from .armature import edit_mode
+    with edit_mode(context, obj) as armature_data:
         bones = []
         for i, name in enumerate(data["names"]):
-            bone = obj.data.edit_bones.new(name)
-            head, tail = data["heads"][i], data["tails"][i]
-            bone.head = tuple(float(v) for v in head)
-            bone.tail = tuple(float(v) for v in tail)
+            bone = armature_data.edit_bones.new(name)
+            bone.head = tuple(float(v) for v in data["heads"][i])
+            bone.tail = tuple(float(v) for v in data["tails"][i])
             frame = Matrix([tuple(float(v) for v in row) for row in data["rests"][i]]).to_4x4()
             frame.translation = bone.head
             bone.matrix = frame  # keeps the length: the rest frame's axes give the roll
@@ -47,9 +32,6 @@ def _build_bones(context, obj, data) -> None:
             if p >= 0:
                 bones[i].parent = bones[p]
                 bones[i].use_connect = False
-    finally:
-        bpy.ops.object.mode_set(mode='OBJECT')
-        view_layer.objects.active = previous
 
 
 def _build_mesh(obj, data, name: str, collection):

@@ -80,11 +80,8 @@ def add_skeleton_armature(context, path: str, frame: int = 0, name: str | None =
     data = bpy.data.armatures.new(name or os.path.splitext(os.path.basename(path))[0])
     obj = bpy.data.objects.new(data.name, data)
     context.scene.collection.objects.link(obj)
-    view_layer = context.view_layer
-    previous = view_layer.objects.active
-    view_layer.objects.active = obj
-    bpy.ops.object.mode_set(mode='EDIT')
-    try:
+    from . import armature
+    with armature.edit_mode(context, obj):
         bones = []
         for i, bone_name in enumerate(rig["names"]):
             bone = data.edit_bones.new(bone_name)
@@ -95,9 +92,6 @@ def add_skeleton_armature(context, path: str, frame: int = 0, name: str | None =
         for i, p in enumerate(rig["parents"]):
             if p >= 0:
                 bones[i].parent = bones[p]
-    finally:
-        bpy.ops.object.mode_set(mode='OBJECT')
-        view_layer.objects.active = previous
     return obj
 
 
