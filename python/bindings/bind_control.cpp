@@ -43,6 +43,24 @@ void bind_control(py::module_& mod) {
     return sinc::follow_waypoints(m, w);
   }, py::arg("motion"), py::arg("times"), py::arg("positions"),
      "The motion through ground waypoints: positions (K, 2) in metres at times (K,) in seconds.");
+  mod.def("hold_targets", [](const sinc::Motion& m, const std::vector<int>& joints, const py::object& starts,
+                             const py::object& ends, const py::object& positions) {
+    const auto s = require_array<double>(starts, "starts", {static_cast<py::ssize_t>(joints.size())});
+    const auto e = require_array<double>(ends, "ends", {static_cast<py::ssize_t>(joints.size())});
+    const auto p = require_array<double>(positions, "positions", {static_cast<py::ssize_t>(joints.size()), 3});
+    std::vector<sinc::Target> targets;
+    for (size_t i = 0; i < joints.size(); ++i)
+      targets.push_back({joints[i], s.at(i), e.at(i), sinc::Vec3(p.at(i, 0), p.at(i, 1), p.at(i, 2))});
+    std::vector<double> miss;
+    sinc::Motion out;
+    {
+      py::gil_scoped_release release;
+      out = sinc::hold_targets(m, targets, &miss);
+    }
+    return py::make_tuple(out, miss);
+  }, py::arg("motion"), py::arg("joints"), py::arg("starts"), py::arg("ends"), py::arg("positions"),
+     "Hands and feet held at world points: SMPL joint indices (wrists 20/21, ankles 7/8), start and end\n"
+     "times (s), points (K, 3) metres. Returns (motion, per target the largest miss over its range, m).");
   mod.def("validate_path", [](const py::object& path) { sinc::validate_path(points_of(path, "path")); },
           py::arg("path"), "Raises SincError naming what is wrong with a ground path (N, 2).");
   mod.def("path_fit", [](const sinc::Motion& m, const py::object& path) {

@@ -1,4 +1,5 @@
-"""Spatial control: a motion along a ground path or through waypoints (issue "Control").
+"""Spatial control: a motion along a ground path or through waypoints, hands and feet held at
+points (issue "Control").
 
 The native core lays the motion along the path (``native/include/sinc/control.h``: root warping,
 the baseline); this module checks the request, keeps the speed feasible and plants the feet the
@@ -88,6 +89,38 @@ def follow_waypoints(motion: Motion, waypoints: Sequence[Mapping], foot_lock: bo
     out = _native.follow_waypoints(motion, np.asarray(times, dtype=np.float64),
                                    _points(positions, "waypoints") if positions else np.zeros((0, 2)))
     return _native.foot_lock(out, contacts) if foot_lock else out
+
+
+# A target missed by more than this (out of the limb's reach) gets a warning.
+TARGET_TOLERANCE = 0.03
+
+
+def hold_targets(motion: Motion, targets: Sequence[Mapping]) -> Motion:
+    """Hands and feet held at world points: [{"joint": "right_wrist", "start": s, "end": s,
+    "position": [x, y, z]}, ...] (joints: left_wrist, right_wrist, left_ankle, right_ankle).
+    A point out of the limb's reach is approached as far as it goes, with a SincWarning."""
+    if isinstance(targets, Mapping) or not isinstance(targets, Iterable):
+        raise SincError('targets: expected a list of {"joint", "start", "end", "position"}')
+    names = list(_native.joint_names())
+    joints, starts, ends, points = [], [], [], []
+    for i, g in enumerate(targets):
+        if not isinstance(g, Mapping) or not {"joint", "start", "end", "position"} <= set(g):
+            raise SincError(f'targets: target {i} needs "joint", "start", "end" and "position"')
+        if g["joint"] not in names:
+            raise SincError(f"targets: target {i}: unknown joint {g['joint']!r} (left_wrist, right_wrist, "
+                            "left_ankle, right_ankle)")
+        joints.append(names.index(g["joint"]))
+        starts.append(float(g["start"]))
+        ends.append(float(g["end"]))
+        points.append(g["position"])
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3) if points else np.zeros((0, 3))
+    out, miss = _native.hold_targets(motion, joints, np.asarray(starts), np.asarray(ends), p)
+    for g, d in zip(targets, miss):
+        if d > TARGET_TOLERANCE:
+            warnings.warn(SincWarning(f"targets: {g['joint']} misses {list(g['position'])} by {d:.2f} m "
+                                      f"(out of reach from {g['start']} to {g['end']} s)"), stacklevel=2)
+    out.target_miss = list(miss)
+    return out
 
 
 from .api import SincWarning  # noqa: E402 - api imports this module's functions lazily

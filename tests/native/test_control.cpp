@@ -94,3 +94,25 @@ TEST(Control, BadPathsAndWaypointsAreClearErrors) {
   sinc_test::expect_error_with([&] { follow_waypoints(walk, {{1.0, {0, 0}}, {1.0, {1, 0}}}); }, {"waypoint 1", "not after"});
   sinc_test::expect_error_with([&] { follow_path(Motion(1, 20.0), {{0, 0}, {1, 0}}); }, {"at least 2 frames"});
 }
+
+TEST(Control, AHandHeldAtAPointOverARange) {
+  Motion still(81, 20.0);
+  for (int t = 0; t < still.frames(); ++t) still.set_translation(t, Vec3(0, 0, 0.9));
+  const auto rest = forward_kinematics(still, 22);
+  const Vec3 shoulder = rest[40 * 22 + 17];
+  const Vec3 goal = shoulder + Vec3(0.0, -0.4, 0.2);  // in front of and above the right shoulder
+  std::vector<double> miss;
+  const Motion out = hold_targets(still, {{21, 1.0, 3.0, goal}}, &miss);
+  ASSERT_EQ(miss.size(), 1u);
+  EXPECT_LT(miss[0], 1e-6);
+  const auto held = forward_kinematics(out, 22);
+  for (int t = 20; t <= 60; ++t) EXPECT_LT((held[t * 22 + 21] - goal).norm(), 0.03) << t;
+  EXPECT_LT((held[5 * 22 + 21] - rest[5 * 22 + 21]).norm(), 1e-9);  // before the blend-in: untouched
+  for (int j : {1, 2, 4, 5, 7, 8, 16, 18, 20}) EXPECT_LT((held[40 * 22 + j] - rest[40 * 22 + j]).norm(), 1e-9) << j;
+  // Out of reach: approached as far as the arm goes, the miss says by how much.
+  hold_targets(still, {{21, 1.0, 2.0, shoulder + Vec3(0, -2.0, 0)}}, &miss);
+  EXPECT_NEAR(miss[0], 2.0 - ((rest[22 + 19] - rest[22 + 17]).norm() + (rest[22 + 21] - rest[22 + 19]).norm()), 0.02);
+  sinc_test::expect_error_with([&] { hold_targets(still, {{15, 1.0, 2.0, goal}}); }, {"target 0", "joint 15 cannot be held"});
+  sinc_test::expect_error_with([&] { hold_targets(still, {{21, 2.0, 1.0, goal}}); }, {"ends before it starts"});
+  sinc_test::expect_error_with([&] { hold_targets(still, {{21, 1.0, 9.0, goal}}); }, {"outside the clip"});
+}

@@ -76,3 +76,21 @@ def test_command_line_path_and_waypoints(tmp_path):
     assert run("--waypoints", str(way), "--out", str(tmp_path / "w.npz")).returncode == 0
     bad = run("--path", "0,0 x", "--out", str(tmp_path / "b.npz"))
     assert bad.returncode == 1 and "--path: expected" in bad.stderr
+
+
+def test_a_hand_is_held_at_a_point_and_unreachable_points_warn(model):
+    still = sinc.generate(["stand still"], seconds=4.0, model=model)[0]
+    shoulder = still.joints(22)[40, 17]
+    goal = (shoulder + [0.0, -0.45, 0.25]).tolist()
+    m = sinc.generate(["stand still"], seconds=4.0, model=model,
+                      targets=[{"joint": "right_wrist", "start": 1.0, "end": 3.0, "position": goal}])[0]
+    held = m.joints(22)[20:61, 21]
+    assert np.linalg.norm(held - goal, axis=1).max() < 0.03
+    acc = np.linalg.norm(np.diff(m.joints(22), 2, axis=0), axis=-1) * m.fps ** 2
+    assert acc.max() < 116.9  # blended in and out, no pop
+    with pytest.warns(sinc.SincWarning, match="right_wrist misses"):
+        sinc.hold_targets(still, [{"joint": "right_wrist", "start": 1.0, "end": 2.0, "position": [0, -3, 1]}])
+    with pytest.raises(sinc.SincError, match="unknown joint 'nose'"):
+        sinc.hold_targets(still, [{"joint": "nose", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
+    with pytest.raises(sinc.SincError, match="cannot be held"):
+        sinc.hold_targets(still, [{"joint": "head", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])

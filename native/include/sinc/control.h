@@ -1,5 +1,6 @@
 // Spatial control of a motion (issue "Control"): a ground path walked from its first point to
-// its last over the clip, or ground waypoints at times. This is the baseline the issue names:
+// its last over the clip, ground waypoints at times, or hands and feet held at points (targets).
+// This is the baseline the issue names:
 // root warping. The motion's own pelvis track is laid along the path (its progress kept in
 // proportion, its sway about its smoothed track kept), and the whole body turns about the
 // pelvis by the difference between the path's direction and the track's; foot lock afterwards
@@ -44,6 +45,22 @@ Motion follow_path(const Motion& m, const std::vector<Vec2>& path, PathFollowInf
 // The motion through ground waypoints at their times (the pelvis exactly on each; between and
 // around them moved as a path through them, progress by time).
 Motion follow_waypoints(const Motion& m, const std::vector<Waypoint>& waypoints);
+
+// A joint held at a world point over a time range: the wrists (SMPL 20, 21) through the arm, the
+// ankles (7, 8) through the leg, two-bone IK (sinc/limb_ik.h), blended in and out over 0.25 s.
+struct Target {
+  int joint = 21;
+  double start = 0, end = 0;  // seconds, start <= end
+  Vec3 position = Vec3::Zero();
+};
+
+// Throws sinc::Error naming the target: a joint that is not a wrist or an ankle, times outside
+// the clip or reversed, a non-finite point.
+void validate_targets(const std::vector<Target>& targets, double seconds);
+// The motion with each target held (in order; a later one on the same limb wins). miss
+// (optional): per target, the largest distance left between the joint and its point over the
+// range (a point beyond the limb's reach is approached as far as it goes).
+Motion hold_targets(const Motion& m, const std::vector<Target>& targets, std::vector<double>* miss = nullptr);
 
 struct PathFit {
   double mean_m = 0, max_m = 0;  // pelvis ground distance from the path (polyline), per frame

@@ -5,6 +5,7 @@
 
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
+#include "sinc/limb_ik.h"
 #include "sinc/rotations.h"
 #include "sinc/skeleton.h"
 
@@ -93,42 +94,6 @@ std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, double fps
   return pins;
 }
 
-// A pin beyond the leg's full reach gives way: the target moves back toward the model's own
-// ankle, along the segment between them, until it is `reach` from the hip (or to the ankle
-// itself when that is already farther). Pulling it toward the hip instead straightens the knee
-// while the pin holds and snaps it bent at release.
-Vec3 within_reach(const Vec3& hip, const Vec3& ankle, const Vec3& target, double reach) {
-  const Vec3 a = ankle - hip, d = target - ankle;
-  if ((target - hip).norm() <= reach) return target;
-  if (a.norm() >= reach) return ankle;
-  // |a + s d| = reach for s in (0, 1): the larger root of |d|^2 s^2 + 2 a.d s + |a|^2 - reach^2 = 0.
-  const double A = d.squaredNorm(), B = 2 * a.dot(d), C = a.squaredNorm() - reach * reach;
-  const double s = (-B + std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);
-  return ankle + std::clamp(s, 0.0, 1.0) * d;
-}
-
-// Knee position for an ankle at `target` with the hip fixed: in the plane of hip, target and the
-// original knee (the pole), at the thigh's and shin's lengths (reach clamped). Soft IK: the
-// last `soft` fraction of the leg's reach is approached exponentially (identity below it), so a
-// pin the leg can barely reach bends the knee smoothly instead of locking it straight and
-// snapping it bent at release (docs/GAIT.md section 8: knee accelerations).
-Vec3 solve_knee(const Vec3& hip, const Vec3& knee, const Vec3& ankle, Vec3& target, double soft) {
-  const double l1 = (knee - hip).norm(), l2 = (ankle - knee).norm();
-  Vec3 to = target - hip;
-  double d = to.norm();
-  const double lo = std::abs(l1 - l2) + 1e-4, hi = (l1 + l2) * 0.9999;
-  const Vec3 u = d > 1e-9 ? Vec3(to / d) : Vec3((ankle - hip).normalized());
-  const double ease = soft * (l1 + l2), eased_from = (l1 + l2) - ease;
-  if (ease > 0 && d > eased_from) d = eased_from + ease * (1 - std::exp(-(d - eased_from) / ease));
-  d = std::clamp(d, lo, hi);
-  target = hip + u * d;
-  Vec3 pole = (knee - hip) - (knee - hip).dot(u) * u;
-  if (pole.norm() < 1e-9) pole = u.unitOrthogonal();
-  pole.normalize();
-  const double along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
-  const double radius = std::sqrt(std::max(0.0, l1 * l1 - along * along));
-  return hip + u * along + pole * radius;
-}
 }  // namespace
 
 Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const FootLockParams& p) {
@@ -165,18 +130,10 @@ Motion foot_lock(const Motion& m, const std::vector<float>& contacts, const Foot
       // bend a nearly straight free leg in one frame where a pin starts.
       if (pins[t].weight <= 0 && p.soft_reach <= 0) continue;
       auto P = [&](int j) { return pos[static_cast<size_t>(t) * 22 + j]; };
-      auto G = [&](int j) { return rot[static_cast<size_t>(t) * 22 + j]; };
-      const Vec3 hip = P(hips[side]), knee = P(knees[side]), ankle = P(ankles[side]);
+      const Vec3 hip = P(hips[side]), ankle = P(ankles[side]);
       Vec3 target = ankle + pins[t].weight * (pins[t].at - ankle);
       target = within_reach(hip, ankle, target, leg_length[side]);
-      const Vec3 new_knee = solve_knee(hip, knee, ankle, target, p.soft_reach);
-      const Mat3 turn_thigh = rotation_between(knee - hip, new_knee - hip);
-      const Mat3 turn_shin = rotation_between(turn_thigh * (ankle - knee), target - new_knee);
-      const Mat3 g_hip = turn_thigh * G(hips[side]);
-      const Mat3 g_knee = turn_shin * turn_thigh * G(knees[side]);
-      out.set_rotation(t, hips[side], G(SMPL_PELVIS).transpose() * g_hip);
-      out.set_rotation(t, knees[side], g_hip.transpose() * g_knee);
-      out.set_rotation(t, ankles[side], g_knee.transpose() * G(ankles[side]));  // foot keeps its world orientation
+      reach_with_limb(out, t, pos, rot, hips[side], knees[side], ankles[side], target, p.soft_reach);
     }
   }
   return out;
