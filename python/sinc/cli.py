@@ -121,7 +121,8 @@ def cmd_generate(args) -> int:
                             method=args.method, model=model, mean=args.mean, foot_lock=not args.no_foot_lock,
                             temperature=args.temperature, allow_unknown=args.allow_unknown,
                             parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None,
-                            path=_path_arg(args.path), waypoints=_json_arg(args.waypoints, "--waypoints"))
+                            path=_path_arg(args.path), waypoints=_json_arg(args.waypoints, "--waypoints"),
+                            targets=_json_arg(args.targets, "--targets"))
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -405,6 +406,8 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--path", help='a ground path walked over the clip: "x,y x,y ..." in metres, or JSON [[x, y], ...] '
                                   "(inline or a file; docs/CONTROL.md)")
     g.add_argument("--waypoints", help='ground waypoints: JSON [{"time": s, "position": [x, y]}, ...] inline or a file')
+    g.add_argument("--targets", help='hands and feet held at points: JSON [{"joint": "right_wrist", "start": s, '
+                                     '"end": s, "position": [x, y, z]}, ...] inline or a file')
     _add_model_and_outputs(g, "write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
 

@@ -74,6 +74,8 @@ def test_command_line_path_and_waypoints(tmp_path):
     way = tmp_path / "w.json"
     way.write_text(json.dumps([{"time": 0, "position": [0, 0]}, {"time": 6, "position": [4, 2]}]))
     assert run("--waypoints", str(way), "--out", str(tmp_path / "w.npz")).returncode == 0
+    target = '[{"joint": "left_wrist", "start": 1, "end": 2, "position": [0.5, -0.3, 1.4]}]'
+    assert run("--path", "0,0 3,0", "--targets", target, "--out", str(tmp_path / "t.npz")).returncode == 0
     bad = run("--path", "0,0 x", "--out", str(tmp_path / "b.npz"))
     assert bad.returncode == 1 and "--path: expected" in bad.stderr
 
