@@ -40,12 +40,12 @@ def generate_timeline_motions(entries, *, samples: int = 1, seed: int = 0, model
 def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | None = None, *,
                      seconds: float = 5.0, samples: int = 1, seed: int = 0, method: str = "sinc",
                      model_path: str | None = None, threads: int | None = None, mean: bool = False,
-                     foot_lock: bool = True, path=None):
+                     foot_lock: bool = True, path=None, waypoints=None):
     """Motions for the actions. For method "compose" with explicit per-action parts (the user's
     toggles) each action is generated alone and the results composited with those parts;
     otherwise the native method runs as is. foot_lock pins the feet where the model predicts
     contact (off: the model's raw legs); path: a ground path [[x, y], ...] walked over the clip
-    (sinc.control). Returns (text, motions)."""
+    (sinc.control); waypoints: [{"time", "position"}]. Returns (text, motions)."""
     import sinc
     actions = [a.strip() for a in actions if a and a.strip()]
     if not actions:
@@ -60,4 +60,4 @@ def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | N
     # One compose implementation (the core's): the same actions, seed and parts give the same
     # motion here as through the API and the command line.
     return text, sinc.generate(actions, seconds, samples, seed, method, model=model, mean=mean,
-                               foot_lock=foot_lock, parts=named, path=path)
+                               foot_lock=foot_lock, parts=named, path=path, waypoints=waypoints)

@@ -36,7 +36,41 @@ def generate_settings(context) -> dict:
     return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
                 samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
                 model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
-                threads=(p.threads if p else None), path=curve_path(context, s.path_object))
+                threads=(p.threads if p else None), path=curve_path(context, s.path_object),
+                waypoints=empty_waypoints(context, s.waypoint_collection,
+                                          context.scene.frame_current if s.use_playhead else s.start_frame))
+
+
+def empty_waypoints(context, collection, start_frame: int):
+    """The Empties of a collection as waypoints [{"time", "position"}], in time order: each at its
+    world location at its first keyframe, time = (that frame - start_frame) / the scene's rate.
+    None without a collection."""
+    import sinc
+    from . import keyframes
+    if collection is None:
+        return None
+    scene = context.scene
+    rate = keyframes.scene_rate(scene)
+    found = []
+    current = scene.frame_current
+    try:
+        for obj in collection.all_objects:
+            if obj.type != 'EMPTY':
+                continue
+            action = obj.animation_data.action if obj.animation_data else None
+            frames = sorted({k.co[0] for fc in action.fcurves for k in fc.keyframe_points}) if action else []
+            if not frames:
+                raise sinc.SincError(f"waypoints: Empty '{obj.name}' has no keyframe (its keyed frame is its time)")
+            scene.frame_set(int(round(frames[0])))
+            location = obj.matrix_world.translation
+            found.append({"time": (frames[0] - start_frame) / rate, "position": [location.x, location.y],
+                          "name": obj.name})
+    finally:
+        scene.frame_set(current)
+    if not found:
+        raise sinc.SincError(f"waypoints: collection '{collection.name}' holds no Empty")
+    found.sort(key=lambda w: w["time"])
+    return [{"time": w["time"], "position": w["position"]} for w in found]
 
 
 def curve_path(context, obj):
@@ -78,7 +112,8 @@ def add_to_scene(context, motions, text: str, **place):
         if len(motions) != 1:
             raise sinc.SincError(f"character 'My rig': one rig takes one motion; set Samples to 1 (it is {len(motions)})")
     # Samples following a path stay on it, not side by side.
-    spacing = 0.0 if s.path_object is not None and not s.use_timeline else s.spacing
+    placed = s.path_object is not None or s.waypoint_collection is not None
+    spacing = 0.0 if placed and not s.use_timeline else s.spacing
     armatures = armature.add_motions(context, motions, text, spacing=spacing, **place)
     if s.character == 'RIG':
         try:

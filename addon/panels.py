@@ -112,6 +112,9 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         row = layout.row()
         row.enabled = not s.use_timeline  # a timeline's entries take no path yet
         row.prop(s, "path_object")
+        row = layout.row()
+        row.enabled = not s.use_timeline
+        row.prop(s, "waypoint_collection")
         row = layout.row(align=True)
         row.prop(s, "use_playhead")
         sub = row.row(align=True)

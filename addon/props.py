@@ -130,6 +130,9 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
                                 default=True)
     character: EnumProperty(name="Character", items=CHARACTER_ITEMS, default='MANNEQUIN',
                             description="What performs the motion")
+    waypoint_collection: PointerProperty(name="Waypoints", description="A collection of Empties the pelvis passes: "
+                                         "each at its world location at its first keyframe, that frame its time "
+                                         "(from the start frame)", type=bpy.types.Collection)
     path_object: PointerProperty(name="Path", description="A Curve the motion walks along, from its start to its "
                                  "end over the clip (its evaluated points on the ground, world space; samples all "
                                  "follow it)", type=bpy.types.Object, poll=_is_curve)

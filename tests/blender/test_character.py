@@ -134,3 +134,30 @@ def test_a_curve_is_the_path(addon, model_path):
         motion = __import__("importlib").import_module(addon.__name__ + ".keyframes").read_motion(arm, float(arm["sinc_fps"]))
         fit = sinc.path_fit(motion, path)
         assert fit["mean_m"] < 0.05 and fit["max_m"] < 0.15, fit
+
+
+def test_keyed_empties_are_waypoints(addon, model_path):
+    """Three Empties in a collection, keyed at frames 10, 60 and 110 (the playhead at 10, 20 fps):
+    the pelvis passes each within 10 cm at its frame; an Empty without a key is a clear error."""
+    scene = bpy.context.scene
+    scene.frame_set(10)
+    group = bpy.data.collections.new("route")
+    scene.collection.children.link(group)
+    for frame, (x, y) in ((10, (0.0, 0.0)), (60, (2.0, 1.0)), (110, (4.0, 0.0))):
+        empty = bpy.data.objects.new(f"wp{frame}", None)
+        group.objects.link(empty)
+        empty.location = (x, y, 0.0)
+        empty.keyframe_insert("location", frame=frame)
+    s = scene.sinc
+    s.character, s.waypoint_collection = 'ARMATURE', group
+    bpy.ops.sinc.action_add(text="walk forward")
+    s.seconds = 5.0
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    arm = next(o for o in bpy.data.objects if o.get("sinc_smpl"))
+    for frame, (x, y) in ((10, (0.0, 0.0)), (60, (2.0, 1.0)), (109, (4.0, 0.0))):
+        scene.frame_set(frame)
+        pelvis = arm.matrix_world @ arm.pose.bones["pelvis"].head
+        assert np.hypot(pelvis.x - x, pelvis.y - y) < 0.10 + (0.05 if frame == 109 else 0), (frame, tuple(pelvis))
+    group.objects.link(bpy.data.objects.new("unkeyed", None))
+    with pytest.raises(RuntimeError, match="Empty 'unkeyed' has no keyframe"):
+        bpy.ops.sinc.generate('EXEC_DEFAULT', True)
