@@ -61,6 +61,29 @@ void bind_control(py::module_& mod) {
   }, py::arg("motion"), py::arg("joints"), py::arg("starts"), py::arg("ends"), py::arg("positions"),
      "Hands and feet held at world points: SMPL joint indices (wrists 20/21, ankles 7/8), start and end\n"
      "times (s), points (K, 3) metres. Returns (motion, per target the largest miss over its range, m).");
+  mod.def("hold_key_poses", [](const sinc::Motion& m, const py::object& times, const py::object& joints,
+                               const std::vector<bool>& world, double blend_seconds) {
+    const auto t = require_array<double>(times, "times", {-1});
+    const auto j = require_array<double>(joints, "joints", {t.shape(0), -1, 3});
+    if (static_cast<py::ssize_t>(world.size()) != t.shape(0)) throw sinc::Error("keys: times and world flags differ in count");
+    std::vector<sinc::KeyPose> keys;
+    for (py::ssize_t k = 0; k < t.shape(0); ++k) {
+      sinc::KeyPose key;
+      key.time = t.at(k);
+      key.world = world[k];
+      for (py::ssize_t i = 0; i < j.shape(1); ++i) key.joints.emplace_back(j.at(k, i, 0), j.at(k, i, 1), j.at(k, i, 2));
+      keys.push_back(std::move(key));
+    }
+    std::vector<double> error;
+    sinc::Motion out;
+    {
+      py::gil_scoped_release release;
+      out = sinc::hold_key_poses(m, keys, blend_seconds, &error);
+    }
+    return py::make_tuple(out, error);
+  }, py::arg("motion"), py::arg("times"), py::arg("joints"), py::arg("world"), py::arg("blend_seconds") = 0.5,
+     "Key poses: times (K,), joints (K, 22, 3) world Z up, world (K,) flags. Returns (motion, per key the\n"
+     "largest pelvis-relative joint error at its frame, m).");
   mod.def("validate_path", [](const py::object& path) { sinc::validate_path(points_of(path, "path")); },
           py::arg("path"), "Raises SincError naming what is wrong with a ground path (N, 2).");
   mod.def("path_fit", [](const sinc::Motion& m, const py::object& path) {

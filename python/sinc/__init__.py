@@ -27,7 +27,7 @@ from .api import (  # noqa: E402,F401
 )
 
 from .character import default_character_path, load_character, pose_character, write_gltf  # noqa: E402,F401
-from .control import follow_path, follow_waypoints, hold_targets, path_fit  # noqa: E402,F401
+from .control import follow_path, follow_waypoints, hold_key_poses, hold_targets, path_fit  # noqa: E402,F401
 from .retarget import retarget_to_rig, rig_map_names, skeleton_rig, closest_rig_map  # noqa: E402,F401
 from .timeline import generate_timeline, load_timeline, write_timeline_strip  # noqa: E402,F401
 

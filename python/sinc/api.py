@@ -199,7 +199,8 @@ def warn_outside_repertoire(texts: Iterable[str], model) -> list[dict]:
 def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 1, seed: int = 0,
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
              temperature: float | None = None, allow_unknown: bool = False,
-             parts: Sequence[Parts] | None = None, path=None, waypoints=None, targets=None) -> list[Motion]:
+             parts: Sequence[Parts] | None = None, path=None, waypoints=None, targets=None,
+             keys=None) -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -217,7 +218,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              over the clip; waypoints: [{"time": s, "position": [x, y]}, ...] the pelvis passes at
              their times (sinc.control: root warping, then foot lock when foot_lock); targets:
              [{"joint": "right_wrist", "start": s, "end": s, "position": [x, y, z]}, ...] hands
-             and feet held at world points (limb IK, after the path).
+             and feet held at world points (limb IK, after the path); keys: [{"time": s, "joints":
+             [[x, y, z] x 22], "world": False}, ...] poses taken at times (before the targets).
     Returns ``samples`` motions at the model's frame rate; each has ``text``, ``unknown_words``
     (words that were skipped) and ``outside_repertoire`` (actions whose words no training clip
     shows, each with the nearest known actions; each also a SincWarning) attributes."""
@@ -254,6 +256,9 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         motions = [control.follow_path(m, path, foot_lock=foot_lock) for m in motions]
     elif waypoints is not None:
         motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock) for m in motions]
+    if keys is not None:
+        from . import control
+        motions = [control.hold_key_poses(m, keys) for m in motions]
     if targets is not None:
         from . import control
         motions = [control.hold_targets(m, targets) for m in motions]

@@ -123,4 +123,26 @@ def hold_targets(motion: Motion, targets: Sequence[Mapping]) -> Motion:
     return out
 
 
+def hold_key_poses(motion: Motion, keys: Sequence[Mapping], blend_seconds: float = 0.5) -> Motion:
+    """Poses the body takes at times: [{"time": s, "joints": [[x, y, z] x 22], "world": False}, ...]
+    (SMPL body joints, the output's axes; unless "world", only their offsets from the pelvis
+    count). Each key's rotations are slerped in over blend_seconds before and out after."""
+    if isinstance(keys, Mapping) or not isinstance(keys, Iterable):
+        raise SincError('keys: expected a list of {"time": s, "joints": [[x, y, z] x 22]}')
+    times, joints, world = [], [], []
+    for i, k in enumerate(keys):
+        if not isinstance(k, Mapping) or "time" not in k or "joints" not in k:
+            raise SincError(f'keys: key {i} needs "time" and "joints"')
+        j = np.asarray(k["joints"], dtype=np.float64)
+        if j.ndim != 2 or j.shape != (22, 3):
+            raise SincError(f"keys: key {i} has joints of shape {j.shape}, needs (22, 3) (SMPL body joints)")
+        times.append(float(k["time"]))
+        joints.append(j)
+        world.append(bool(k.get("world", False)))
+    out, error = _native.hold_key_poses(motion, np.asarray(times), np.asarray(joints).reshape(-1, 22, 3), world,
+                                        float(blend_seconds))
+    out.key_error = list(error)
+    return out
+
+
 from .api import SincWarning  # noqa: E402 - api imports this module's functions lazily

@@ -8,6 +8,8 @@
 #include "sinc/control.h"
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
+#include "sinc/rotations.h"
+#include "sinc/skeleton.h"
 #include "test_support.h"
 
 using namespace sinc;
@@ -115,4 +117,32 @@ TEST(Control, AHandHeldAtAPointOverARange) {
   sinc_test::expect_error_with([&] { hold_targets(still, {{15, 1.0, 2.0, goal}}); }, {"target 0", "joint 15 cannot be held"});
   sinc_test::expect_error_with([&] { hold_targets(still, {{21, 2.0, 1.0, goal}}); }, {"ends before it starts"});
   sinc_test::expect_error_with([&] { hold_targets(still, {{21, 1.0, 9.0, goal}}); }, {"outside the clip"});
+}
+
+TEST(Control, AKeyPoseIsTakenAtItsTimeAndLeftSmoothly) {
+  // The key: a squat-like pose of another motion (knees and hips bent, arms forward), turned 90°.
+  Motion other(1, 20.0);
+  other.set_rotation(0, 0, axis_rotation('Z', M_PI / 2) * other.rotation(0, 0));
+  other.set_rotation(0, SMPL_LEFT_HIP, axis_rotation('X', -1.2));
+  other.set_rotation(0, SMPL_RIGHT_HIP, axis_rotation('X', -1.2));
+  other.set_rotation(0, SMPL_LEFT_KNEE, axis_rotation('X', 1.5));
+  other.set_rotation(0, SMPL_RIGHT_KNEE, axis_rotation('X', 1.5));
+  other.set_rotation(0, SMPL_RIGHT_SHOULDER, axis_rotation('Y', 1.2));
+  const auto key_joints = forward_kinematics(other, 22);
+  Motion walk(81, 20.0);
+  for (int t = 0; t < walk.frames(); ++t) walk.set_translation(t, Vec3(t / 20.0, 0, 0.9));
+  std::vector<double> error;
+  const Motion out = hold_key_poses(walk, {{2.0, key_joints, false}}, 0.5, &error);
+  EXPECT_LT(error[0], 0.03);
+  const auto got = forward_kinematics(out, 22);
+  for (int j = 0; j < 22; ++j)
+    EXPECT_LT(((got[40 * 22 + j] - got[40 * 22]) - (key_joints[j] - key_joints[0])).norm(), 0.03) << j;
+  EXPECT_NEAR(got[40 * 22].x(), 2.0, 1e-9);            // not "world": the place is the motion's
+  EXPECT_TRUE(out.rotation(20, 5).isApprox(walk.rotation(20, 5)));  // 1 s away: untouched
+  // With "world" the pelvis goes to the key's too.
+  const Motion placed = hold_key_poses(walk, {{2.0, key_joints, true}});
+  EXPECT_LT((placed.translation(40) - key_joints[0]).norm(), 1e-9);
+  std::vector<Vec3> short_key(key_joints.begin(), key_joints.begin() + 21);
+  sinc_test::expect_error_with([&] { hold_key_poses(walk, {{2.0, short_key, false}}); }, {"key 0", "21 joints, needs 22"});
+  sinc_test::expect_error_with([&] { hold_key_poses(walk, {{9.0, key_joints, false}}); }, {"outside the clip"});
 }

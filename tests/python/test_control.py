@@ -96,3 +96,18 @@ def test_a_hand_is_held_at_a_point_and_unreachable_points_warn(model):
         sinc.hold_targets(still, [{"joint": "nose", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
     with pytest.raises(sinc.SincError, match="cannot be held"):
         sinc.hold_targets(still, [{"joint": "head", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
+
+
+def test_a_key_pose_is_taken_at_its_time(model):
+    walk = sinc.generate(["walk forward"], seconds=5.0, model=model)[0]
+    squat = sinc.generate(["do a squat"], seconds=5.0, model=model)[0]
+    key = squat.joints(22)[50]
+    m = sinc.generate(["walk forward"], seconds=5.0, model=model, keys=[{"time": 2.5, "joints": key.tolist()}])[0]
+    j = m.joints(22)
+    assert np.abs((j[50] - j[50, 0]) - (key - key[0])).max() < 0.03
+    assert m.key_error[0] < 0.03
+    acc = np.linalg.norm(np.diff(j, 2, axis=0), axis=-1) * m.fps ** 2
+    assert acc.max() < 116.9
+    np.testing.assert_allclose(j[:30], walk.joints(22)[:30])  # away from the key: the walk
+    with pytest.raises(sinc.SincError, match="needs \\(22, 3\\)"):
+        sinc.hold_key_poses(walk, [{"time": 1.0, "joints": key[:20].tolist()}])

@@ -62,6 +62,25 @@ void validate_targets(const std::vector<Target>& targets, double seconds);
 // range (a point beyond the limb's reach is approached as far as it goes).
 Motion hold_targets(const Motion& m, const std::vector<Target>& targets, std::vector<double>* miss = nullptr);
 
+// A pose the body must take at a time: 22 SMPL joint positions (world, Z up, metres). Unless
+// `world`, only their offsets from the pelvis count (the pose and its facing, not the place or
+// the height); with `world`, the pelvis goes where the key's is too.
+struct KeyPose {
+  double time = 0;
+  std::vector<Vec3> joints;
+  bool world = false;
+};
+
+// Throws sinc::Error naming the key: a joint count other than 22, a non-finite coordinate,
+// a time outside the clip, coincident joints.
+void validate_key_poses(const std::vector<KeyPose>& keys, double seconds);
+// The motion with each key's pose taken at its time: the key's joint rotations (fitted to its
+// positions as a mocap skeleton's are, sinc/retarget.h) slerped in over `blend_seconds` before
+// and out after, so the motion is itself away from the keys. error (optional): per key, the
+// largest distance at its frame between a pelvis-relative joint and the key's.
+Motion hold_key_poses(const Motion& m, const std::vector<KeyPose>& keys, double blend_seconds = 0.5,
+                      std::vector<double>* error = nullptr);
+
 struct PathFit {
   double mean_m = 0, max_m = 0;  // pelvis ground distance from the path (polyline), per frame
   double end_m = 0;              // last frame's pelvis from the path's last point
