@@ -122,7 +122,7 @@ def cmd_generate(args) -> int:
                             temperature=args.temperature, allow_unknown=args.allow_unknown,
                             parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None,
                             path=_path_arg(args.path), waypoints=_json_arg(args.waypoints, "--waypoints"),
-                            targets=_json_arg(args.targets, "--targets"))
+                            targets=_json_arg(args.targets, "--targets"), keys=_json_arg(args.keys, "--keys"))
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -408,6 +408,8 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--waypoints", help='ground waypoints: JSON [{"time": s, "position": [x, y]}, ...] inline or a file')
     g.add_argument("--targets", help='hands and feet held at points: JSON [{"joint": "right_wrist", "start": s, '
                                      '"end": s, "position": [x, y, z]}, ...] inline or a file')
+    g.add_argument("--keys", help='key poses: JSON [{"time": s, "joints": [[x, y, z] x 22], "world": false}, ...] '
+                                  "inline or a file")
     _add_model_and_outputs(g, "write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
 
