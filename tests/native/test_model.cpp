@@ -742,6 +742,9 @@ TEST_F(ModelTest, HealthLinesGoToTheTrainingLog) {
     ++health;
     EXPECT_NE(line.find("\"walk forward\":{\"thigh_swing_deg\":"), std::string::npos) << line;
     EXPECT_NE(line.find("\"cadence\":"), std::string::npos) << line;
+    // With walk probes, their circle-bent crops' turn, real and reconstructed.
+    if (line.find("\"reconstructed\":") != std::string::npos)
+      EXPECT_NE(line.find("\"circle\":{\"real_turn_deg\":"), std::string::npos) << line;
   }
   EXPECT_TRUE(config_names_options);
   EXPECT_EQ(health, 2);  // 4 train clips at batch 2: two steps

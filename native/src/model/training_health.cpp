@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sinc/gait.h"
+#include "sinc/locomotion_augment.h"
 
 namespace sinc {
 namespace detail {
@@ -16,6 +17,9 @@ namespace {
 constexpr double kProbeCropSeconds = 3.0;
 constexpr int kProbeOffsets = 6;
 constexpr double kTextSeconds = 5.0;
+// The circles training bends from walks (--augment-locomotion): their reconstructed turn drifted
+// between checkpoints (docs/COVERAGE.md: 253-281° at one, -64 to 316° 45 minutes later).
+constexpr double kCircleDegreesPerSecond = 75.0;
 
 nlohmann::ordered_json gait_json(const GaitFigures& g) {
   return {{"thigh_swing_deg", g.thigh_swing_deg}, {"cadence", g.cadence},
@@ -92,6 +96,36 @@ std::string health_json(Model& model, const HealthProbe& probe, int64_t step) {
       for (const Motion& m : model.decode(z, probe.crop_frames, false))
         recon.push_back(gait_figures(joint_track_from_motion(m)));
       for (const Motion& m : crops) real.push_back(gait_figures(joint_track_from_motion(m)));
+    }
+    // The walk probes bent onto a circle: does the decoder keep the turn?
+    std::vector<Sample> bent;
+    std::vector<double> real_turn;
+    for (const Motion& clip : probe.clips) {
+      if (clip.frames() < probe.crop_frames || bent.size() == 2) break;  // the walks come first
+      const Motion circle = bent_onto_circle(clip.slice(0, probe.crop_frames), kCircleDegreesPerSecond);
+      real_turn.push_back(gait_figures(joint_track_from_motion(circle)).turn_deg);
+      Sample smp;
+      smp.features = motion_to_features(circle, impl.config.root_velocity);
+      smp.frames = probe.crop_frames;
+      impl.normalizer.apply(smp.features.data(), smp.frames);
+      bent.push_back(std::move(smp));
+    }
+    if (!bent.empty()) {
+      torch::Tensor mu;
+      {
+        torch::NoGradGuard no_grad;
+        impl.vae->eval();
+        auto batch = collate(bent, *impl.vectors, impl.device);
+        mu = impl.vae->motion_encoder->forward(batch.features, batch.valid).mu.to(torch::kCPU).contiguous();
+      }
+      std::vector<float> z(mu.data_ptr<float>(), mu.data_ptr<float>() + mu.numel());
+      double got = 0, want = 0;
+      const auto decoded = model.decode(z, probe.crop_frames, false);
+      for (size_t i = 0; i < decoded.size(); ++i) {
+        got += gait_figures(joint_track_from_motion(decoded[i])).turn_deg / decoded.size();
+        want += real_turn[i] / decoded.size();
+      }
+      line["circle"] = {{"real_turn_deg", want}, {"reconstructed_turn_deg", got}};
     }
     line["mu_spread"] = spread;
     line["sigma"] = sigma;
