@@ -23,30 +23,13 @@ void bind_character(py::module_& mod) {
       py::gil_scoped_release release;
       c = sinc::read_character(character_path(path));
     }
-    const auto B = static_cast<py::ssize_t>(c.rig.bones.size());
     const auto V = static_cast<py::ssize_t>(c.vertex_count()), F = static_cast<py::ssize_t>(c.triangle_count());
-    std::vector<std::string> names;
-    std::vector<int> parents;
-    std::vector<double> heads, tails, rests;
-    for (const auto& b : c.rig.bones) {
-      names.push_back(b.name);
-      parents.push_back(b.parent);
-      for (int k = 0; k < 3; ++k) heads.push_back(b.head[k]), tails.push_back(b.tail[k]);
-      for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < 3; ++k) rests.push_back(b.rest(a, k));
-    }
     py::list materials;
     for (const auto& m : c.materials) materials.append(py::make_tuple(m.name, py::make_tuple(m.colour[0], m.colour[1], m.colour[2], m.colour[3])));
-    py::dict out;
+    py::dict out = rig_dict(c.rig);
     out["name"] = c.name;
     out["source"] = c.source;
     out["licence"] = c.licence;
-    out["names"] = names;
-    out["parents"] = parents;
-    out["heads"] = to_numpy(std::move(heads), {B, 3});
-    out["tails"] = to_numpy(std::move(tails), {B, 3});
-    out["rests"] = to_numpy(std::move(rests), {B, 3, 3});
-    out["to_world"] = to_numpy(std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, 1}, {3, 3});
     out["vertices"] = to_numpy(std::move(c.vertices), {V, 3});
     out["triangles"] = to_numpy(std::move(c.triangles), {F, 3});
     out["triangle_material"] = to_numpy(std::move(c.triangle_material), {F});

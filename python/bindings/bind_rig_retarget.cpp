@@ -78,27 +78,7 @@ void bind_rig_retarget(py::module_& mod) {
       py::gil_scoped_release release;
       rig = sinc::rig_from_skeleton_file(path, frame);
     }
-    const auto n = static_cast<py::ssize_t>(rig.bones.size());
-    std::vector<std::string> names;
-    std::vector<int> parents;
-    std::vector<double> heads, tails, rests;
-    for (const auto& b : rig.bones) {
-      names.push_back(b.name);
-      parents.push_back(b.parent);
-      for (int k = 0; k < 3; ++k) heads.push_back(b.head[k]), tails.push_back(b.tail[k]);
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 3; ++c) rests.push_back(b.rest(a, c));
-    }
-    std::vector<double> world(rig.to_world.data(), rig.to_world.data() + 9);
-    py::dict out;
-    out["names"] = names;
-    out["parents"] = parents;
-    out["heads"] = to_numpy(std::move(heads), {n, 3});
-    out["tails"] = to_numpy(std::move(tails), {n, 3});
-    out["rests"] = to_numpy(std::move(rests), {n, 3, 3});
-    auto w = to_numpy(std::move(world), {3, 3});
-    out["to_world"] = w.attr("T");  // Eigen stores column-major
-    return out;
+    return rig_dict(rig);
   }, py::arg("path"), py::arg("frame") = 0,
      "A mocap file's skeleton (.bvh, .asf, or .amc with its .asf) as a rig dict for retarget_to_rig, in\n"
      "the pose of `frame` (an .asf: its rest pose): one bone per joint, head at the joint, tail at its\n"
