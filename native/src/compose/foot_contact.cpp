@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sinc/easing.h"
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/limb_ik.h"
@@ -35,10 +36,6 @@ std::vector<float> contacts_or_labels(const Motion& m, const std::vector<float>&
 }
 
 namespace {
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
-}
 
 struct Pin {
   double weight = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "sinc/easing.h"
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
 #include "sinc/rotations.h"
@@ -278,8 +279,7 @@ TimelineResult compose_timeline(const std::vector<TimelineEntry>& given, const T
     // the eased weights still sum to 1; more are renormalised.
     double total = 0;
     for (auto& x : w) {
-      const double v = x.second / count;
-      x.second = v * v * (3 - 2 * v);
+      x.second = smoothstep(x.second / count);
       total += x.second;
     }
     for (auto& x : w) x.second /= total;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "sinc/control.h"
+#include "sinc/easing.h"
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/retarget.h"
@@ -72,9 +73,8 @@ Motion hold_key_poses(const Motion& m, const std::vector<KeyPose>& keys, double 
     const Motion pose = fitted(key, m.fps);
     const int at = std::clamp(static_cast<int>(std::lround(key.time * m.fps)), 0, T - 1);
     for (int t = 0; t < T; ++t) {
-      const double x = 1.0 - std::abs(t - at) / (blend_seconds * m.fps);
-      if (x <= 0) continue;
-      const double w = x * x * (3 - 2 * x);  // smoothstep: 1 at the key, easing to 0
+      const double w = smoothstep(1.0 - std::abs(t - at) / (blend_seconds * m.fps));  // 1 at the key
+      if (w <= 0) continue;
       for (int j = 0; j < kNumBodyJoints; ++j) out.set_rotation(t, j, slerp(out.rotation(t, j), pose.rotation(0, j), w));
       if (key.world) {
         const Vec3 pelvis = out.translation(t);

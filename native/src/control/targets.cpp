@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sinc/control.h"
+#include "sinc/easing.h"
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/limb_ik.h"
@@ -23,11 +24,6 @@ std::pair<int, int> chain_of(int joint) {
     case SMPL_RIGHT_ANKLE: return {SMPL_RIGHT_HIP, SMPL_RIGHT_KNEE};
     default: return {-1, -1};
   }
-}
-
-double smoothstep(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
 }
 
 }  // namespace
