@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -27,13 +28,11 @@ struct Polyline {
     for (size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
   }
   double length() const { return s.back(); }
-  Vec2 at(double u) const {
+  Vec2 at(double u) const {  // the segment a -> b holding arc length u (s[0] = 0 <= u)
     u = std::clamp(u, 0.0, length());
-    const size_t i = std::min<size_t>(std::upper_bound(s.begin(), s.end(), u) - s.begin(), p.size() - 1);
-    const size_t a = i == 0 ? 0 : i - 1;
-    const double seg = s[a + 1 > p.size() - 1 ? a : a + 1] - s[a];
-    const double f = seg > 1e-12 ? (u - s[a]) / seg : 0.0;
-    return p[a] + f * (p[std::min(a + 1, p.size() - 1)] - p[a]);
+    const size_t b = std::min<size_t>(std::upper_bound(s.begin(), s.end(), u) - s.begin(), p.size() - 1), a = b - 1;
+    const double seg = s[b] - s[a];
+    return p[a] + (seg > 1e-12 ? (u - s[a]) / seg : 0.0) * (p[b] - p[a]);
   }
   double heading(double u) const {  // direction of travel at u, averaged over kTangentReach
     const double h = std::min(kTangentReach, 0.5 * length());
@@ -54,23 +53,16 @@ struct Polyline {
 
 // A centred moving average whose window shrinks at the ends (so the ends stay where they are:
 // the clip starts on the path's first point and ends on its last).
-std::vector<Vec2> moving_average(const std::vector<Vec2>& x, int half) {
-  std::vector<Vec2> out(x.size(), Vec2::Zero());
+template <typename T>
+std::vector<T> moving_average(const std::vector<T>& x, int half) {
+  std::vector<T> out(x.size());
   const int n = static_cast<int>(x.size());
   for (int t = 0; t < n; ++t) {
     const int h = std::min({half, t, n - 1 - t});
-    const int a = t - h, b = t + h;
-    for (int k = a; k <= b; ++k) out[t] += x[k];
-    out[t] /= (b - a + 1);
+    T sum = x[t - h];
+    for (int k = t - h + 1; k <= t + h; ++k) sum += x[k];
+    out[t] = sum / static_cast<double>(2 * h + 1);
   }
-  return out;
-}
-
-std::vector<double> moving_average(const std::vector<double>& x, int half) {
-  std::vector<Vec2> v;
-  for (double d : x) v.emplace_back(d, 0.0);
-  std::vector<double> out;
-  for (const Vec2& a : moving_average(v, half)) out.push_back(a.x());
   return out;
 }
 
@@ -93,11 +85,26 @@ Motion relaid(const Motion& m, const std::vector<Vec2>& place, const std::vector
   return out;
 }
 
+// The motion's pelvis ground track: as it is (p), smoothed over the gait's sway (q), and the
+// smoothed track's arc length per frame (s) and in all (length).
+struct Track {
+  std::vector<Vec2> p, q;
+  std::vector<double> s;
+  double length = 0;
+  explicit Track(const Motion& m)
+      : p(pelvis_track(m)), q(moving_average(p, std::max(1, static_cast<int>(std::lround(kTrackSmoothSeconds * m.fps))))),
+        s(q.size(), 0.0) {
+    for (size_t t = 1; t < q.size(); ++t) s[t] = s[t - 1] + (q[t] - q[t - 1]).norm();
+    length = s.back();
+  }
+  bool travels() const { return length >= kStillTrack; }
+};
+
 // Lays the motion along `line`, frame t at arc length u[t].
-Motion lay_along(const Motion& m, const Polyline& line, const std::vector<double>& u, bool travels) {
+Motion lay_along(const Motion& m, const Track& track, const Polyline& line, const std::vector<double>& u) {
   const int T = m.frames();
-  const std::vector<Vec2> p = pelvis_track(m);
-  const std::vector<Vec2> q = moving_average(p, std::max(1, static_cast<int>(std::lround(kTrackSmoothSeconds * m.fps))));
+  const std::vector<Vec2>& p = track.p;
+  const std::vector<Vec2>& q = track.q;
   // The track's own direction per frame (from its smoothed course), unwrapped; a motion that
   // does not travel keeps its facing relative to the path's start.
   std::vector<double> turn(T);
@@ -105,11 +112,11 @@ Motion lay_along(const Motion& m, const Polyline& line, const std::vector<double
   double previous = 0;
   for (int t = 0; t < T; ++t) {
     double delta;
-    if (travels) {
+    if (track.travels()) {
       const Vec2 d = q[std::min(T - 1, t + k)] - q[std::max(0, t - k)];
-      const double track = d.norm() > 1e-4 ? std::atan2(d.y(), d.x()) : (t ? previous : 0.0);
-      delta = line.heading(u[t]) - track;
-      previous = track;
+      const double heading = d.norm() > 1e-4 ? std::atan2(d.y(), d.x()) : (t ? previous : 0.0);
+      delta = line.heading(u[t]) - heading;
+      previous = heading;
     } else {
       delta = line.heading(u[t]) - line.heading(0.0);
     }
@@ -122,16 +129,6 @@ Motion lay_along(const Motion& m, const Polyline& line, const std::vector<double
     place[t] = line.at(u[t]) + R * (p[t] - q[t]);  // the gait's sway about the track, turned
   }
   return relaid(m, place, turn);
-}
-
-// Arc-length progress of the motion's smoothed pelvis track, 0 .. its length.
-std::vector<double> track_progress(const Motion& m, double* length) {
-  const std::vector<Vec2> q =
-      moving_average(pelvis_track(m), std::max(1, static_cast<int>(std::lround(kTrackSmoothSeconds * m.fps))));
-  std::vector<double> s(q.size(), 0.0);
-  for (size_t t = 1; t < q.size(); ++t) s[t] = s[t - 1] + (q[t] - q[t - 1]).norm();
-  *length = s.back();
-  return s;
 }
 
 }  // namespace
@@ -162,14 +159,14 @@ Motion follow_path(const Motion& m, const std::vector<Vec2>& path, PathFollowInf
   check(m.frames() >= 2, "follow_path: the motion needs at least 2 frames");
   validate_path(path);
   const Polyline line(path);
-  double track = 0;
-  std::vector<double> s = track_progress(m, &track);
-  const bool travels = track >= kStillTrack;
+  const Track track(m);
   const int T = m.frames();
   std::vector<double> u(T);
-  for (int t = 0; t < T; ++t) u[t] = line.length() * (travels ? s[t] / track : double(t) / (T - 1));
-  if (info) *info = {line.length(), track, travels ? line.length() / track : std::numeric_limits<double>::infinity()};
-  return lay_along(m, line, u, travels);
+  for (int t = 0; t < T; ++t) u[t] = line.length() * (track.travels() ? track.s[t] / track.length : double(t) / (T - 1));
+  if (info)
+    *info = {line.length(), track.length,
+             track.travels() ? line.length() / track.length : std::numeric_limits<double>::infinity()};
+  return lay_along(m, track, line, u);
 }
 
 Motion follow_waypoints(const Motion& m, const std::vector<Waypoint>& w) {
@@ -198,9 +195,7 @@ Motion follow_waypoints(const Motion& m, const std::vector<Waypoint>& w) {
     else if (i + 1 >= w.size()) u[t] = line.length();
     else u[t] = line.s[i] + (line.s[i + 1] - line.s[i]) * (time - w[i].time) / (w[i + 1].time - w[i].time);
   }
-  double track = 0;
-  track_progress(m, &track);
-  return lay_along(m, line, u, track >= kStillTrack);
+  return lay_along(m, Track(m), line, u);
 }
 
 PathFit path_fit(const Motion& m, const std::vector<Vec2>& path) {
