@@ -34,7 +34,7 @@ FEET = [7, 8, 10, 11]     # SMPL ankles and feet
 WRISTS = [20, 21]
 
 
-def figures(motion, character):
+def figures(motion, character, rest_heads):
     p = sinc.pose_character(motion, character, vertices=True)
     names = p["names"]
     index = {n: i for i, n in enumerate(names)}
@@ -43,8 +43,7 @@ def figures(motion, character):
     rig = heads[:, joint_bone]                          # (T, 22, 3) in SMPL order
     smpl = p["smpl_joints"]
     scale = p["scale"]
-    rest = sinc.load_character(character)
-    floor = rest["heads"][[joint_bone[j] for j in FEET], 2].min()
+    floor = rest_heads[[joint_bone[j] for j in FEET], 2].min()
     rig_low = rig[:, FEET, 2].min(1) - floor
     smpl_low = scale * smpl[:, FEET, 2].min(1)
     # Facing F turns the SMPL motion; compare hand offsets in the rig's own turned frame.
@@ -90,6 +89,7 @@ def main() -> int:
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
     model = sinc.load_model(args.model)
+    rest_heads = sinc.load_character(args.character)["heads"]  # the rig at rest: its floor
     prompts = GAIT_PROMPTS + [actions for actions, _ in everyday.PROMPTS if actions not in GAIT_PROMPTS]
     rows = []
     print("| prompt | limb angle ° mean / max | all bones ° mean / max | lowest foot vs SMPL m: mean / max gap | lowest sole vertex m "
@@ -99,7 +99,7 @@ def main() -> int:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             motions = sinc.generate(actions, seconds=5.0, samples=args.samples, seed=args.seed, model=model)
-        per = [figures(m, args.character) for m in motions]
+        per = [figures(m, args.character, rest_heads) for m in motions]
         row = {k: float(np.nanmean([r[k] for r in per])) for k in per[0]}
         row["max_angle_deg"] = max(r["max_angle_deg"] for r in per)
         row["limb_max_angle_deg"] = max(r["limb_max_angle_deg"] for r in per)

@@ -239,11 +239,11 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         part_names = [involved_parts(p) for p in parts]
     if path is not None and waypoints is not None:
         raise SincError("path and waypoints: give one of them")
-    controlled = path is not None or waypoints is not None
-    if controlled:  # checked before the model runs
+    controlled = path is not None or waypoints is not None  # foot lock runs after the warp
+    if controlled or keys is not None or targets is not None:
         from . import control
-        if path is not None:
-            _native.validate_path(control._points(path))
+    if path is not None:  # checked before the model runs
+        _native.validate_path(control._points(path))
     motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
                              bool(foot_lock) and not controlled, check_temperature(temperature), bool(allow_unknown),
                              part_names)
@@ -257,10 +257,8 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
     elif waypoints is not None:
         motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock) for m in motions]
     if keys is not None:
-        from . import control
         motions = [control.hold_key_poses(m, keys) for m in motions]
     if targets is not None:
-        from . import control
         motions = [control.hold_targets(m, targets) for m in motions]
     for i, m in enumerate(motions):
         m.text = text

@@ -1,4 +1,4 @@
-// Two-bone limb IK (sinc/limb_ik.h), moved here from foot lock unchanged.
+// Two-bone limb IK (sinc/limb_ik.h), moved here from foot lock unchanged but for the names.
 #include "sinc/limb_ik.h"
 
 #include <algorithm>
@@ -9,32 +9,32 @@
 
 namespace sinc {
 
-Vec3 within_reach(const Vec3& hip, const Vec3& ankle, const Vec3& target, double reach) {
-  const Vec3 a = ankle - hip, d = target - ankle;
-  if ((target - hip).norm() <= reach) return target;
-  if (a.norm() >= reach) return ankle;
+Vec3 within_reach(const Vec3& root, const Vec3& end, const Vec3& target, double reach) {
+  const Vec3 a = end - root, d = target - end;
+  if ((target - root).norm() <= reach) return target;
+  if (a.norm() >= reach) return end;
   // |a + s d| = reach for s in (0, 1): the larger root of |d|^2 s^2 + 2 a.d s + |a|^2 - reach^2 = 0.
   const double A = d.squaredNorm(), B = 2 * a.dot(d), C = a.squaredNorm() - reach * reach;
   const double s = (-B + std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A);
-  return ankle + std::clamp(s, 0.0, 1.0) * d;
+  return end + std::clamp(s, 0.0, 1.0) * d;
 }
 
-Vec3 solve_middle(const Vec3& hip, const Vec3& knee, const Vec3& ankle, Vec3& target, double soft) {
-  const double l1 = (knee - hip).norm(), l2 = (ankle - knee).norm();
-  Vec3 to = target - hip;
+Vec3 solve_middle(const Vec3& root, const Vec3& middle, const Vec3& end, Vec3& target, double soft) {
+  const double l1 = (middle - root).norm(), l2 = (end - middle).norm();
+  Vec3 to = target - root;
   double d = to.norm();
   const double lo = std::abs(l1 - l2) + 1e-4, hi = (l1 + l2) * 0.9999;
-  const Vec3 u = d > 1e-9 ? Vec3(to / d) : Vec3((ankle - hip).normalized());
+  const Vec3 u = d > 1e-9 ? Vec3(to / d) : Vec3((end - root).normalized());
   const double ease = soft * (l1 + l2), eased_from = (l1 + l2) - ease;
   if (ease > 0 && d > eased_from) d = eased_from + ease * (1 - std::exp(-(d - eased_from) / ease));
   d = std::clamp(d, lo, hi);
-  target = hip + u * d;
-  Vec3 pole = (knee - hip) - (knee - hip).dot(u) * u;
+  target = root + u * d;
+  Vec3 pole = (middle - root) - (middle - root).dot(u) * u;
   if (pole.norm() < 1e-9) pole = u.unitOrthogonal();
   pole.normalize();
   const double along = (l1 * l1 - l2 * l2 + d * d) / (2 * d);
   const double radius = std::sqrt(std::max(0.0, l1 * l1 - along * along));
-  return hip + u * along + pole * radius;
+  return root + u * along + pole * radius;
 }
 
 Vec3 reach_with_limb(Motion& out, int t, const std::vector<Vec3>& pos, const std::vector<Mat3>& rot, int root,

@@ -168,8 +168,8 @@ Alignment align(const Rig& rig, const RigMap& map) {
     return d;
   };
   // F: yaw of the rig's hip line (left -> right) against SMPL's, on the ground plane.
-  Vec3 rig_hips = direction(SMPL_LEFT_HIP, SMPL_RIGHT_HIP, "hip line"), smpl_hips = s[SMPL_RIGHT_HIP] - s[SMPL_LEFT_HIP];
-  a.facing_deg = (std::atan2(rig_hips.y(), rig_hips.x()) - std::atan2(smpl_hips.y(), smpl_hips.x())) * 180.0 / M_PI;
+  Vec3 rig_hip_line = direction(SMPL_LEFT_HIP, SMPL_RIGHT_HIP, "hip line"), smpl_hips = s[SMPL_RIGHT_HIP] - s[SMPL_LEFT_HIP];
+  a.facing_deg = (std::atan2(rig_hip_line.y(), rig_hip_line.x()) - std::atan2(smpl_hips.y(), smpl_hips.x())) * 180.0 / M_PI;
   a.facing_deg = std::remainder(a.facing_deg, 360.0);
   a.facing = axis_rotation('Z', a.facing_deg * M_PI / 180.0);
   const Mat3& F = a.facing;
@@ -186,7 +186,6 @@ Alignment align(const Rig& rig, const RigMap& map) {
       // directions bent the mannequin's neck 19 degrees down and tilted its hips 31; the torso
       // instead turns by SMPL's rotations from rest and keeps the rig's own carriage.
       a.correction[j] = Mat3::Identity();
-      (void)rig_hips;
     } else if (c >= 0 && a.bone[c] >= 0) {
       a.correction[j] = rotation_between(direction(j, c, "bone direction"), F * (s[c] - s[j]));
     } else {  // a leaf: the correction of the nearest mapped SMPL ancestor
