@@ -40,12 +40,13 @@ def generate_timeline_motions(entries, *, samples: int = 1, seed: int = 0, model
 def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | None = None, *,
                      seconds: float = 5.0, samples: int = 1, seed: int = 0, method: str = "sinc",
                      model_path: str | None = None, threads: int | None = None, mean: bool = False,
-                     foot_lock: bool = True, path=None, waypoints=None):
+                     foot_lock: bool = True, path=None, waypoints=None, targets=None, keys=None):
     """Motions for the actions. For method "compose" with explicit per-action parts (the user's
     toggles) each action is generated alone and the results composited with those parts;
     otherwise the native method runs as is. foot_lock pins the feet where the model predicts
     contact (off: the model's raw legs); path: a ground path [[x, y], ...] walked over the clip
-    (sinc.control); waypoints: [{"time", "position"}]. Returns (text, motions)."""
+    (sinc.control); waypoints: [{"time", "position"}]; targets: [{"joint", "start", "end",
+    "position"}]; keys: [{"time", "joints", "world"}]. Returns (text, motions)."""
     import sinc
     actions = [a.strip() for a in actions if a and a.strip()]
     if not actions:
@@ -60,4 +61,5 @@ def generate_motions(actions: Sequence[str], parts: Sequence[Sequence[bool]] | N
     # One compose implementation (the core's): the same actions, seed and parts give the same
     # motion here as through the API and the command line.
     return text, sinc.generate(actions, seconds, samples, seed, method, model=model, mean=mean,
-                               foot_lock=foot_lock, parts=named, path=path, waypoints=waypoints)
+                               foot_lock=foot_lock, parts=named, path=path, waypoints=waypoints, targets=targets,
+                               keys=keys)

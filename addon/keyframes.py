@@ -99,6 +99,36 @@ def write_motion(obj, motion, *, action_name: str | None = None, frame_start: in
                           action_name=action_name, frame_start=frame_start)
 
 
+def key_frames_between(obj, quaternions: np.ndarray, root_location: np.ndarray, bone_names, a: int, b: int):
+    """Keys frames a+1 .. b-1 of obj's action from (b - a + 1, B, 4) quaternions and root locations
+    whose first row is frame a: keys already there are replaced, the keys at a and b and every
+    other channel stay. Quaternions take the sign nearest the previous frame's (no flip)."""
+    fcurves = fcurves_of(obj)
+    if fcurves is None:
+        raise ValueError(f"'{obj.name}' has no animation to fill")
+    by_key = {(fc.data_path, fc.array_index): fc for fc in fcurves}
+    n = min(b - a + 1, quaternions.shape[0])
+    q = np.array(quaternions[:n], dtype=np.float64)
+    for k in range(1, n):
+        flip = (q[k] * q[k - 1]).sum(-1) < 0
+        q[k][flip] *= -1
+    channels = [(quat_path(bone), i, q[:, j, i], bone) for j, bone in enumerate(bone_names) for i in range(4)]
+    channels += [(location_path(bone_names[0]), i, root_location[:n, i], bone_names[0]) for i in range(3)]
+    for path, index, values, group in channels:
+        fc = by_key.get((path, index))
+        if fc is None:
+            if SLOTTED_ACTIONS:  # a channel the armature never keyed, in a layered action
+                raise ValueError(f"'{obj.name}' has no keys on {path}[{index}]; key all its bones first")
+            fc = obj.animation_data.action.fcurves.new(path, index=index, action_group=group)
+        points = fc.keyframe_points
+        for i in reversed(range(len(points))):  # from the end: removing shifts the later keys' indices
+            if a < points[i].co[0] < b:
+                points.remove(points[i], fast=True)
+        for k in range(1, n - 1):
+            fc.keyframe_points.insert(a + k, float(values[k]), options={'FAST'})
+        fc.update()
+
+
 def _curve_values(fc, frames: int) -> np.ndarray:
     n = len(fc.keyframe_points)
     co = np.empty(n * 2, dtype=np.float32)

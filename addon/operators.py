@@ -37,40 +37,80 @@ def generate_settings(context) -> dict:
                 samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
                 model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
                 threads=(p.threads if p else None), path=curve_path(context, s.path_object),
-                waypoints=empty_waypoints(context, s.waypoint_collection,
-                                          context.scene.frame_current if s.use_playhead else s.start_frame))
+                waypoints=empty_waypoints(context, s.waypoint_collection, start_frame(context)),
+                targets=empty_targets(context, s.target_collection, start_frame(context)))
 
 
-def empty_waypoints(context, collection, start_frame: int):
-    """The Empties of a collection as waypoints [{"time", "position"}], in time order: each at its
-    world location at its first keyframe, time = (that frame - start_frame) / the scene's rate.
-    None without a collection."""
+def start_frame(context) -> int:
+    """The frame a result starts on: the playhead, or the panel's Start frame."""
+    s = context.scene.sinc
+    return context.scene.frame_current if s.use_playhead else s.start_frame
+
+
+def _keyed_frames(obj) -> list:
+    action = obj.animation_data.action if obj.animation_data else None
+    return sorted({k.co[0] for fc in action.fcurves for k in fc.keyframe_points}) if action else []
+
+
+def _keyed_empties(context, collection, what: str, hint: str) -> list:
+    """[(Empty, its keyed frames, its world location at its first keyframe)] of a collection; a
+    SincError naming `what` for an Empty without keys (`hint` says what its keys mean) or a
+    collection without Empties. The scene's frame is restored."""
     import sinc
-    from . import keyframes
-    if collection is None:
-        return None
     scene = context.scene
-    rate = keyframes.scene_rate(scene)
     found = []
     current = scene.frame_current
     try:
         for obj in collection.all_objects:
             if obj.type != 'EMPTY':
                 continue
-            action = obj.animation_data.action if obj.animation_data else None
-            frames = sorted({k.co[0] for fc in action.fcurves for k in fc.keyframe_points}) if action else []
+            frames = _keyed_frames(obj)
             if not frames:
-                raise sinc.SincError(f"waypoints: Empty '{obj.name}' has no keyframe (its keyed frame is its time)")
+                raise sinc.SincError(f"{what}: Empty '{obj.name}' has no keyframe ({hint})")
             scene.frame_set(int(round(frames[0])))
-            location = obj.matrix_world.translation
-            found.append({"time": (frames[0] - start_frame) / rate, "position": [location.x, location.y],
-                          "name": obj.name})
+            found.append((obj, frames, obj.matrix_world.translation.copy()))
     finally:
         scene.frame_set(current)
     if not found:
-        raise sinc.SincError(f"waypoints: collection '{collection.name}' holds no Empty")
-    found.sort(key=lambda w: w["time"])
-    return [{"time": w["time"], "position": w["position"]} for w in found]
+        raise sinc.SincError(f"{what}: collection '{collection.name}' holds no Empty")
+    return found
+
+
+def empty_waypoints(context, collection, start_frame: int):
+    """The Empties of a collection as waypoints [{"time", "position"}], in time order: each at its
+    world location at its first keyframe, time = (that frame - start_frame) / the scene's rate.
+    None without a collection."""
+    from . import keyframes
+    if collection is None:
+        return None
+    rate = keyframes.scene_rate(context.scene)
+    found = [{"time": (frames[0] - start_frame) / rate, "position": [at.x, at.y]}
+             for _obj, frames, at in _keyed_empties(context, collection, "waypoints", "its keyed frame is its time")]
+    return sorted(found, key=lambda w: w["time"])
+
+
+TARGET_JOINTS = ("left_wrist", "right_wrist", "left_ankle", "right_ankle", "head")
+
+
+def empty_targets(context, collection, start_frame: int):
+    """The Empties of a collection as targets [{"joint", "start", "end", "position"}]: the joint
+    its name starts with, held at its world location at its first keyframe from that frame to its
+    last (times from start_frame, the scene's rate). None without a collection."""
+    import sinc
+    from . import keyframes
+    if collection is None:
+        return None
+    rate = keyframes.scene_rate(context.scene)
+    out = []
+    for obj in collection.all_objects:  # named joints first: a clear error before any frame change
+        if obj.type == 'EMPTY' and not any(obj.name.lower().startswith(j) for j in TARGET_JOINTS):
+            raise sinc.SincError(f"targets: Empty '{obj.name}' names no joint (start its name with one of "
+                                 f"{', '.join(TARGET_JOINTS)})")
+    for obj, frames, at in _keyed_empties(context, collection, "targets", "its keyed frames are the range"):
+        joint = next(j for j in TARGET_JOINTS if obj.name.lower().startswith(j))
+        out.append({"joint": joint, "start": (frames[0] - start_frame) / rate, "end": (frames[-1] - start_frame) / rate,
+                    "position": [at.x, at.y, at.z]})
+    return out
 
 
 def curve_path(context, obj):
@@ -112,7 +152,7 @@ def add_to_scene(context, motions, text: str, **place):
         if len(motions) != 1:
             raise sinc.SincError(f"character 'My rig': one rig takes one motion; set Samples to 1 (it is {len(motions)})")
     # Samples following a path stay on it, not side by side.
-    placed = s.path_object is not None or s.waypoint_collection is not None
+    placed = s.path_object is not None or s.waypoint_collection is not None or s.target_collection is not None
     spacing = 0.0 if placed and not s.use_timeline else s.spacing
     armatures = armature.add_motions(context, motions, text, spacing=spacing, **place)
     if s.character == 'RIG':
@@ -238,6 +278,81 @@ def export_armature(context, obj, filepath: str, file_format: str) -> str:
     return path
 
 
+def keys_around(obj, frame: int):
+    """The keyed frames (a, b) of an armature around `frame`: the last key at or before it and the
+    next one after that. SincError when there is no such pair."""
+    import sinc
+    frames = _keyed_frames(obj)
+    before = [f for f in frames if f <= frame + 1e-6]
+    after = [f for f in frames if before and f > before[-1] + 0.5]
+    if not before or not after:
+        raise sinc.SincError(f"fill between keys: put the playhead between two keyframes of '{obj.name}' "
+                             f"(it is at {frame}; keys at {', '.join(str(int(f)) for f in frames[:8]) or 'none'})")
+    return int(round(before[-1])), int(round(after[0]))
+
+
+def _pose_joints(context, obj, frame: int) -> list:
+    """The armature's 22 SMPL joint positions at a frame (bone heads, the armature's own space:
+    the coordinates its keyed motion has)."""
+    import sinc
+    context.scene.frame_set(frame)
+    return [list(obj.pose.bones[name].head) for name in sinc.JOINT_NAMES[:22]]
+
+
+def fill_request(context, obj, actions, *, seed: int = 0, model_path=None, frame=None) -> dict:
+    """What Fill Between Keys generates, read from the scene (main thread): the SMPL armature's
+    keyframes (a, b) around `frame` (default the playhead), its poses there as world key poses,
+    the clip's length and the scene's rate."""
+    import sinc
+    from . import armature, keyframes
+    if not armature.is_smpl_armature(obj):
+        raise sinc.SincError("fill between keys: select an SMPL armature made by SINC (its bones are SMPL's joints)")
+    actions = [a.strip() for a in actions if a and a.strip()]
+    if not actions:
+        raise sinc.SincError("fill between keys: add the action(s) the in-between does to the list")
+    scene = context.scene
+    current = scene.frame_current
+    a, b = keys_around(obj, current if frame is None else frame)
+    rate = keyframes.scene_rate(scene)
+    try:
+        keys = [{"time": 0.0, "joints": _pose_joints(context, obj, a), "world": True},
+                {"time": (b - a) / rate, "joints": _pose_joints(context, obj, b), "world": True}]
+    finally:
+        scene.frame_set(current)
+    return dict(actions=actions, keys=keys, a=a, b=b, rate=rate, seed=seed, model_path=model_path,
+                seconds=(b - a) / rate)
+
+
+def fill_motion(request: dict):
+    """The in-between of a fill_request (no scene access: runs in a worker thread): the actions
+    generated with both poses as world keys (the model's latent fitted to them), at the scene's rate."""
+    import sinc
+    from . import keyframes
+    model = sinc.load_model(request["model_path"] or None)
+    seconds = request["seconds"] + 1.0 / model.fps  # the last key on the clip's last frame
+    motion = sinc.generate(request["actions"], seconds=seconds, seed=request["seed"], model=model,
+                           keys=request["keys"])[0]
+    return keyframes.at_rate(motion, request["rate"])
+
+
+def write_fill(obj, request: dict, motion) -> int:
+    """Keys the in-between on every frame strictly between the two keys. Returns the frames written."""
+    import sinc
+    from . import keyframes
+    quaternions, root_location = sinc.armature_channels(motion)
+    keyframes.key_frames_between(obj, quaternions, root_location, sinc.JOINT_NAMES, request["a"], request["b"])
+    return request["b"] - request["a"] - 1
+
+
+def fill_between_keys(context, obj, actions, *, seed: int = 0, model_path=None, frame=None) -> int:
+    """Fills an SMPL armature's motion between two of its keyframes (around `frame`, default the
+    playhead) with the actions: the poses at both keys become world key poses of a generated
+    in-between (sinc.generate keys=..., the model's latent fitted to both), keyed on every frame
+    strictly between them (keys there are replaced; the two keys stay). Returns the frames written."""
+    request = fill_request(context, obj, actions, seed=seed, model_path=model_path, frame=frame)
+    return write_fill(obj, request, fill_motion(request))
+
+
 def _error_text(exc: Exception) -> str:
     return str(exc) or exc.__class__.__name__
 
@@ -309,46 +424,28 @@ class SINC_OT_action_relabel(bpy.types.Operator):
         return {'FINISHED'}
 
 
-class SINC_OT_generate(bpy.types.Operator):
-    """Generate motions for the listed actions onto new SMPL armatures"""
-    bl_idname = "sinc.generate"
-    bl_label = "Generate"
-    bl_options = {'REGISTER', 'UNDO'}
-
+class _ThreadedWork:
+    """Operator mixin: work() runs in a thread (the native work releases the GIL) while the status
+    bar shows `status` and the seconds; Esc drops the result; work_done(context, value) makes the
+    scene changes on the main thread and returns the INFO report. In the background (batch,
+    tests) execute() runs instead."""
     _thread = None
     _timer = None
 
-    def execute(self, context):
-        s = context.scene.sinc
-        return _reported(self, lambda: self._add(context, *run_generation(generate_settings(context))),
-                         lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
-
-    def _add(self, context, text, motions):
-        warning = unknown_words_warning(motions)
-        if warning:
-            self.report({'WARNING'}, warning)
-        return add_to_scene(context, motions, text, **placement(context))
-
-    def invoke(self, context, event):
-        # The UI stays responsive: the native work (GIL released) runs in a thread; scene
-        # changes happen here, on the main thread, once it is done.
+    def start_work(self, context, event, work, status: str):
         if bpy.app.background:
             return self.execute(context)
-        try:
-            self._settings = generate_settings(context)
-        except Exception as exc:  # noqa: BLE001 - reported to the user
-            self.report({'ERROR'}, _error_text(exc))
-            return {'CANCELLED'}
         self._result = {}
+        self._status = status
         self._started = time.monotonic()
 
-        def work(settings=self._settings, out=self._result):
+        def run(out=self._result):
             try:
-                out["value"] = run_generation(settings)
+                out["value"] = work()
             except Exception as exc:  # noqa: BLE001 - handed to the main thread
                 out["error"] = exc
 
-        self._thread = threading.Thread(target=work, name="sinc-generate", daemon=True)
+        self._thread = threading.Thread(target=run, name="sinc-" + self.bl_idname.split(".")[-1], daemon=True)
         self._thread.start()
         wm = context.window_manager
         self._timer = wm.event_timer_add(0.1, window=context.window)
@@ -362,28 +459,58 @@ class SINC_OT_generate(bpy.types.Operator):
     def modal(self, context, event):
         if event.type == 'ESC':
             self._finish(context)
-            self.report({'WARNING'}, "SINC: generation cancelled (the result will be dropped)")
+            self.report({'WARNING'}, "SINC: cancelled (the result will be dropped)")
             return {'CANCELLED'}
         if event.type != 'TIMER':
             return {'PASS_THROUGH'}
         if self._thread.is_alive():
             context.workspace.status_text_set(
-                f"SINC: generating {self._settings['samples']} x "
-                f"{'timeline' if 'timeline' in self._settings else format(self._settings['seconds'], '.1f') + ' s'} ... "
-                f"{time.monotonic() - self._started:.1f} s (Esc to cancel)")
+                f"SINC: {self._status} ... {time.monotonic() - self._started:.1f} s (Esc to cancel)")
             return {'RUNNING_MODAL'}
         self._finish(context)
         if "error" in self._result:
             self.report({'ERROR'}, _error_text(self._result["error"]))
             return {'CANCELLED'}
-        text, motions = self._result["value"]
         try:
-            self._add(context, text, motions)
-        except Exception as exc:  # noqa: BLE001 - add_to_scene already cleaned up
+            message = self.work_done(context, self._result["value"])
+        except Exception as exc:  # noqa: BLE001 - work_done cleans up after itself
             self.report({'ERROR'}, _error_text(exc))
             return {'CANCELLED'}
-        self.report({'INFO'}, f"SINC: {len(motions)} motion(s) in {time.monotonic() - self._started:.1f} s")
+        self.report({'INFO'}, message)
         return {'FINISHED'}
+
+
+class SINC_OT_generate(_ThreadedWork, bpy.types.Operator):
+    """Generate motions for the listed actions onto new SMPL armatures"""
+    bl_idname = "sinc.generate"
+    bl_label = "Generate"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        s = context.scene.sinc
+        return _reported(self, lambda: self._add(context, *run_generation(generate_settings(context))),
+                         lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
+
+    def _add(self, context, text, motions):
+        warning = unknown_words_warning(motions)
+        if warning:
+            self.report({'WARNING'}, warning)
+        return add_to_scene(context, motions, text, **placement(context))
+
+    def invoke(self, context, event):
+        try:
+            self._settings = generate_settings(context)
+        except Exception as exc:  # noqa: BLE001 - reported to the user
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        seconds = 'timeline' if 'timeline' in self._settings else format(self._settings['seconds'], '.1f') + ' s'
+        return self.start_work(context, event, lambda settings=self._settings: run_generation(settings),
+                               f"generating {self._settings['samples']} x {seconds}")
+
+    def work_done(self, context, value):
+        text, motions = value
+        self._add(context, text, motions)
+        return f"SINC: {len(motions)} motion(s) in {time.monotonic() - self._started:.1f} s"
 
 
 class SINC_OT_import_motion(bpy.types.Operator, ImportHelper):
@@ -476,6 +603,44 @@ class SINC_OT_retarget(bpy.types.Operator):
         return {'FINISHED'}
 
 
+class SINC_OT_fill_between_keys(_ThreadedWork, bpy.types.Operator):
+    """Fill the selected SMPL armature's motion between the keyframes around the playhead with the listed actions (the poses at both keys are kept)"""
+    bl_idname = "sinc.fill_between_keys"
+    bl_label = "Fill Between Keys"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        from . import armature
+        return armature.is_smpl_armature(context.active_object)
+
+    def _request(self, context):
+        s = context.scene.sinc
+        p = prefs.preferences(context)
+        return fill_request(context, context.active_object, [a.text for a in s.actions], seed=s.seed,
+                            model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None))
+
+    def execute(self, context):
+        def work():
+            request = self._request(context)
+            return write_fill(context.active_object, request, fill_motion(request))
+        return _reported(self, work, lambda n: f"SINC: {n} frames filled between the keys")
+
+    def invoke(self, context, event):
+        try:
+            self._fill = self._request(context)
+        except Exception as exc:  # noqa: BLE001 - reported to the user
+            self.report({'ERROR'}, _error_text(exc))
+            return {'CANCELLED'}
+        self._object = context.active_object
+        return self.start_work(context, event, lambda request=self._fill: fill_motion(request),
+                               f"filling frames {self._fill['a']}-{self._fill['b']}")
+
+    def work_done(self, context, motion):
+        n = write_fill(self._object, self._fill, motion)
+        return f"SINC: {n} frames filled between the keys in {time.monotonic() - self._started:.1f} s"
+
+
 def offer_bone_picks(settings, target) -> None:
     """Rows in the Retarget panel for the SMPL joints no map found on `target` (picked bones kept)."""
     import sinc
@@ -490,4 +655,4 @@ def offer_bone_picks(settings, target) -> None:
 
 
 CLASSES = (SINC_OT_action_add, SINC_OT_action_remove, SINC_OT_action_relabel, SINC_OT_generate,
-           SINC_OT_import_motion, SINC_OT_compose, SINC_OT_export, SINC_OT_retarget)
+           SINC_OT_fill_between_keys, SINC_OT_import_motion, SINC_OT_compose, SINC_OT_export, SINC_OT_retarget)

@@ -115,6 +115,9 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         row = layout.row()
         row.enabled = not s.use_timeline
         row.prop(s, "waypoint_collection")
+        row = layout.row()
+        row.enabled = not s.use_timeline
+        row.prop(s, "target_collection")
         row = layout.row(align=True)
         row.prop(s, "use_playhead")
         sub = row.row(align=True)
@@ -122,6 +125,7 @@ class SINC_PT_generate(_SincSidebar, bpy.types.Panel):
         sub.prop(s, "start_frame", text="")
         layout.prop(s, "use_scene_timing")
         layout.operator("sinc.generate", icon='PLAY')
+        layout.operator("sinc.fill_between_keys", icon='KEYFRAME')
         layout.operator("sinc.import_motion", icon='IMPORT')
 
 

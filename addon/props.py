@@ -133,6 +133,10 @@ class SINC_PG_settings(bpy.types.PropertyGroup):
     waypoint_collection: PointerProperty(name="Waypoints", description="A collection of Empties the pelvis passes: "
                                          "each at its world location at its first keyframe, that frame its time "
                                          "(from the start frame)", type=bpy.types.Collection)
+    target_collection: PointerProperty(name="Targets", description="A collection of Empties a hand or foot "
+                                       "holds: each named after its joint (right_wrist, left_wrist, right_ankle, "
+                                       "left_ankle, head, e.g. 'right_wrist.001'), held at its world location from its "
+                                       "first keyframe to its last", type=bpy.types.Collection)
     path_object: PointerProperty(name="Path", description="A Curve the motion walks along, from its start to its "
                                  "end over the clip (its evaluated points on the ground, world space; samples all "
                                  "follow it)", type=bpy.types.Object, poll=_is_curve)

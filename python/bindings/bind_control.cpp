@@ -1,5 +1,6 @@
 // Spatial control (sinc/control.h): a motion laid along a ground path or through waypoints.
 #include "sinc/control.h"
+#include "sinc/latent_fit.h"
 
 #include "common.h"
 
@@ -96,6 +97,63 @@ void bind_control(py::module_& mod) {
     return d;
   }, py::arg("motion"), py::arg("path"),
      "The pelvis ground track's distance from a path: mean_m and max_m per frame, end_m from its last point.");
+  mod.def("fit_latent", [](const sinc::Model& model, const py::object& z0_in, int frames, const py::object& pelvis_xy,
+                           const py::object& pelvis_weight, const py::object& heading, const py::object& heading_weight,
+                           const py::object& joint_frames, const py::object& joint_index,
+                           const py::object& joint_positions, const py::object& joint_root_relative,
+                           const py::object& joint_weights, int iterations, double learning_rate, double prior_weight) {
+    const auto z0 = require_array<float>(z0_in, "z0", {model.config().latent_dim});
+    sinc::LatentFitConstraints c;
+    if (!pelvis_xy.is_none()) {
+      const auto xy = require_array<double>(pelvis_xy, "pelvis_xy", {frames, 2});
+      const auto w = require_array<double>(pelvis_weight, "pelvis_weight", {frames});
+      c.pelvis_xy.assign(xy.data(), xy.data() + xy.size());
+      c.pelvis_weight.assign(w.data(), w.data() + w.size());
+    }
+    if (!heading.is_none()) {
+      const auto h = require_array<double>(heading, "heading", {frames});
+      const auto w = require_array<double>(heading_weight, "heading_weight", {frames});
+      c.heading.assign(h.data(), h.data() + h.size());
+      c.heading_weight.assign(w.data(), w.data() + w.size());
+    }
+    if (!joint_frames.is_none()) {
+      const auto f = require_array<int>(joint_frames, "joint_frames", {-1});
+      const py::ssize_t n = f.shape(0);
+      const auto j = require_array<int>(joint_index, "joint_index", {n});
+      const auto p = require_array<double>(joint_positions, "joint_positions", {n, 3});
+      const auto r = require_array<bool>(joint_root_relative, "joint_root_relative", {n});
+      const auto w = require_array<double>(joint_weights, "joint_weights", {n});
+      for (py::ssize_t i = 0; i < n; ++i)
+        c.joints.push_back({f.at(i), j.at(i), sinc::Vec3(p.at(i, 0), p.at(i, 1), p.at(i, 2)), r.at(i), w.at(i)});
+    }
+    sinc::LatentFitParams params;
+    params.iterations = iterations;
+    params.learning_rate = learning_rate;
+    params.prior_weight = prior_weight;
+    std::vector<float> z(z0.data(), z0.data() + z0.size());
+    sinc::LatentFit fit;
+    {
+      py::gil_scoped_release release;
+      fit = sinc::fit_latent(model, z, frames, c, params);
+    }
+    py::dict d;
+    d["motion"] = fit.motion;
+    const py::ssize_t contact_frames = fit.contacts.empty() ? 0 : frames;
+    d["contacts"] = to_numpy(std::move(fit.contacts), {contact_frames, 4});
+    d["z"] = to_numpy(std::move(fit.z), {model.config().latent_dim});
+    d["losses"] = fit.losses;
+    return d;
+  }, py::arg("model"), py::arg("z0"), py::arg("frames"), py::arg("pelvis_xy") = py::none(),
+     py::arg("pelvis_weight") = py::none(), py::arg("heading") = py::none(), py::arg("heading_weight") = py::none(),
+     py::arg("joint_frames") = py::none(), py::arg("joint_index") = py::none(),
+     py::arg("joint_positions") = py::none(), py::arg("joint_root_relative") = py::none(),
+     py::arg("joint_weights") = py::none(), py::arg("iterations") = 40, py::arg("learning_rate") = 0.05,
+     py::arg("prior_weight") = 0.05,
+     "Optimises a latent z0 (latent_dim,) through the decoder against constraints in the decoded motion's own\n"
+     "frame (pelvis starting over the origin, Z up): pelvis_xy (frames, 2) with pelvis_weight (frames,), heading (frames,) radians with\n"
+     "heading_weight, and joint\n"
+     "positions at frames (joint_frames, joint_index, joint_positions (J, 3), joint_root_relative, joint_weights).\n"
+     "Returns {motion (no foot lock), contacts (frames, 4), z, losses}.");
 }
 
 }  // namespace sinc_py

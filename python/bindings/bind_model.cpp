@@ -7,6 +7,7 @@
 #include "sinc/model.h"
 #include "sinc/model_repertoire.h"
 #include "sinc/threads.h"
+#include "sinc/timeline.h"
 
 namespace sinc_py {
 
@@ -56,6 +57,8 @@ py::dict loss_to_dict(const sinc::LossTerms& l) {
 void bind_model(py::module_& mod) {
   mod.attr("MAX_GENERATE_SECONDS") = sinc::kMaxGenerateSeconds;
   mod.attr("MAX_GENERATE_SAMPLES") = sinc::kMaxGenerateSamples;
+  // Longer clips are generated as overlapping windows of this length (sinc/model_timeline.h).
+  mod.attr("LONG_CLIP_SECONDS") = sinc::TimelineParams().window_seconds;
   mod.def("set_num_threads", &sinc::set_compute_threads, py::arg("threads"),
           "LibTorch intra-op threads and OpenBLAS's own pool (1 is fastest on small CPUs).");
 
@@ -199,6 +202,7 @@ void bind_model(py::module_& mod) {
       .def_readwrite("geometric_height_weight", &sinc::TrainParams::geometric_height_weight)
       .def_readwrite("geometric_root_acceleration_weight", &sinc::TrainParams::geometric_root_acceleration_weight)
       .def_readwrite("geometric_root_path_weight", &sinc::TrainParams::geometric_root_path_weight)
+      .def_readwrite("geometric_root_heading_weight", &sinc::TrainParams::geometric_root_heading_weight)
       .def_readwrite("hard_clip_gamma", &sinc::TrainParams::hard_clip_gamma)
       .def_readwrite("hard_frame_gamma", &sinc::TrainParams::hard_frame_gamma)
       .def_readwrite("parallel", &sinc::TrainParams::parallel)

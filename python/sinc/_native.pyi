@@ -13,6 +13,7 @@ NUM_SMPL_JOINTS: int
 FEATURE_DIM: int
 MAX_GENERATE_SECONDS: float
 MAX_GENERATE_SAMPLES: int
+LONG_CLIP_SECONDS: float
 
 
 class SincError(ValueError): ...
@@ -180,6 +181,7 @@ class TrainParams:
     geometric_height_weight: float
     geometric_root_acceleration_weight: float
     geometric_root_path_weight: float
+    geometric_root_heading_weight: float
     hard_clip_gamma: float
     hard_frame_gamma: float
     parallel: ParallelParams
@@ -204,6 +206,12 @@ def follow_path(motion: Motion, path: npt.ArrayLike) -> tuple[Motion, dict[str, 
 def follow_waypoints(motion: Motion, times: npt.ArrayLike, positions: npt.ArrayLike) -> Motion: ...
 def path_fit(motion: Motion, path: npt.ArrayLike) -> dict[str, float]: ...
 def validate_path(path: npt.ArrayLike) -> None: ...
+def fit_latent(model: Model, z0: npt.ArrayLike, frames: int, pelvis_xy: npt.ArrayLike | None = ...,
+               pelvis_weight: npt.ArrayLike | None = ..., heading: npt.ArrayLike | None = ...,
+               heading_weight: npt.ArrayLike | None = ..., joint_frames: npt.ArrayLike | None = ...,
+               joint_index: npt.ArrayLike | None = ..., joint_positions: npt.ArrayLike | None = ...,
+               joint_root_relative: npt.ArrayLike | None = ..., joint_weights: npt.ArrayLike | None = ...,
+               iterations: int = ..., learning_rate: float = ..., prior_weight: float = ...) -> dict[str, Any]: ...
 def hold_key_poses(motion: Motion, times: npt.ArrayLike, joints: npt.ArrayLike, world: Sequence[bool],
                    blend_seconds: float = 0.5) -> tuple[Motion, list[float]]: ...
 def hold_targets(motion: Motion, joints: Sequence[int], starts: npt.ArrayLike, ends: npt.ArrayLike,

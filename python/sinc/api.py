@@ -200,7 +200,7 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              method: str = "sinc", model=None, mean: bool = False, foot_lock: bool = True,
              temperature: float | None = None, allow_unknown: bool = False,
              parts: Sequence[Parts] | None = None, path=None, waypoints=None, targets=None,
-             keys=None) -> list[Motion]:
+             keys=None, key_method: str = "latent") -> list[Motion]:
     """Motions doing several actions at the same time.
 
     actions: one text or several action texts ("walk in a circle", "wave with the right hand").
@@ -220,6 +220,9 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
              [{"joint": "right_wrist", "start": s, "end": s, "position": [x, y, z]}, ...] hands
              and feet held at world points (limb IK, after the path); keys: [{"time": s, "joints":
              [[x, y, z] x 22], "world": False}, ...] poses taken at times (before the targets).
+    key_method: "latent" (clips up to LONG_CLIP_SECONDS, not "compose": the sample's latent is
+             fitted to the keys through the decoder, so the body moves into them itself, then
+             they are held exactly) or "blend" (only held: each joint's offset blended in and out).
     Returns ``samples`` motions at the model's frame rate; each has ``text``, ``unknown_words``
     (words that were skipped) and ``outside_repertoire`` (actions whose words no training clip
     shows, each with the nearest known actions; each also a SincWarning) attributes."""
@@ -239,23 +242,52 @@ def generate(actions: str | Iterable[str], seconds: float = 5.0, samples: int = 
         part_names = [involved_parts(p) for p in parts]
     if path is not None and waypoints is not None:
         raise SincError("path and waypoints: give one of them")
-    controlled = path is not None or waypoints is not None  # foot lock runs after the warp
+    controlled = path is not None or waypoints is not None
     if controlled or keys is not None or targets is not None:
         from . import control
     if path is not None:  # checked before the model runs
         _native.validate_path(control._points(path))
-    motions = model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
-                             bool(foot_lock) and not controlled, check_temperature(temperature), bool(allow_unknown),
-                             part_names)
+
+    def run(lock: bool):
+        return model.generate(actions, float(seconds), int(samples), check_seed(seed), method, bool(mean),
+                              lock, check_temperature(temperature), bool(allow_unknown), part_names)
+
+    # Keys in one window are fitted by the model itself (its latent, sinc.control.fit_key_poses),
+    # then held exactly; longer clips and composed actions only get them held.
+    key_fit = (keys is not None and key_method == "latent" and method != "compose"
+               and float(seconds) <= _native.LONG_CLIP_SECONDS + 1e-9)
+    if keys is not None and key_method not in ("latent", "blend"):
+        raise SincError(f"key_method: must be 'latent' or 'blend', got {key_method!r}")
+    if key_fit:
+        joined = _native.join_actions(actions, "while" if method == "single" else "at_the_same_time") \
+            if len(actions) > 1 else actions[0]
+        frames = max(2, int(round(float(seconds) * model.fps)))
+        fitted = control.fit_key_poses(model, joined, frames, keys, samples=int(samples), seed=check_seed(seed),
+                                       temperature=check_temperature(temperature))
+        motions = [_native.foot_lock(m, c) if foot_lock and c is not None and not controlled else m
+                   for m, c in fitted]
+    else:
+        motions = run(bool(foot_lock) and not controlled)
     unknown = warn_unknown_words(actions, model)
     outside = warn_outside_repertoire(actions, model)
     text = _native.join_actions(actions, "at_the_same_time") if len(actions) > 1 else actions[0]
     for m in motions:
         m.text = text
-    if path is not None:
-        motions = [control.follow_path(m, path, foot_lock=foot_lock) for m in motions]
-    elif waypoints is not None:
-        motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock) for m in motions]
+    if controlled:
+        # The warp moves the feet, so foot lock runs after it, with the contacts of the model's own
+        # foot lock (read from the same samples locked, where planted feet stand still): contacts
+        # read from the unlocked motion slip 2-4x more on jogs, and locking twice pops (docs/CONTROL.md).
+        if not foot_lock:
+            contacts = [None] * len(motions)
+        elif key_fit:
+            contacts = [c for _, c in fitted]
+        else:
+            contacts = [_native.foot_contact_labels(m) for m in run(True)]
+        if path is not None:
+            motions = [control.follow_path(m, path, foot_lock=foot_lock, contacts=c) for m, c in zip(motions, contacts)]
+        else:
+            motions = [control.follow_waypoints(m, waypoints, foot_lock=foot_lock, contacts=c)
+                       for m, c in zip(motions, contacts)]
     if keys is not None:
         motions = [control.hold_key_poses(m, keys) for m in motions]
     if targets is not None:

@@ -122,7 +122,8 @@ def cmd_generate(args) -> int:
                             temperature=args.temperature, allow_unknown=args.allow_unknown,
                             parts=[_split_commas(p) for p in args.parts.split(";")] if args.parts else None,
                             path=_path_arg(args.path), waypoints=_json_arg(args.waypoints, "--waypoints"),
-                            targets=_json_arg(args.targets, "--targets"), keys=_json_arg(args.keys, "--keys"))
+                            targets=_json_arg(args.targets, "--targets"), keys=_json_arg(args.keys, "--keys"),
+                            key_method=args.key_method)
     elapsed = time.perf_counter() - t0
     _write_outputs(args, motions, lambda m, path: sinc.write_png_strip(m, path, title=m.text))
     print(f"generated {len(motions)} x {motions[0].frames} frames at {motions[0].fps:g} fps in {elapsed:.2f} s: "
@@ -288,6 +289,7 @@ TRAIN_OPTIONS = [
     ("--geometric-root-acceleration-weight", "geometric_root_acceleration_weight", "float",
      "root-acceleration term inside them"),
     ("--geometric-root-path-weight", "geometric_root_path_weight", "float", "root-path term inside them"),
+    ("--geometric-root-heading-weight", "geometric_root_heading_weight", "float", "root-heading term inside them"),
     ("--hard-clip-gamma", "hard_clip_gamma", "float", "a clip weighs (its reconstruction error / the batch's)^G"),
     ("--hard-frame-gamma", "hard_frame_gamma", "float", "a frame weighs (its error / its clip's)^G on top"),
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
@@ -410,6 +412,9 @@ def build_parser() -> argparse.ArgumentParser:
                                      '"end": s, "position": [x, y, z]}, ...] inline or a file')
     g.add_argument("--keys", help='key poses: JSON [{"time": s, "joints": [[x, y, z] x 22], "world": false}, ...] '
                                   "inline or a file")
+    g.add_argument("--key-method", choices=("latent", "blend"), default="latent",
+                   help="latent: clips up to 5 s are fitted to the keys by the model (its latent), then held; "
+                        "blend: only held (default: latent)")
     _add_model_and_outputs(g, "write a PNG strip (stick figure, front and side views) here")
     g.set_defaults(run=cmd_generate)
 

@@ -39,7 +39,8 @@ def normalize_entries(entries: Iterable) -> list[dict]:
         out.append(d)
     if not out:
         raise SincError("timeline: no entries")
-    for d, track in zip(out, _native.timeline_tracks(out)):  # the core's rule for entries naming none
+    # the core's rule for entries naming no track (a path is this module's, applied after the core)
+    for d, track in zip(out, _native.timeline_tracks([{k: v for k, v in d.items() if k != "path"} for d in out])):
         d["track"] = track
     return out
 
@@ -74,14 +75,34 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
     end). Each motion carries ``timeline`` (the entries), ``intervals`` ((start, end, [active
     entries])), ``entry_parts`` (the parts each entry was given), ``text``, ``unknown_words`` and
     ``outside_repertoire`` (as sinc.generate's).
-    allow_unknown: as in sinc.generate, per entry text (SincWarning for partly unknown text)."""
+    allow_unknown: as in sinc.generate, per entry text (SincWarning for partly unknown text).
+    An entry may carry a ground "path" ([[x, y], ...], as sinc.generate's) walked over its span;
+    what comes before and after it moves with it. Entries with paths may not overlap in time."""
     from .api import check_seed, load_model, warn_outside_repertoire, warn_unknown_words
     entries = normalize_entries(entries)
     if model is None:
         model = load_model()
-    results = _native.generate_timeline(model, entries, float(seconds or 0.0), int(samples), check_seed(seed), bool(mean),
-                                        bool(foot_lock), -1.0 if blend_seconds is None else float(blend_seconds),
-                                        bool(allow_unknown))
+    with_paths = [e for e in entries if e.get("path") is not None]
+    if with_paths:
+        from . import control
+        _check_entry_paths(with_paths)
+    core_entries = [{k: v for k, v in e.items() if k != "path"} for e in entries]
+
+    def run(lock: bool):
+        return _native.generate_timeline(model, core_entries, float(seconds or 0.0), int(samples), check_seed(seed),
+                                         bool(mean), lock, -1.0 if blend_seconds is None else float(blend_seconds),
+                                         bool(allow_unknown))
+
+    results = run(bool(foot_lock) and not with_paths)
+    if with_paths:
+        # As sinc.generate with a path: the warp first, then foot lock with the contacts of the
+        # model's own foot lock on the same samples.
+        locked = run(True) if foot_lock else [None] * len(results)
+        for r, l in zip(results, locked):
+            m = r["motion"]
+            for e in sorted(with_paths, key=lambda e: float(e["start"])):
+                m = _along_path(m, e, control)
+            r["motion"] = _native.foot_lock(m, _native.foot_contact_labels(l["motion"])) if l is not None else m
     unknown = warn_unknown_words([e["text"] for e in entries], model)
     outside = warn_outside_repertoire([e["text"] for e in entries], model)
     motions = []
@@ -96,6 +117,51 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         m.outside_repertoire = outside
         motions.append(m)
     return motions
+
+
+def _check_entry_paths(entries: list) -> None:
+    """Entries with a path: each path valid, their spans apart (one body, one place at a time)."""
+    from .control import _points
+    spans = []
+    for e in entries:
+        _native.validate_path(_points(e["path"], f"entry '{e['text']}' path"))
+        spans.append((float(e["start"]), float(e["end"]), e["text"]))
+    spans.sort()
+    for (s0, e0, t0), (s1, _e1, t1) in zip(spans, spans[1:]):
+        if s1 < e0 - 1e-9:
+            raise SincError(f"timeline: entries '{t0}' and '{t1}' both have a path and overlap in time "
+                            f"({s1:g} s < {e0:g} s); one path at a time")
+
+
+def _turn_and_move(m, yaw: float, pivot, target):
+    """The motion turned by yaw about Z through the ground point `pivot`, which lands on `target`."""
+    import numpy as np
+    from .control import placed, rotation_about_z
+    offset = np.array([target[0], target[1], 0.0]) - rotation_about_z(yaw) @ np.array([pivot[0], pivot[1], 0.0])
+    return placed(m, yaw, offset)
+
+
+def _along_path(m, entry: dict, control):
+    """The timeline motion with the entry's span laid along its path (root warping, no foot lock);
+    what comes before and after moves rigidly with the span's first and last frames."""
+    import numpy as np
+    fps = m.fps
+    a = int(np.clip(round(float(entry["start"]) * fps), 0, m.frames - 1))
+    b = int(np.clip(round(float(entry["end"]) * fps), a + 1, m.frames - 1))
+    span = m.slice(a, b + 1)
+    span.text = entry["text"]
+    warped = control.follow_path(span, entry["path"], foot_lock=False)
+    turn = _native.facing_headings(warped) - _native.facing_headings(span)  # per frame of the span
+    span_xy, warped_xy = np.asarray(span.trans)[:, :2], np.asarray(warped.trans)[:, :2]
+    parts = []
+    if a > 0:
+        before = _turn_and_move(m.slice(0, a + 1), float(turn[0]), span_xy[0], warped_xy[0])
+        parts.append((np.asarray(before.poses)[:-1], np.asarray(before.trans)[:-1]))
+    parts.append((np.asarray(warped.poses), np.asarray(warped.trans)))
+    if b < m.frames - 1:
+        after = _turn_and_move(m.slice(b, m.frames), float(turn[-1]), span_xy[-1], warped_xy[-1])
+        parts.append((np.asarray(after.poses)[1:], np.asarray(after.trans)[1:]))
+    return _native.Motion(np.concatenate([p for p, _ in parts]), np.concatenate([t for _, t in parts]), fps)
 
 
 def write_timeline_strip(motion, path: str, entries: Sequence | None = None, cell: int = 140, title: str = "") -> None:

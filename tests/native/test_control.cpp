@@ -114,7 +114,7 @@ TEST(Control, AHandHeldAtAPointOverARange) {
   // Out of reach: approached as far as the arm goes, the miss says by how much.
   hold_targets(still, {{21, 1.0, 2.0, shoulder + Vec3(0, -2.0, 0)}}, &miss);
   EXPECT_NEAR(miss[0], 2.0 - ((rest[22 + 19] - rest[22 + 17]).norm() + (rest[22 + 21] - rest[22 + 19]).norm()), 0.02);
-  sinc_test::expect_error_with([&] { hold_targets(still, {{15, 1.0, 2.0, goal}}); }, {"target 0", "joint 15 cannot be held"});
+  sinc_test::expect_error_with([&] { hold_targets(still, {{4, 1.0, 2.0, goal}}); }, {"target 0", "joint 4 cannot be held"});
   sinc_test::expect_error_with([&] { hold_targets(still, {{21, 2.0, 1.0, goal}}); }, {"ends before it starts"});
   sinc_test::expect_error_with([&] { hold_targets(still, {{21, 1.0, 9.0, goal}}); }, {"outside the clip"});
 }

@@ -95,19 +95,122 @@ def test_a_hand_is_held_at_a_point_and_unreachable_points_warn(model):
     with pytest.raises(sinc.SincError, match="unknown joint 'nose'"):
         sinc.hold_targets(still, [{"joint": "nose", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
     with pytest.raises(sinc.SincError, match="cannot be held"):
-        sinc.hold_targets(still, [{"joint": "head", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
+        sinc.hold_targets(still, [{"joint": "left_knee", "start": 1.0, "end": 2.0, "position": [0, 0, 1]}])
 
 
 def test_a_key_pose_is_taken_at_its_time(model):
     walk = sinc.generate(["walk forward"], seconds=5.0, model=model)[0]
     squat = sinc.generate(["do a squat"], seconds=5.0, model=model)[0]
     key = squat.joints(22)[50]
-    m = sinc.generate(["walk forward"], seconds=5.0, model=model, keys=[{"time": 2.5, "joints": key.tolist()}])[0]
-    j = m.joints(22)
-    assert np.abs((j[50] - j[50, 0]) - (key - key[0])).max() < 0.03
-    assert m.key_error[0] < 0.03
-    acc = np.linalg.norm(np.diff(j, 2, axis=0), axis=-1) * m.fps ** 2
-    assert acc.max() < 116.9
-    np.testing.assert_allclose(j[:30], walk.joints(22)[:30])  # away from the key: the walk
+    keys = [{"time": 2.5, "joints": key.tolist()}]
+    for method in ("latent", "blend"):
+        m = sinc.generate(["walk forward"], seconds=5.0, model=model, keys=keys, key_method=method)[0]
+        j = m.joints(22)
+        assert np.abs((j[50] - j[50, 0]) - (key - key[0])).max() < 0.03, method
+        assert m.key_error[0] < 0.03, method
+        acc = np.linalg.norm(np.diff(j, 2, axis=0), axis=-1) * m.fps ** 2
+        assert acc.max() < 116.9, method
+        if method == "blend":
+            np.testing.assert_allclose(j[:30], walk.joints(22)[:30])  # away from the key: the walk itself
+        else:  # the fitted sample is another walk, still walking
+            assert np.linalg.norm(j[-1, 0, :2] - j[0, 0, :2]) > 1.0
+    # The same request twice: the same motion (the fit is deterministic).
+    a = sinc.generate(["walk forward"], seconds=3.0, model=model, keys=keys[:0] + [{"time": 1.0, "joints": key.tolist()}])
+    b = sinc.generate(["walk forward"], seconds=3.0, model=model, keys=[{"time": 1.0, "joints": key.tolist()}])
+    np.testing.assert_array_equal(a[0].joints(22), b[0].joints(22))
+    with pytest.raises(sinc.SincError, match="key_method"):
+        sinc.generate(["walk forward"], seconds=3.0, model=model, keys=keys[:0] + [{"time": 1.0, "joints": key.tolist()}],
+                      key_method="magic")
+    with pytest.raises(sinc.SincError, match="outside the clip"):
+        sinc.generate(["walk forward"], seconds=3.0, model=model, keys=[{"time": 4.0, "joints": key.tolist()}])
     with pytest.raises(sinc.SincError, match="needs \\(22, 3\\)"):
         sinc.hold_key_poses(walk, [{"time": 1.0, "joints": key[:20].tolist()}])
+
+
+def test_latent_key_fit_moves_the_sample_onto_world_keys(model):
+    # Keys from a real-looking walk of the model itself, 1.5 s apart, placed elsewhere in the world.
+    source = sinc.generate(["walk forward"], seconds=5.0, model=model, seed=3)[0]
+    shift = np.array([2.0, -1.0, 0.0])
+    J = source.joints(22) + shift
+    keys = [{"time": 0.0, "joints": J[20].tolist(), "world": True},
+            {"time": 1.5, "joints": J[50].tolist(), "world": True}]
+    frames = 31
+    text = "walk forward"
+    fitted = sinc.control.fit_key_poses(model, text, frames, keys, samples=2, seed=0)
+    z0 = model.sample_latents(text, frames, 2, 0)
+    for (motion, contacts), z in zip(fitted, z0):
+        assert contacts.shape == (frames, 4)
+        got = motion.joints(22)
+        err = [np.linalg.norm(got[0] - J[20], axis=-1).mean(), np.linalg.norm(got[30] - J[50], axis=-1).mean()]
+        assert max(err) < 0.08, err                       # the sample itself reaches both keys
+        # the unfitted sample, placed on the first key the same way, misses by far more
+        m0 = model.decode(z[None], frames)[0]
+        yaw = sinc.control._facing(J[20]) - sinc.control._facing(m0.joints(22)[0])
+        c, s = np.cos(yaw), np.sin(yaw)
+        offset = J[20, 0] - np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ m0.joints(22)[0, 0]
+        offset[2] = 0
+        plain = sinc.control.placed(m0, yaw, offset).joints(22)
+        plain_err = [np.linalg.norm(plain[0] - J[20], axis=-1).mean(), np.linalg.norm(plain[30] - J[50], axis=-1).mean()]
+        assert sum(plain_err) > 2 * sum(err), (plain_err, err)
+    out = sinc.generate([text], seconds=frames / model.fps, model=model, keys=keys)[0]
+    j = out.joints(22)
+    assert np.linalg.norm(j[0] - J[20], axis=-1).max() < 0.03
+    assert np.linalg.norm(j[30] - J[50], axis=-1).max() < 0.03
+
+
+def test_a_timeline_entry_walks_its_path(model):
+    path = [[0.0, 0.0], [2.5, 0.0], [2.5, 2.5]]
+    shot = [{"text": "stand still", "start": 0, "end": 2},
+            {"text": "walk forward", "start": 2, "end": 8, "path": path},
+            {"text": "wave with the right hand", "start": 3, "end": 5, "track": 1},
+            {"text": "stand still", "start": 8, "end": 10}]
+    m = sinc.generate_timeline(shot, model=model)[0]
+    span = m.slice(int(2 * m.fps), int(8 * m.fps) + 1)
+    fit = sinc.path_fit(span, path)
+    assert fit["mean_m"] < 0.05 and fit["max_m"] < 0.15 and fit["end_m"] < 0.05, fit
+    j = m.joints(22)
+    speed = np.linalg.norm(np.diff(j[:, 0, :2], axis=0), axis=-1) * m.fps
+    assert speed.max() < 3.0  # no jump where the path's span begins or ends
+    acc = np.linalg.norm(np.diff(j, 2, axis=0), axis=-1) * m.fps ** 2
+    assert acc.max() < 116.9
+    # standing after the path: where the path ended
+    assert np.linalg.norm(j[-1, 0, :2] - path[-1]) < 0.4
+    with pytest.raises(sinc.SincError, match="overlap in time"):
+        sinc.generate_timeline([{"text": "walk forward", "start": 0, "end": 4, "path": path},
+                                {"text": "jog forward", "start": 3, "end": 6, "track": 1, "path": path}], model=model)
+    with pytest.raises(sinc.SincError, match="path"):
+        sinc.generate_timeline([{"text": "walk forward", "start": 0, "end": 4, "path": [[0, 0]]}], model=model)
+
+
+def test_the_head_is_held_through_the_spine(model):
+    stand = sinc.generate(["stand still"], seconds=4.0, model=model)[0]
+    j = stand.joints(22)
+    head = sinc.JOINT_NAMES.index("head")
+    point = j[20, head] + np.array([0.0, 0.0, -0.12])  # 12 cm lower: a nod of the whole upper body
+    m = sinc.generate(["stand still"], seconds=4.0, model=model,
+                      targets=[{"joint": "head", "start": 1.0, "end": 3.0, "position": point.tolist()}])[0]
+    got = m.joints(22)
+    assert np.linalg.norm(got[20:61, head] - point, axis=-1).max() < 0.03
+    assert m.target_miss[0] < 0.03
+    acc = np.linalg.norm(np.diff(got, 2, axis=0), axis=-1) * m.fps ** 2
+    assert acc.max() < 116.9
+    legs = [sinc.JOINT_NAMES.index(n) for n in ("left_ankle", "right_ankle", "left_knee", "right_knee")]
+    np.testing.assert_allclose(got[:, legs], j[:, legs], atol=1e-9)  # only the spine bends
+    with pytest.warns(sinc.SincWarning, match="head misses"):
+        sinc.generate(["stand still"], seconds=4.0, model=model,
+                      targets=[{"joint": "head", "start": 1.0, "end": 3.0, "position": (j[20, head] + [0, 0, -1.2]).tolist()}])
+
+
+def test_a_waypoint_can_say_which_way_the_body_faces(model):
+    w = [{"time": 0.0, "position": [0, 0]}, {"time": 3.0, "position": [2, 0], "facing": 90.0},
+         {"time": 5.0, "position": [2, 0.5]}]
+    m = sinc.generate(["walk forward"], seconds=5.0, model=model, waypoints=w)[0]
+    plain = sinc.generate(["walk forward"], seconds=5.0, model=model, waypoints=[dict(p, facing=None) for p in w])[0]
+    heading = np.degrees(sinc.facing_headings(m))
+    at = int(3.0 * m.fps)
+    assert abs((heading[at] - 90.0 + 180) % 360 - 180) < 3.0
+    assert np.linalg.norm(m.trans[at, :2] - [2, 0]) < 0.10  # still at the waypoint
+    # before the turn blends in, the same walk (foot lock may re-pin a step that overlaps it)
+    np.testing.assert_allclose(m.joints(22)[:int(2.4 * m.fps)], plain.joints(22)[:int(2.4 * m.fps)], atol=0.02)
+    with pytest.raises(sinc.SincError, match="facing must be a number"):
+        sinc.generate(["walk forward"], seconds=5.0, model=model, waypoints=[dict(w[1], facing="north")])

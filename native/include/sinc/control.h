@@ -54,7 +54,8 @@ struct Target {
   Vec3 position = Vec3::Zero();
 };
 
-// Throws sinc::Error naming the target: a joint that is not a wrist or an ankle, times outside
+// Throws sinc::Error naming the target: a joint other than a wrist, an ankle or the head (held
+// through the spine), times outside
 // the clip or reversed, a non-finite point.
 void validate_targets(const std::vector<Target>& targets, double seconds);
 // The motion with each target held (in order; a later one on the same limb wins). miss
@@ -75,8 +76,9 @@ struct KeyPose {
 // a time outside the clip, coincident joints.
 void validate_key_poses(const std::vector<KeyPose>& keys, double seconds);
 // The motion with each key's pose taken at its time: the key's joint rotations (fitted to its
-// positions as a mocap skeleton's are, sinc/retarget.h) slerped in over `blend_seconds` before
-// and out after, so the motion is itself away from the keys. error (optional): per key, the
+// positions as a mocap skeleton's are, sinc/retarget.h); each joint's offset from them at the
+// key's frame is blended in over `blend_seconds` before and out after, so the motion keeps its
+// own movement through the key and is itself away from it. error (optional): per key, the
 // largest distance at its frame between a pelvis-relative joint and the key's.
 Motion hold_key_poses(const Motion& m, const std::vector<KeyPose>& keys, double blend_seconds = 0.5,
                       std::vector<double>* error = nullptr);

@@ -37,6 +37,8 @@ std::vector<float> contacts_or_labels(const Motion& m, const std::vector<float>&
 
 namespace {
 
+constexpr int kMergeGapFrames = 2;
+
 struct Pin {
   double weight = 0;
   Vec3 at = Vec3::Zero();
@@ -55,7 +57,20 @@ std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, double fps
   while (f < frames) {
     if (contacts[static_cast<size_t>(f) * kNumContacts + column] <= p.threshold) { ++f; continue; }
     int e = f;
-    while (e + 1 < frames && contacts[static_cast<size_t>(e + 1) * kNumContacts + column] > p.threshold) ++e;
+    // A contact broken for up to kMergeGapFrames frames is one run: two pins a frame or two
+    // apart, each blended over blend_frames, switched from one to the other at the break and
+    // popped the ankle (the model's contacts flicker at the seams of long clips' windows: 149
+    // m/s^2 at such a break in a 7.9 s walk, measured). Longer breaks stay two runs (merging
+    // up to 6 frames while the ankle stays within 5 cm made other walks pop, measured).
+    for (;;) {
+      while (e + 1 < frames && contacts[static_cast<size_t>(e + 1) * kNumContacts + column] > p.threshold) ++e;
+      int resume = e + 1;
+      while (resume < frames && resume - e - 1 <= kMergeGapFrames &&
+             contacts[static_cast<size_t>(resume) * kNumContacts + column] <= p.threshold)
+        ++resume;
+      if (resume >= frames || resume - e - 1 > kMergeGapFrames) break;
+      e = resume;
+    }
     const int next = e + 1;
     // A contact that starts or ends while the ankle still swings (a timeline fading a walk into
     // a squat fires the squat's contacts mid-step) is pinned only from/to where the ankle is slow.

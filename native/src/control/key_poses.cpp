@@ -1,5 +1,5 @@
-// Key poses (sinc/control.h): the key's joint positions fitted to SMPL rotations, slerped in
-// and out around its time.
+// Key poses (sinc/control.h): the key's joint positions fitted to SMPL rotations; the motion's
+// difference from them at the key's frame is blended in and out around its time.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -72,14 +72,19 @@ Motion hold_key_poses(const Motion& m, const std::vector<KeyPose>& keys, double 
     const KeyPose& key = keys[i];
     const Motion pose = fitted(key, m.fps);
     const int at = std::clamp(static_cast<int>(std::lround(key.time * m.fps)), 0, T - 1);
+    // Offsets, not targets: each joint's rotation from the motion's at the key's frame to the
+    // key's (and the pelvis' move), applied in part around it. The motion keeps moving through
+    // the key (slerping towards the key's fixed pose froze it there: a walk in-between lost 4 cm
+    // of joint error to slerp that way, docs/CONTROL.md).
+    std::vector<Mat3> offset(kNumBodyJoints);
+    for (int j = 0; j < kNumBodyJoints; ++j) offset[j] = pose.rotation(0, j) * out.rotation(at, j).transpose();
+    const Vec3 move = key.world ? Vec3(key.joints[0] - out.translation(at)) : Vec3::Zero();
     for (int t = 0; t < T; ++t) {
       const double w = smoothstep(1.0 - std::abs(t - at) / (blend_seconds * m.fps));  // 1 at the key
       if (w <= 0) continue;
-      for (int j = 0; j < kNumBodyJoints; ++j) out.set_rotation(t, j, slerp(out.rotation(t, j), pose.rotation(0, j), w));
-      if (key.world) {
-        const Vec3 pelvis = out.translation(t);
-        out.set_translation(t, pelvis + w * (key.joints[0] - pelvis));
-      }
+      for (int j = 0; j < kNumBodyJoints; ++j)
+        out.set_rotation(t, j, slerp(Mat3::Identity(), offset[j], w) * out.rotation(t, j));
+      out.set_translation(t, out.translation(t) + w * move);
     }
     if (error) {
       const auto got = forward_kinematics(out, kNumBodyJoints);

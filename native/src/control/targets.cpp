@@ -1,7 +1,10 @@
-// Hands and feet held at world points (sinc/control.h): two-bone limb IK, blended in and out.
+// Hands, feet and the head held at world points (sinc/control.h): two-bone limb IK for hands
+// and feet, the spine bent towards the point for the head; blended in and out.
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "sinc/control.h"
 #include "sinc/easing.h"
@@ -26,15 +29,56 @@ std::pair<int, int> chain_of(int joint) {
   }
 }
 
+// The spine's joints that bend to move the head, pelvis side first.
+constexpr int kSpineChain[] = {SMPL_SPINE1, SMPL_SPINE2, SMPL_SPINE3, SMPL_NECK};
+
+// Frame t of `out` with the spine bent so the head moves towards `target` (cyclic coordinate
+// descent from the neck down, each joint turning half of what would aim the head at the target,
+// a few passes: the bend spreads over the spine instead of folding the neck). The head keeps
+// its world orientation; arms and shoulders ride on the spine. Returns the head's position.
+Vec3 reach_with_spine(Motion& out, int t, const std::vector<Vec3>& pos, const std::vector<Mat3>& rot,
+                      const Vec3& target) {
+  constexpr int kPasses = 10;
+  constexpr int n = sizeof(kSpineChain) / sizeof(kSpineChain[0]);
+  const size_t base = static_cast<size_t>(t) * kNumBodyJoints;
+  Vec3 p[n + 1];
+  Mat3 g[n + 1];
+  for (int k = 0; k < n; ++k) {
+    p[k] = pos[base + kSpineChain[k]];
+    g[k] = rot[base + kSpineChain[k]];
+  }
+  p[n] = pos[base + SMPL_HEAD];
+  g[n] = rot[base + SMPL_HEAD];
+  for (int pass = 0; pass < kPasses; ++pass)
+    for (int k = n - 1; k >= 0; --k) {
+      const Vec3 a = p[n] - p[k], b = target - p[k];
+      if (a.norm() < 1e-9 || b.norm() < 1e-9) continue;
+      const Mat3 turn = Eigen::Quaterniond::Identity()
+                            .slerp(0.5, Eigen::Quaterniond::FromTwoVectors(a, b))
+                            .toRotationMatrix();
+      for (int c = k + 1; c <= n; ++c) p[c] = p[k] + turn * (p[c] - p[k]);
+      for (int c = k; c < n; ++c) g[c] = turn * g[c];
+    }
+  // Local rotations from the new globals: each chain joint under its (new) parent; the head
+  // keeps its world orientation under the turned neck.
+  Mat3 parent = rot[base + smpl_parents()[kSpineChain[0]]];
+  for (int k = 0; k < n; ++k) {
+    out.set_rotation(t, kSpineChain[k], parent.transpose() * g[k]);
+    parent = g[k];
+  }
+  out.set_rotation(t, SMPL_HEAD, parent.transpose() * g[n]);
+  return p[n];
+}
+
 }  // namespace
 
 void validate_targets(const std::vector<Target>& targets, double seconds) {
   for (size_t i = 0; i < targets.size(); ++i) {
     const Target& g = targets[i];
     const std::string name = "targets: target " + std::to_string(i);
-    check(g.joint >= 0 && g.joint < kNumBodyJoints && chain_of(g.joint).first >= 0,
-          name + ": joint " + std::to_string(g.joint) + " cannot be held (hands and feet: left_wrist, right_wrist, "
-                 "left_ankle, right_ankle)");
+    check(g.joint >= 0 && g.joint < kNumBodyJoints && (chain_of(g.joint).first >= 0 || g.joint == SMPL_HEAD),
+          name + ": joint " + std::to_string(g.joint) + " cannot be held (left_wrist, right_wrist, "
+                 "left_ankle, right_ankle, head)");
     check(std::isfinite(g.start) && std::isfinite(g.end) && g.position.allFinite(), name + " is not a finite number");
     check(g.start <= g.end, name + " ends before it starts");
     check(g.start >= -1e-9 && g.end <= seconds + 1e-9,
@@ -62,6 +106,12 @@ Motion hold_targets(const Motion& m, const std::vector<Target>& targets, std::ve
                                       : 1.0;
       if (w <= 0) continue;
       auto P = [&](int j) { return pos[static_cast<size_t>(t) * kNumBodyJoints + j]; };
+      if (g.joint == SMPL_HEAD) {
+        const Vec3 reached = reach_with_spine(next, t, pos, rot, P(SMPL_HEAD) + w * (g.position - P(SMPL_HEAD)));
+        if (miss && time >= g.start - 1e-9 && time <= g.end + 1e-9)
+          (*miss)[i] = std::max((*miss)[i], (reached - g.position).norm());
+        continue;
+      }
       const double reach = (P(middle) - P(root)).norm() + (P(g.joint) - P(middle)).norm();
       const Vec3 wanted = P(g.joint) + w * (g.position - P(g.joint));
       // Out of reach: the closest point the limb reaches, straight towards the wanted one.
