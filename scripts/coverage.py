@@ -6,8 +6,9 @@ trained here on the real train clips' first 5 s) on real test clips (the ceiling
 reconstructions through the model's autoencoder, and on motions generated from the content's
 own text; the content family's kinematic signature (sinc.coverage.SIGNATURES) on the same three.
 A content passes when it is generated with recognition accuracy >= 0.7 x the real test accuracy
-and its signature in >= 2 of 3 samples, and its reconstructions keep the signature on >= 80 % of
-its test clips. Contents under 8 train clips are reported but not judged.
+(measured on 12 samples) and its signature in >= 2 of 3 samples, and its reconstructions keep the signature on >= 80 % of
+the test clips that show it (a real clip without the signature has none to keep; the rate over
+all test clips is reported beside it). Contents under 8 train clips are reported but not judged.
 
     PYTHONPATH=python /usr/bin/python3 scripts/coverage.py [--model M.sinc] [--samples 3] \
         [--label NAME --update docs/COVERAGE.md] [--json docs/results/coverage/NAME.json]
@@ -58,7 +59,10 @@ def main() -> int:
     ap.add_argument("--model", default=None, help="checkpoint (default: the shipped model)")
     ap.add_argument("--data", default=os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"),
                                                    "dataset-20fps.bin"))
-    ap.add_argument("--samples", type=int, default=3, help="generated samples per content")
+    ap.add_argument("--samples", type=int, default=3, help="generated samples per content (the signature's)")
+    ap.add_argument("--recognition-samples", type=int, default=12,
+                    help="generated samples the recogniser's accuracy is measured on (the first --samples of them "
+                         "are the signature's): 3 samples can only read 0, 0.33, 0.67 or 1")
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-foot-lock", action="store_true", help="generate without foot lock")
@@ -105,29 +109,37 @@ def main() -> int:
         real = [c["short"] for c in v["test"]]
         recon = [sinc.reconstruct(m, model) for m in real]
         text = content_text(v["train"] or v["test"])
-        generated = sinc.generate(text, seconds=args.seconds, samples=args.samples, seed=args.seed, model=model,
-                                  foot_lock=not args.no_foot_lock, allow_unknown=True)
+        generated_all = sinc.generate(text, seconds=args.seconds, samples=max(args.samples, args.recognition_samples),
+                                      seed=args.seed, model=model, foot_lock=not args.no_foot_lock, allow_unknown=True)
+        generated = generated_all[:args.samples]
         real_train_sig, _ = signatures([c["short"] for c in v["train"]], content)
         real_sig, real_vals = signatures(real, content)
         recon_sig, recon_vals = signatures(recon, content)
         gen_sig, gen_vals = signatures(generated, content)
-        acc_real, acc_recon, acc_gen = recognized(real, content), recognized(recon, content), recognized(generated, content)
+        acc_real, acc_recon = recognized(real, content), recognized(recon, content)
+        acc_gen = recognized(generated_all[:args.recognition_samples], content)
+        acc_gen_signature_samples = recognized(generated, content)
         judged = len(v["train"]) >= MIN_JUDGED_CLIPS
         family = coverage.FAMILY.get(content)
         ok_gen = (acc_gen is not None and acc_real is not None and acc_gen >= 0.7 * acc_real
                   and (family is None or sum(gen_sig) >= 2))
-        ok_recon = family is None or (bool(recon_sig) and rate(recon_sig) >= 0.8)
+        # Kept: of the test clips whose real motion shows the signature, those whose reconstruction does.
+        recon_kept = [r for real_ok, r in zip(real_sig, recon_sig) if real_ok]
+        ok_recon = family is None or (bool(recon_kept) and rate(recon_kept) >= 0.8)
         rows.append({
             "content": content, "datasets": datasets, "train_clips": len(v["train"]), "test_clips": len(v["test"]),
             "minutes": minutes, "text": text, "family": family,
             "signature_real_train": rate(real_train_sig), "signature_real_test": rate(real_sig),
-            "signature_reconstructed": rate(recon_sig), "signature_generated": rate(gen_sig),
+            "signature_reconstructed": rate(recon_sig), "signature_reconstructed_kept": rate(recon_kept),
+            "signature_generated": rate(gen_sig),
             "signature_counts": {"real_train": fmt_rate(real_train_sig), "real_test": fmt_rate(real_sig),
-                                 "reconstructed": fmt_rate(recon_sig), "generated": fmt_rate(gen_sig)},
+                                 "reconstructed": fmt_rate(recon_sig), "reconstructed_kept": fmt_rate(recon_kept),
+                                 "generated": fmt_rate(gen_sig)},
             "figure_real_test_median": float(np.median(real_vals)) if real_vals else None,
             "figure_reconstructed_median": float(np.median(recon_vals)) if recon_vals else None,
             "figure_generated": gen_vals,
             "accuracy_real": acc_real, "accuracy_reconstructed": acc_recon, "accuracy_generated": acc_gen,
+            "accuracy_generated_first_samples": acc_gen_signature_samples, "recognition_samples": args.recognition_samples,
             "judged": judged, "passes": bool(judged and ok_gen and ok_recon),
         })
         print(f"{content:32s} train {len(v['train']):4d} test {len(v['test']):3d}  acc {fmt_acc(acc_real)}/"
@@ -143,13 +155,14 @@ def main() -> int:
                "recognizer_mean_real_test_accuracy": float(np.mean([r["accuracy_real"] for r in rows
                                                                     if r["accuracy_real"] is not None]))}
     lines = [
-        f"Model `{summary['model']}`, {args.samples} samples of {args.seconds:g} s per content (seed {args.seed}, "
+        f"Model `{summary['model']}`, {args.samples} samples of {args.seconds:g} s per content for the signature, "
+        f"{args.recognition_samples} for the recogniser (seed {args.seed}, "
         f"foot lock {'on' if summary['foot_lock'] else 'off'}). Recogniser: {len(trainable)} classes, mean accuracy "
         f"on real test clips {summary['recognizer_mean_real_test_accuracy']:.2f}. **{summary['passing_contents']} of "
         f"{summary['judged_contents']}** contents with >= {MIN_JUDGED_CLIPS} train clips pass.",
         "",
         "| content | data | train / test clips | min | text generated | family | signature real train / test "
-        "| reconstructed | generated | recognised real / recon / gen | pass |",
+        "| reconstructed: kept (all) | generated | recognised real / recon / gen | pass |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
@@ -157,7 +170,7 @@ def main() -> int:
         verdict = "yes" if r["passes"] else ("no" if r["judged"] else "(< 8 clips)")
         lines.append(f"| {r['content']} | {', '.join(r['datasets'])} | {r['train_clips']} / {r['test_clips']} | "
                      f"{r['minutes']:.1f} | {r['text']} | {r['family'] or '-'} | {s['real_train']} / {s['real_test']} | "
-                     f"{s['reconstructed']} | {s['generated']} | {fmt_acc(r['accuracy_real'])} / "
+                     f"{s['reconstructed_kept']} ({s['reconstructed']}) | {s['generated']} | {fmt_acc(r['accuracy_real'])} / "
                      f"{fmt_acc(r['accuracy_reconstructed'])} / {fmt_acc(r['accuracy_generated'])} | {verdict} |")
     table = "\n".join(lines) + "\n"
     print(table)

@@ -888,6 +888,35 @@ TEST_F(ModelTest, GeometricLossTurnsHeadingFrameVelocityToTheWorld) {
               sinc::detail::geometric_loss(bent_knee(world.clone()), world, contacts, valid, gw).item<float>(), 1e-5);
 }
 
+// The root-heading term costs the angle between the decoded and the real forward axes: a
+// circle decoded straight pays its turn in radians (the 6D channels alone barely tell).
+TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
+  sinc::Dataset data = tiny_dataset();
+  const sinc::Motion circle = sinc::bent_onto_circle(data.clips[0].motion, 80.0);  // the walking clip
+  auto as_tensor = [&](const sinc::Motion& m) {
+    std::vector<float> f = sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading);
+    return torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+  };
+  const auto turning = as_tensor(circle), straight = as_tensor(data.clips[0].motion);
+  sinc::Normalizer identity;
+  identity.mean.assign(sinc::kFeatureDim, 0.f);
+  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
+  const auto g = sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+  auto valid = torch::ones({1, circle.frames()}, torch::kBool);
+  auto contacts = torch::zeros({1, circle.frames(), sinc::kNumContacts});
+  sinc::detail::GeometricWeights without, with;
+  with.root_heading = 1.0;
+  auto loss = [&](const sinc::detail::GeometricWeights& w, const torch::Tensor& pred) {
+    return sinc::detail::geometric_loss(pred, turning, contacts, valid, g, w).item<double>();
+  };
+  EXPECT_NEAR(loss(with, turning), 0.0, 1e-6);
+  // 80 deg/s over the clip: the mean heading error of the straight walk, in radians.
+  const double T = circle.frames() / 20.0;
+  const double mean_turn = 0.5 * 80.0 * M_PI / 180.0 * (circle.frames() - 1) / 20.0;
+  const double added = loss(with, straight) - loss(without, straight);
+  EXPECT_NEAR(added, mean_turn, 0.1 * mean_turn) << T;
+}
+
 // --- latent diffusion prior ---
 
 sinc::PriorTrainParams tiny_prior_params() {

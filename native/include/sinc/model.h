@@ -158,6 +158,11 @@ struct TrainParams {
   // up along the path, and it is what makes a generated jog's stance foot slide backwards.
   // 0 = off.
   double geometric_root_path_weight = 0.0;
+  // Weight of a term on the root's heading (radians between the decoded and the real pelvis'
+  // forward axis on the ground, each frame): the 6D rotation channels weigh a heading error like
+  // any other channel's, and reconstructed turns came out short (walks turning 90 deg made
+  // 9-82 deg, circles 190 of 216 deg). 0 = off.
+  double geometric_root_heading_weight = 0.0;
   // Hard-clip weighting: each clip of a batch weighs (its reconstruction error / the batch's)^gamma
   // in the motion branch's reconstruction and geometric losses (clamped to [0.1, 10], the
   // batch's total weight kept). The L1 losses give a clip a gradient of the same size whether

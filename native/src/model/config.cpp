@@ -204,6 +204,7 @@ void train_params_validate(const TrainParams& p) {
   check_weight("geometric_height_weight", p.geometric_height_weight);
   check_weight("geometric_root_acceleration_weight", p.geometric_root_acceleration_weight);
   check_weight("geometric_root_path_weight", p.geometric_root_path_weight);
+  check_weight("geometric_root_heading_weight", p.geometric_root_heading_weight);
 }
 GenerateParams generate_params_default() { return GenerateParams(); }
 

@@ -69,6 +69,10 @@ torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geom
   return torch::stack({c * x - s * y, s * x + c * y}, -1);
 }
 
+torch::Tensor root_forward_on_ground(const torch::Tensor& features) {
+  return rotations_from_6d(features.narrow(-1, 3, 6)).select(-1, 2).narrow(-1, 0, 2);
+}
+
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
                              const torch::Tensor& contacts, const torch::Tensor& valid, const Geometry& g,
                              const GeometricWeights& weights, const torch::Tensor& frame_weights,
@@ -126,6 +130,17 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
     };
     auto drift = ((path(v_pred) - path(v_true)).abs().mean(-1) * w_pairs).sum() / pairs;
     total = total + weights.root_path * drift;
+  }
+  if (weights.root_heading > 0) {
+    // The angle between the decoded and the real pelvis' forward axes on the ground (features
+    // are canonical at frame 0, so this is the turn since the first frame). Frames where the
+    // real body lies (its forward axis vertical) have no heading and are left out.
+    const auto fp = root_forward_on_ground(pred), ft = root_forward_on_ground(target);  // [B,T,2]
+    const auto np = fp.norm(2, -1), nt = ft.norm(2, -1);
+    const auto cross = fp.select(-1, 0) * ft.select(-1, 1) - fp.select(-1, 1) * ft.select(-1, 0);
+    const auto angle = torch::atan2(cross.abs(), (fp * ft).sum(-1));  // [B,T], radians
+    const auto upright = (nt > 0.3).to(pred.dtype()) * (np > 1e-3).to(pred.dtype());
+    total = total + weights.root_heading * (angle * w_frames * upright).sum() / frames;
   }
   if (weights.root_acceleration > 0 && T >= 3) {
     // The root's acceleration: the positions' L1 lets the pelvis reach each frame's height by

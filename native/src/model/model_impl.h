@@ -245,6 +245,9 @@ torch::Tensor local_joints(const torch::Tensor& features, const Geometry& g);
 // The root's ground displacement per frame [B,T,2] in the canonical world frame (channels 1, 2,
 // turned by each frame's root heading when they are heading-relative; sinc/features.h).
 torch::Tensor root_ground_displacement(const torch::Tensor& features, const Geometry& g);
+// The root's forward axis (rest +Z) on the ground [B,T,2], from un-normalised features [B,T,>=9];
+// not normalised: its length falls towards 0 as the body lies flat.
+torch::Tensor root_forward_on_ground(const torch::Tensor& features);
 // The terms' weights inside geometric_loss (TrainParams::geometric_*_weight).
 struct GeometricWeights {
   double position = 1.0;  // L1 of root-relative joint positions (m)
@@ -252,6 +255,7 @@ struct GeometricWeights {
   double height = 0.0;    // L1 of every joint's height above the floor: root height + its own z (m)
   double root_acceleration = 0.0;  // L1 of the root's world acceleration (m/s^2, 1 weighs as 1 cm)
   double root_path = 0.0;  // L1 of the root's ground path from the first frame (m)
+  double root_heading = 0.0;  // L1 of the root's heading on the ground (radians)
 };
 // The sums behind the denominators of a batch's means. One process: its own batch's. Data-parallel
 // ranks: the whole global batch's (an all-reduce over the ranks' shards, parallel_group.h), so
@@ -272,7 +276,7 @@ torch::Tensor batch_mean(const torch::Tensor& x, const BatchReduce* reduce);
 
 // weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
 // feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
-// weights.root_path x root path, masked means over valid frames. frame_weights [B,T] or [B,1]
+// weights.root_path x root path + weights.root_heading x root heading, masked means over valid frames. frame_weights [B,T] or [B,1]
 // (optional) weigh each frame (TrainParams::hard_clip_gamma, hard_frame_gamma); a frame pair or
 // triple weighs as its last frame.
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,
