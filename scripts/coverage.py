@@ -97,6 +97,13 @@ def main() -> int:
         predicted = recognizer.predict(np.array([coverage.clip_features(m) for m in motions]))
         return float(np.mean([p == content for p in predicted]))
 
+    def named_as(motions):
+        """What the recogniser calls each motion, most often first (where generation goes wrong)."""
+        if not motions:
+            return {}
+        counts = collections.Counter(recognizer.predict(np.array([coverage.clip_features(m) for m in motions])))
+        return dict(counts.most_common())
+
     def signatures(motions, content):
         out = [coverage.signature(m, content) for m in motions]
         return [s[2] for s in out if s is not None], [s[1] for s in out if s is not None]
@@ -140,6 +147,7 @@ def main() -> int:
             "figure_generated": gen_vals,
             "accuracy_real": acc_real, "accuracy_reconstructed": acc_recon, "accuracy_generated": acc_gen,
             "accuracy_generated_first_samples": acc_gen_signature_samples, "recognition_samples": args.recognition_samples,
+            "generated_recognised_as": named_as(generated_all[:args.recognition_samples]),
             "judged": judged, "passes": bool(judged and ok_gen and ok_recon),
         })
         print(f"{content:32s} train {len(v['train']):4d} test {len(v['test']):3d}  acc {fmt_acc(acc_real)}/"

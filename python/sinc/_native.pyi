@@ -182,6 +182,7 @@ class TrainParams:
     geometric_root_acceleration_weight: float
     geometric_root_path_weight: float
     geometric_root_heading_weight: float
+    geometric_velocity_weight: float
     hard_clip_gamma: float
     hard_frame_gamma: float
     parallel: ParallelParams

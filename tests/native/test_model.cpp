@@ -917,6 +917,32 @@ TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
   EXPECT_NEAR(added, mean_turn, 0.1 * mean_turn) << T;
 }
 
+// The velocity term's weight scales what a limb moving at the wrong speed costs: a knee that
+// flicks for one frame (a kick made too slow, seen the other way round) pays in proportion.
+TEST_F(ModelTest, GeometricVelocityWeightScalesTheVelocityTerm) {
+  sinc::Dataset data = tiny_dataset();
+  const sinc::Motion& m = data.clips[0].motion;
+  std::vector<float> f = sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading);
+  const auto real = torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+  auto flicked = real.clone();
+  flicked.select(1, m.frames() / 2).narrow(-1, 3 + 6 * 4, 6).add_(0.5);  // one frame's knee
+  sinc::Normalizer identity;
+  identity.mean.assign(sinc::kFeatureDim, 0.f);
+  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
+  const auto g = sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+  auto valid = torch::ones({1, m.frames()}, torch::kBool);
+  auto contacts = torch::zeros({1, m.frames(), sinc::kNumContacts});
+  auto loss = [&](double velocity_weight) {
+    sinc::detail::GeometricWeights w;
+    w.velocity = velocity_weight;
+    return sinc::detail::geometric_loss(flicked, real, contacts, valid, g, w).item<double>();
+  };
+  const double base = loss(0.0), default_cost = loss(0.1) - base, tripled = loss(0.3) - base;
+  EXPECT_GT(default_cost, 1e-4);
+  EXPECT_NEAR(tripled, 3.0 * default_cost, 1e-3 * tripled);
+  EXPECT_DOUBLE_EQ(sinc::TrainParams().geometric_velocity_weight, 0.1);  // the objective so far
+}
+
 // --- latent diffusion prior ---
 
 sinc::PriorTrainParams tiny_prior_params() {

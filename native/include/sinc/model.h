@@ -163,6 +163,10 @@ struct TrainParams {
   // any other channel's, and reconstructed turns came out short (walks turning 90 deg made
   // 9-82 deg, circles 190 of 216 deg). 0 = off.
   double geometric_root_heading_weight = 0.0;
+  // Weight of the world joint-velocity term inside them (m/s errors against metre errors; 0.1 =
+  // the objective so far). Fast limbs (a kick's ankle, a throw's wrist) move far in few frames:
+  // the position term sees those frames as a sliver of the clip, their velocity error as large.
+  double geometric_velocity_weight = 0.1;
   // Hard-clip weighting: each clip of a batch weighs (its reconstruction error / the batch's)^gamma
   // in the motion branch's reconstruction and geometric losses (clamped to [0.1, 10], the
   // batch's total weight kept). The L1 losses give a clip a gradient of the same size whether

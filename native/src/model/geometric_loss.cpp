@@ -9,7 +9,6 @@ namespace sinc {
 namespace detail {
 
 namespace {
-constexpr double kVelocityScale = 0.1;       // m/s errors weighted against metre errors
 constexpr double kAccelerationScale = 0.01;  // m/s^2 errors likewise: 1 m/s^2 weighs as 1 cm
 
 // Rotation matrices [.., 3, 3] from 6D (first two rows), Gram-Schmidt as rotation_6d_to_matrix.
@@ -119,7 +118,7 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
   auto foot_speed = torch::stack(feet, -1);                                   // [B,T-1,4]
   auto planted = contacts.narrow(1, 1, T - 1) * w_pairs.unsqueeze(-1);
   auto foot = (foot_speed * planted).sum() / (pairs * kNumContacts);
-  auto total = position + kVelocityScale * velocity + weights.foot * foot;
+  auto total = position + weights.velocity * velocity + weights.foot * foot;
   if (weights.root_path > 0) {
     // The root's ground path from the first frame: a pelvis 0.14 m/s too slow (a reconstructed
     // jog) costs 0.014 per frame in the velocity term but is 0.7 m behind after 5 s here.

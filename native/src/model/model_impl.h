@@ -256,6 +256,7 @@ struct GeometricWeights {
   double root_acceleration = 0.0;  // L1 of the root's world acceleration (m/s^2, 1 weighs as 1 cm)
   double root_path = 0.0;  // L1 of the root's ground path from the first frame (m)
   double root_heading = 0.0;  // L1 of the root's heading on the ground (radians)
+  double velocity = 0.1;      // L1 of world joint velocities (m/s)
 };
 // The sums behind the denominators of a batch's means. One process: its own batch's. Data-parallel
 // ranks: the whole global batch's (an all-reduce over the ranks' shards, parallel_group.h), so
@@ -274,7 +275,7 @@ torch::Tensor batch_denominator(const torch::Tensor& local_count, const BatchRed
 // Mean over every element of the global batch of x (e.g. KL terms [B,D]).
 torch::Tensor batch_mean(const torch::Tensor& x, const BatchReduce* reduce);
 
-// weights.position x positions + 0.1 x L1 of world joint velocities (m/s) + weights.foot x planted
+// weights.position x positions + weights.velocity x L1 of world joint velocities (m/s) + weights.foot x planted
 // feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
 // weights.root_path x root path + weights.root_heading x root heading, masked means over valid frames. frame_weights [B,T] or [B,1]
 // (optional) weigh each frame (TrainParams::hard_clip_gamma, hard_frame_gamma); a frame pair or
