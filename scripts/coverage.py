@@ -42,6 +42,15 @@ def content_text(clips):
     return clips[0]["texts"][1 if len(clips[0]["texts"]) > 1 and clips[0]["style"] else 0]
 
 
+def generated_seconds(real_clips, args):
+    """How long a content's samples are: its real clips' median length (what the recogniser learned
+    it from: HDM05's arm rotations last 0.8 s, and 5 s of them is read as raising the arms), or --seconds."""
+    if args.length == "fixed":
+        return args.seconds
+    median = float(np.median([m.seconds for m in real_clips]))
+    return round(min(max(median, 1.0), args.seconds), 2)
+
+
 def rate(flags):
     return (sum(flags) / len(flags)) if flags else None
 
@@ -63,14 +72,22 @@ def main() -> int:
     ap.add_argument("--recognition-samples", type=int, default=12,
                     help="generated samples the recogniser's accuracy is measured on (the first --samples of them "
                          "are the signature's): 3 samples can only read 0, 0.33, 0.67 or 1")
-    ap.add_argument("--seconds", type=float, default=5.0)
+    ap.add_argument("--seconds", type=float, default=5.0, help="real clips are read for their first S seconds")
+    ap.add_argument("--length", choices=("real", "fixed"), default="real",
+                    help="real: each content is generated as long as its real train clips (median, 1 s to "
+                         "--seconds), as the recogniser saw them (ACTOR's protocol); fixed: every content --seconds")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--no-foot-lock", action="store_true", help="generate without foot lock")
     ap.add_argument("--markdown", help="write the table here")
     ap.add_argument("--update", help="replace the table between the coverage markers of this file (docs/COVERAGE.md)")
     ap.add_argument("--label", default=None, help="the model's name in the table (default: its path)")
     ap.add_argument("--json", help="write every figure here")
+    ap.add_argument("--contents", help="comma-separated content labels: only their rows (a quick look while "
+                                       "training; the recogniser still learns every content)")
     args = ap.parse_args()
+    only = set(args.contents.split(",")) if args.contents else None
+    if only and args.update:
+        ap.error("--contents makes a partial table: it cannot --update the document's")
     sinc._native.set_num_threads(1)
     model = sinc.load_model(args.model)
     fps = model.fps
@@ -109,14 +126,20 @@ def main() -> int:
         return [s[2] for s in out if s is not None], [s[1] for s in out if s is not None]
 
     rows = []
+    unknown = sorted((only or set()) - set(by_content))
+    if unknown:
+        ap.error(f"--contents: no such content in the data: {', '.join(unknown)}")
     for content in sorted(by_content, key=lambda k: (-len(by_content[k]["train"]), k)):
+        if only and content not in only:
+            continue
         v = by_content[content]
         datasets = sorted({c["dataset"] for c in v["train"] + v["test"]})
         minutes = sum(c["motion"].seconds for c in v["train"] + v["test"]) / 60.0
         real = [c["short"] for c in v["test"]]
         recon = [sinc.reconstruct(m, model) for m in real]
         text = content_text(v["train"] or v["test"])
-        generated_all = sinc.generate(text, seconds=args.seconds, samples=max(args.samples, args.recognition_samples),
+        gen_seconds = generated_seconds([c["short"] for c in v["train"] or v["test"]], args)
+        generated_all = sinc.generate(text, seconds=gen_seconds, samples=max(args.samples, args.recognition_samples),
                                       seed=args.seed, model=model, foot_lock=not args.no_foot_lock, allow_unknown=True)
         generated = generated_all[:args.samples]
         real_train_sig, _ = signatures([c["short"] for c in v["train"]], content)
@@ -135,7 +158,7 @@ def main() -> int:
         ok_recon = family is None or (bool(recon_kept) and rate(recon_kept) >= 0.8)
         rows.append({
             "content": content, "datasets": datasets, "train_clips": len(v["train"]), "test_clips": len(v["test"]),
-            "minutes": minutes, "text": text, "family": family,
+            "minutes": minutes, "text": text, "family": family, "generated_seconds": gen_seconds,
             "signature_real_train": rate(real_train_sig), "signature_real_test": rate(real_sig),
             "signature_reconstructed": rate(recon_sig), "signature_reconstructed_kept": rate(recon_kept),
             "signature_generated": rate(gen_sig),
@@ -152,18 +175,20 @@ def main() -> int:
         })
         print(f"{content:32s} train {len(v['train']):4d} test {len(v['test']):3d}  acc {fmt_acc(acc_real)}/"
               f"{fmt_acc(acc_recon)}/{fmt_acc(acc_gen)}  sig {fmt_rate(real_sig)} {fmt_rate(recon_sig)} "
-              f"{fmt_rate(gen_sig)}  {'PASS' if rows[-1]['passes'] else ('fail' if judged else '(under 8)')}",
-              file=sys.stderr)
+              f"{fmt_rate(gen_sig)}  {'PASS' if rows[-1]['passes'] else ('fail' if judged else '(under 8)')}  "
+              f"generated named {rows[-1]['generated_recognised_as']}", file=sys.stderr)
 
     judged = [r for r in rows if r["judged"]]
     summary = {"model": args.label or args.model or "default", "samples": args.samples, "seconds": args.seconds,
+               "length": args.length,
                "foot_lock": not args.no_foot_lock, "judged_contents": len(judged),
                "passing_contents": sum(r["passes"] for r in judged),
                "recognizer_classes": len(trainable),
                "recognizer_mean_real_test_accuracy": float(np.mean([r["accuracy_real"] for r in rows
                                                                     if r["accuracy_real"] is not None]))}
     lines = [
-        f"Model `{summary['model']}`, {args.samples} samples of {args.seconds:g} s per content for the signature, "
+        f"Model `{summary['model']}`, {args.samples} samples per content for the signature, "
+        f"{'as long as its real clips (median, 1 to ' + format(args.seconds, 'g') + ' s)' if args.length == 'real' else format(args.seconds, 'g') + ' s each'}, "
         f"{args.recognition_samples} for the recogniser (seed {args.seed}, "
         f"foot lock {'on' if summary['foot_lock'] else 'off'}). Recogniser: {len(trainable)} classes, mean accuracy "
         f"on real test clips {summary['recognizer_mean_real_test_accuracy']:.2f}. **{summary['passing_contents']} of "

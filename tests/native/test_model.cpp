@@ -888,20 +888,26 @@ TEST_F(ModelTest, GeometricLossTurnsHeadingFrameVelocityToTheWorld) {
               sinc::detail::geometric_loss(bent_knee(world.clone()), world, contacts, valid, gw).item<float>(), 1e-5);
 }
 
+// Un-normalised heading-frame features of a motion [1,T,D], and the geometry of an identity
+// normaliser at 20 fps: geometric_loss then reads the features as they are.
+torch::Tensor heading_features(const sinc::Motion& m) {
+  std::vector<float> f = sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading);
+  return torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+}
+sinc::detail::Geometry identity_heading_geometry() {
+  sinc::Normalizer identity;
+  identity.mean.assign(sinc::kFeatureDim, 0.f);
+  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
+  return sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+}
+
 // The root-heading term costs the angle between the decoded and the real forward axes: a
 // circle decoded straight pays its turn in radians (the 6D channels alone barely tell).
 TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
   sinc::Dataset data = tiny_dataset();
   const sinc::Motion circle = sinc::bent_onto_circle(data.clips[0].motion, 80.0);  // the walking clip
-  auto as_tensor = [&](const sinc::Motion& m) {
-    std::vector<float> f = sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading);
-    return torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
-  };
-  const auto turning = as_tensor(circle), straight = as_tensor(data.clips[0].motion);
-  sinc::Normalizer identity;
-  identity.mean.assign(sinc::kFeatureDim, 0.f);
-  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
-  const auto g = sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+  const auto turning = heading_features(circle), straight = heading_features(data.clips[0].motion);
+  const auto g = identity_heading_geometry();
   auto valid = torch::ones({1, circle.frames()}, torch::kBool);
   auto contacts = torch::zeros({1, circle.frames(), sinc::kNumContacts});
   sinc::detail::GeometricWeights without, with;
@@ -922,14 +928,10 @@ TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
 TEST_F(ModelTest, GeometricVelocityWeightScalesTheVelocityTerm) {
   sinc::Dataset data = tiny_dataset();
   const sinc::Motion& m = data.clips[0].motion;
-  std::vector<float> f = sinc::motion_to_features(m, sinc::RootVelocityFrame::Heading);
-  const auto real = torch::from_blob(f.data(), {1, m.frames(), sinc::kFeatureDim}, torch::kFloat32).clone();
+  const auto real = heading_features(m);
   auto flicked = real.clone();
   flicked.select(1, m.frames() / 2).narrow(-1, 3 + 6 * 4, 6).add_(0.5);  // one frame's knee
-  sinc::Normalizer identity;
-  identity.mean.assign(sinc::kFeatureDim, 0.f);
-  identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
-  const auto g = sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
+  const auto g = identity_heading_geometry();
   auto valid = torch::ones({1, m.frames()}, torch::kBool);
   auto contacts = torch::zeros({1, m.frames(), sinc::kNumContacts});
   auto loss = [&](double velocity_weight) {
