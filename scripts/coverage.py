@@ -43,12 +43,10 @@ def content_text(clips):
 
 
 def generated_seconds(real_clips, args):
-    """How long a content's samples are: its real clips' median length (what the recogniser learned
-    it from: HDM05's arm rotations last 0.8 s, and 5 s of them is read as raising the arms), or --seconds."""
+    """--length real: the content's real clips' median length (1 s to --seconds); fixed: --seconds."""
     if args.length == "fixed":
         return args.seconds
-    median = float(np.median([m.seconds for m in real_clips]))
-    return round(min(max(median, 1.0), args.seconds), 2)
+    return coverage.generation_seconds([m.seconds for m in real_clips], longest=args.seconds)
 
 
 def rate(flags):

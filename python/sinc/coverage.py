@@ -235,6 +235,16 @@ def signature(motion, content: str):
     return family, value, s.passes(value)
 
 
+def generation_seconds(real_seconds, longest: float, shortest: float = 1.0) -> float:
+    """How long a content's generated samples are: the median length of its real clips (what the
+    recogniser learned it from; HDM05's arm rotations last 0.8 s, and 5 s of them reads as raising
+    the arms), kept within [shortest, longest] seconds, to 0.01 s."""
+    if len(real_seconds) == 0:
+        raise ValueError("generation_seconds: no real clips to take a length from")
+    median = float(np.median(np.asarray(real_seconds, dtype=np.float64)))
+    return round(min(max(median, shortest), longest), 2)
+
+
 # ---------------------------------------------------------------- the recogniser
 
 def clip_features(motion) -> np.ndarray:

@@ -50,6 +50,19 @@ def test_signatures_pass_on_real_clips_of_their_family_and_fail_on_others(real_c
         assert rate < 0.2, (content, family, rate)
 
 
+def test_generated_samples_are_as_long_as_the_real_clips_they_are_recognised_against(real_clips):
+    """The coverage generates each content as long as its real clips (ACTOR's protocol): HDM05's
+    arm rotations are under 1.5 s, so they get the 1 s floor or their own length, never 5 s."""
+    rotations = [m.seconds for m in real_clips["rotateArmsBothBackward1Reps"]]
+    seconds = coverage.generation_seconds(rotations, longest=5.0)
+    assert 1.0 <= seconds <= 1.5 and seconds == pytest.approx(max(1.0, sorted(rotations)[len(rotations) // 2]), abs=0.2)
+    assert coverage.generation_seconds([7.0, 9.0, 12.0], longest=5.0) == 5.0
+    assert coverage.generation_seconds([0.4, 0.5, 0.6], longest=5.0) == 1.0
+    assert coverage.generation_seconds([2.0, 3.0, 10.0], longest=5.0) == 3.0
+    with pytest.raises(ValueError, match="no real clips"):
+        coverage.generation_seconds([], longest=5.0)
+
+
 def test_everyday_prompts_are_inside_the_repertoire_and_the_others_warn(model):
     for actions, _families in everyday.PROMPTS:
         for a in actions:
