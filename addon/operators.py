@@ -19,6 +19,12 @@ EXPORT_EXTENSIONS = {'NPZ': ".npz", 'BVH': ".bvh", 'FBX': ".fbx", 'GLTF': ".glb"
 
 # ---- plain functions ----------------------------------------------------------------------
 
+def preferred_model_path(context):
+    """The model file the add-on's preferences name (absolute), or None for the shipped default."""
+    p = prefs.preferences(context)
+    return bpy.path.abspath(p.model_path) if p and p.model_path else None
+
+
 def generate_settings(context) -> dict:
     """The panel's settings as keywords of generation.generate_motions (or, with the timeline on,
     of generation.generate_timeline_motions under the key "timeline")."""
@@ -31,11 +37,11 @@ def generate_settings(context) -> dict:
                                               [(a.start, a.end, a.track) for a in rows],
                                               [a.use_auto_parts for a in rows])
         return dict(timeline=entries, samples=s.samples, seed=s.seed, foot_lock=s.use_foot_lock,
-                    model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
+                    model_path=preferred_model_path(context),
                     threads=(p.threads if p else None))
     return dict(actions=[a.text for a in rows], parts=[tuple(a.parts) for a in rows], seconds=s.seconds,
                 samples=s.samples, seed=s.seed, method=METHOD_IDS[s.method], foot_lock=s.use_foot_lock,
-                model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None),
+                model_path=preferred_model_path(context),
                 threads=(p.threads if p else None), path=curve_path(context, s.path_object),
                 waypoints=empty_waypoints(context, s.waypoint_collection, start_frame(context)),
                 targets=empty_targets(context, s.target_collection, start_frame(context)))
@@ -487,7 +493,6 @@ class SINC_OT_generate(_ThreadedWork, bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
 
     def execute(self, context):
-        s = context.scene.sinc
         return _reported(self, lambda: self._add(context, *run_generation(generate_settings(context))),
                          lambda armatures: f"SINC: {len(armatures)} motion(s) generated")
 
@@ -616,9 +621,8 @@ class SINC_OT_fill_between_keys(_ThreadedWork, bpy.types.Operator):
 
     def _request(self, context):
         s = context.scene.sinc
-        p = prefs.preferences(context)
         return fill_request(context, context.active_object, [a.text for a in s.actions], seed=s.seed,
-                            model_path=(bpy.path.abspath(p.model_path) if p and p.model_path else None))
+                            model_path=preferred_model_path(context))
 
     def execute(self, context):
         def work():

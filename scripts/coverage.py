@@ -96,6 +96,9 @@ def main() -> int:
         for c in rows:
             c["short"] = first_seconds(c["motion"], fps, args.seconds)
             by_content[c["content"]][split].append(c)
+    unknown = sorted((only or set()) - set(by_content))
+    if unknown:
+        ap.error(f"--contents: no such content in the data: {', '.join(unknown)}")
 
     # The recogniser: contents with at least 3 train clips.
     trainable = sorted(k for k, v in by_content.items() if len(v["train"]) >= 3)
@@ -106,27 +109,20 @@ def main() -> int:
             y_train.append(k)
     recognizer = coverage.Recognizer.fit(np.array(x_train), y_train)
 
-    def recognized(motions, content):
-        if content not in trainable or not motions:
-            return None
-        predicted = recognizer.predict(np.array([coverage.clip_features(m) for m in motions]))
-        return float(np.mean([p == content for p in predicted]))
+    def named(motions):
+        """What the recogniser calls each motion."""
+        return list(recognizer.predict(np.array([coverage.clip_features(m) for m in motions]))) if motions else []
 
-    def named_as(motions):
-        """What the recogniser calls each motion, most often first (where generation goes wrong)."""
-        if not motions:
-            return {}
-        counts = collections.Counter(recognizer.predict(np.array([coverage.clip_features(m) for m in motions])))
-        return dict(counts.most_common())
+    def accuracy(names, content):
+        if content not in trainable or not names:
+            return None
+        return float(np.mean([n == content for n in names]))
 
     def signatures(motions, content):
         out = [coverage.signature(m, content) for m in motions]
         return [s[2] for s in out if s is not None], [s[1] for s in out if s is not None]
 
     rows = []
-    unknown = sorted((only or set()) - set(by_content))
-    if unknown:
-        ap.error(f"--contents: no such content in the data: {', '.join(unknown)}")
     for content in sorted(by_content, key=lambda k: (-len(by_content[k]["train"]), k)):
         if only and content not in only:
             continue
@@ -144,9 +140,11 @@ def main() -> int:
         real_sig, real_vals = signatures(real, content)
         recon_sig, recon_vals = signatures(recon, content)
         gen_sig, gen_vals = signatures(generated, content)
-        acc_real, acc_recon = recognized(real, content), recognized(recon, content)
-        acc_gen = recognized(generated_all[:args.recognition_samples], content)
-        acc_gen_signature_samples = recognized(generated, content)
+        acc_real, acc_recon = accuracy(named(real), content), accuracy(named(recon), content)
+        # One pass of the recogniser over every generated sample (the first --samples are the signature's).
+        gen_names = named(generated_all)
+        acc_gen = accuracy(gen_names[:args.recognition_samples], content)
+        acc_gen_signature_samples = accuracy(gen_names[:args.samples], content)
         judged = len(v["train"]) >= MIN_JUDGED_CLIPS
         family = coverage.FAMILY.get(content)
         ok_gen = (acc_gen is not None and acc_real is not None and acc_gen >= 0.7 * acc_real
@@ -168,7 +166,7 @@ def main() -> int:
             "figure_generated": gen_vals,
             "accuracy_real": acc_real, "accuracy_reconstructed": acc_recon, "accuracy_generated": acc_gen,
             "accuracy_generated_first_samples": acc_gen_signature_samples, "recognition_samples": args.recognition_samples,
-            "generated_recognised_as": named_as(generated_all[:args.recognition_samples]),
+            "generated_recognised_as": dict(collections.Counter(gen_names[:args.recognition_samples]).most_common()),
             "judged": judged, "passes": bool(judged and ok_gen and ok_recon),
         })
         print(f"{content:32s} train {len(v['train']):4d} test {len(v['test']):3d}  acc {fmt_acc(acc_real)}/"
@@ -184,9 +182,10 @@ def main() -> int:
                "recognizer_classes": len(trainable),
                "recognizer_mean_real_test_accuracy": float(np.mean([r["accuracy_real"] for r in rows
                                                                     if r["accuracy_real"] is not None]))}
+    length = (f"as long as its real clips (median, 1 to {args.seconds:g} s)" if args.length == "real"
+              else f"{args.seconds:g} s each")
     lines = [
-        f"Model `{summary['model']}`, {args.samples} samples per content for the signature, "
-        f"{'as long as its real clips (median, 1 to ' + format(args.seconds, 'g') + ' s)' if args.length == 'real' else format(args.seconds, 'g') + ' s each'}, "
+        f"Model `{summary['model']}`, {args.samples} samples per content for the signature, {length}, "
         f"{args.recognition_samples} for the recogniser (seed {args.seed}, "
         f"foot lock {'on' if summary['foot_lock'] else 'off'}). Recogniser: {len(trainable)} classes, mean accuracy "
         f"on real test clips {summary['recognizer_mean_real_test_accuracy']:.2f}. **{summary['passing_contents']} of "

@@ -19,6 +19,7 @@ import numpy as np
 
 import sinc
 from sinc import _native
+from sinc.control import rotation_about_z
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ACTIONS = {"walk": ("walk forward", 1.3), "jog": ("jog forward", 1.8)}  # text, m/s the path is timed for
@@ -37,8 +38,7 @@ def latent_path(model, text, path, frames, seed, iterations):
     turn = np.unwrap(sinc.facing_headings(warped) - sinc.facing_headings(m0))
     # The warped pelvis track and heading moved back into the sample's own frame (frame 0 kept).
     jw, j0 = warped.joints(22)[:, 0, :2], m0.joints(22)[:, 0, :2]
-    c, s = np.cos(-turn[0]), np.sin(-turn[0])
-    track = (jw - jw[0]) @ np.array([[c, -s], [s, c]]).T + j0[0]
+    track = (jw - jw[0]) @ rotation_about_z(-turn[0])[:2, :2].T + j0[0]
     fit = _native.fit_latent(model, z0, frames, pelvis_xy=track, pelvis_weight=np.ones(frames),
                              heading=root_heading(m0) + turn - turn[0], heading_weight=np.ones(frames),
                              iterations=iterations, learning_rate=0.01, prior_weight=1.0)

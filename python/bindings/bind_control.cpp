@@ -147,8 +147,9 @@ void bind_control(py::module_& mod) {
      py::arg("pelvis_weight") = py::none(), py::arg("heading") = py::none(), py::arg("heading_weight") = py::none(),
      py::arg("joint_frames") = py::none(), py::arg("joint_index") = py::none(),
      py::arg("joint_positions") = py::none(), py::arg("joint_root_relative") = py::none(),
-     py::arg("joint_weights") = py::none(), py::arg("iterations") = 40, py::arg("learning_rate") = 0.05,
-     py::arg("prior_weight") = 0.05,
+     py::arg("joint_weights") = py::none(), py::arg("iterations") = sinc::LatentFitParams().iterations,
+     py::arg("learning_rate") = sinc::LatentFitParams().learning_rate,
+     py::arg("prior_weight") = sinc::LatentFitParams().prior_weight,
      "Optimises a latent z0 (latent_dim,) through the decoder against constraints in the decoded motion's own\n"
      "frame (pelvis starting over the origin, Z up): pelvis_xy (frames, 2) with pelvis_weight (frames,), heading (frames,) radians with\n"
      "heading_weight, and joint\n"

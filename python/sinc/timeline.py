@@ -17,6 +17,8 @@ import json
 import os
 from typing import Iterable, Sequence
 
+import numpy as np
+
 from . import _native
 from ._native import SincError
 
@@ -40,7 +42,7 @@ def normalize_entries(entries: Iterable) -> list[dict]:
     if not out:
         raise SincError("timeline: no entries")
     # the core's rule for entries naming no track (a path is this module's, applied after the core)
-    for d, track in zip(out, _native.timeline_tracks([{k: v for k, v in d.items() if k != "path"} for d in out])):
+    for d, track in zip(out, _native.timeline_tracks(_without_paths(out))):
         d["track"] = track
     return out
 
@@ -84,9 +86,8 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         model = load_model()
     with_paths = [e for e in entries if e.get("path") is not None]
     if with_paths:
-        from . import control
         _check_entry_paths(with_paths)
-    core_entries = [{k: v for k, v in e.items() if k != "path"} for e in entries]
+    core_entries = _without_paths(entries)
 
     def run(lock: bool):
         return _native.generate_timeline(model, core_entries, float(seconds or 0.0), int(samples), check_seed(seed),
@@ -101,7 +102,7 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         for r, l in zip(results, locked):
             m = r["motion"]
             for e in sorted(with_paths, key=lambda e: float(e["start"])):
-                m = _along_path(m, e, control)
+                m = _along_path(m, e)
             r["motion"] = _native.foot_lock(m, _native.foot_contact_labels(l["motion"])) if l is not None else m
     unknown = warn_unknown_words([e["text"] for e in entries], model)
     outside = warn_outside_repertoire([e["text"] for e in entries], model)
@@ -117,6 +118,11 @@ def generate_timeline(entries: Iterable, seconds: float | None = None, samples: 
         m.outside_repertoire = outside
         motions.append(m)
     return motions
+
+
+def _without_paths(entries: list) -> list:
+    """The entries as the core reads them: a "path" is this module's (applied after the core)."""
+    return [{k: v for k, v in e.items() if k != "path"} for e in entries]
 
 
 def _check_entry_paths(entries: list) -> None:
@@ -135,22 +141,21 @@ def _check_entry_paths(entries: list) -> None:
 
 def _turn_and_move(m, yaw: float, pivot, target):
     """The motion turned by yaw about Z through the ground point `pivot`, which lands on `target`."""
-    import numpy as np
     from .control import placed, rotation_about_z
     offset = np.array([target[0], target[1], 0.0]) - rotation_about_z(yaw) @ np.array([pivot[0], pivot[1], 0.0])
     return placed(m, yaw, offset)
 
 
-def _along_path(m, entry: dict, control):
+def _along_path(m, entry: dict):
     """The timeline motion with the entry's span laid along its path (root warping, no foot lock);
     what comes before and after moves rigidly with the span's first and last frames."""
-    import numpy as np
+    from .control import follow_path
     fps = m.fps
     a = int(np.clip(round(float(entry["start"]) * fps), 0, m.frames - 1))
     b = int(np.clip(round(float(entry["end"]) * fps), a + 1, m.frames - 1))
     span = m.slice(a, b + 1)
     span.text = entry["text"]
-    warped = control.follow_path(span, entry["path"], foot_lock=False)
+    warped = follow_path(span, entry["path"], foot_lock=False)
     turn = _native.facing_headings(warped) - _native.facing_headings(span)  # per frame of the span
     span_xy, warped_xy = np.asarray(span.trans)[:, :2], np.asarray(warped.trans)[:, :2]
     parts = []
