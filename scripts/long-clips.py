@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """Clips longer than the model's 5 s training crops: do the legs keep stepping, and the arm action
 keep going, for the whole clip? Per 2.5 s window of `sinc.generate(..., seconds=S)` (foot lock off,
-so the model's own legs are measured): cadence (steps/s), thigh swing (degrees), stance slip, and
+so the model's own legs are measured; --foot-lock: on, as users get it): cadence (steps/s), thigh swing (degrees), stance slip, and
 for prompts with an arm action the share of frames with the named wrist above its shoulder; plus
 the clip's largest joint acceleration against the real walks' 99.9th percentile (seams must not
 pop) and whether the samples differ. Columns: per window "steps/s / swing / slip [/ hand up]", then
 the largest joint acceleration within 0.5 s of a window seam (elsewhere in brackets, m/s^2).
 
     PYTHONPATH=python /usr/bin/python3 scripts/long-clips.py [--model M.sinc] [--seconds 10,20]
-        [--samples 2] [--json out.json]
+        [--samples 2] [--foot-lock] [--json out.json]
 """
 import argparse
 import json
@@ -68,6 +68,7 @@ def main() -> int:
     ap.add_argument("--seconds", default="10,20")
     ap.add_argument("--samples", type=int, default=8)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--foot-lock", action="store_true", help="measure with foot lock on (pops at its pin hand-overs)")
     ap.add_argument("--json")
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
@@ -78,7 +79,7 @@ def main() -> int:
     for seconds in [float(s) for s in args.seconds.split(",")]:
         for actions in PROMPTS:
             motions = sinc.generate(actions, seconds=seconds, samples=args.samples, seed=args.seed, model=model,
-                                    foot_lock=False)
+                                    foot_lock=args.foot_lock)
             arm = len(actions) > 1
             per_window = []
             for w in range(len(windows(motions[0]))):
@@ -110,7 +111,7 @@ def main() -> int:
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:
-            json.dump({"model": args.model or "default", "real_acceleration_p999": real_p999, "rows": rows}, f, indent=1)
+            json.dump({"model": args.model or "default", "foot_lock": args.foot_lock, "real_acceleration_p999": real_p999, "rows": rows}, f, indent=1)
     return 0
 
 

@@ -157,6 +157,35 @@ TEST(FootLock, SoftReachKeepsTheKneeOffStraightAndTheLegContinuous) {
   EXPECT_THROW(foot_lock(m, contacts, bad), Error);
 }
 
+TEST(FootLock, RunsAShortStepApartHandOverWithoutAJump) {
+  // Two left-ankle contact runs 4 frames apart (not merged: more than 2) on a body gliding
+  // 0.6 m/s: their pins are 0.3 m apart and their blend windows overlap. The ankle must go from
+  // one pin to the other over those frames, not jump in one (taking the stronger pin did:
+  // generated walks popped at 121-143 m/s^2 there, measured).
+  const int T = 32;
+  Motion m = stepping(T, 0.6, 0.0);
+  for (int t = 0; t < T; ++t)
+    for (int knee : {SMPL_LEFT_KNEE, SMPL_RIGHT_KNEE}) m.set_axis_angle(t, knee, Vec3(0.3, 0, 0));
+  std::vector<float> contacts(T * kNumContacts, 0.f);
+  for (int t = 8; t < 14; ++t) contacts[t * kNumContacts + 0] = 1.f;
+  for (int t = 18; t < 24; ++t) contacts[t * kNumContacts + 0] = 1.f;
+  FootLockParams p;
+  p.soft_reach = 0;
+  const auto after = forward_kinematics(foot_lock(m, contacts, p));
+  double step = 0, accel = 0;
+  for (int t = 1; t + 1 < T; ++t) {
+    const Vec3 a = after[(t - 1) * 22 + SMPL_LEFT_ANKLE], b = after[t * 22 + SMPL_LEFT_ANKLE],
+               c = after[(t + 1) * 22 + SMPL_LEFT_ANKLE];
+    step = std::max(step, (c - b).norm());
+    accel = std::max(accel, (c - 2 * b + a).norm() * kFps * kFps);
+  }
+  EXPECT_LT(step, 0.12) << "m in one frame";
+  EXPECT_LT(accel, 40.0) << "m/s^2";
+  // Both runs are still held at their own pins.
+  EXPECT_LT((after[10 * 22 + SMPL_LEFT_ANKLE] - after[12 * 22 + SMPL_LEFT_ANKLE]).norm(), 1e-6);
+  EXPECT_LT((after[20 * 22 + SMPL_LEFT_ANKLE] - after[22 * 22 + SMPL_LEFT_ANKLE]).norm(), 1e-6);
+}
+
 TEST(FootLock, AFloatingContactIsPinnedToTheFloor) {
   // Standing with slightly bent knees; from frame 10 hips and knees flex (knee twice the hip, so
   // the ankle stays under the hip) while the pelvis stays: both feet rise off the floor, as

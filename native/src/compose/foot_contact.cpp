@@ -44,7 +44,7 @@ struct Pin {
   Vec3 at = Vec3::Zero();
 };
 
-// Per frame, the strongest pin of one ankle (weight 0 = free).
+// Per frame, where one ankle is pinned and how strongly (weight 0 = free).
 std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, double fps, int joint, double floor_z,
                             const std::vector<float>& contacts, int column, const FootLockParams& p) {
   std::vector<Pin> pins(frames);
@@ -98,11 +98,20 @@ std::vector<Pin> ankle_pins(const std::vector<Vec3>& pos, int frames, double fps
         if (k < f) w = smoothstep(static_cast<double>(k - (f - p.blend_frames - 1)) / (p.blend_frames + 1));
         if (k > e) w = smoothstep(static_cast<double>((e + p.blend_frames + 1) - k) / (p.blend_frames + 1));
         w *= reach;
-        if (w > pins[k].weight) pins[k] = {w, mean};
+        // Runs a short step apart overlap in their blends: the target goes from one pin to the
+        // next through their weighted mean. Taking the stronger pin instead switched pins in one
+        // frame and popped the ankle (0.35 m between two frames, 132 m/s^2 in a 7.9 s walk).
+        pins[k].weight += w;
+        pins[k].at += w * mean;
       }
     }
     f = next;
   }
+  for (Pin& pin : pins)
+    if (pin.weight > 0) {
+      pin.at /= pin.weight;
+      pin.weight = std::min(pin.weight, 1.0);
+    }
   return pins;
 }
 
