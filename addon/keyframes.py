@@ -61,6 +61,12 @@ def fcurves_of(obj):
     return None if channelbag is None else channelbag.fcurves
 
 
+def keyed_frames(obj) -> list:
+    """The sorted frames at which any of obj's fcurves has a key (empty without animation)."""
+    fcurves = fcurves_of(obj)
+    return sorted({k.co[0] for fc in fcurves for k in fc.keyframe_points}) if fcurves else []
+
+
 def _write_curve(new_fcurve, path, index, group, co):
     fc = new_fcurve(path, index, group)
     fc.keyframe_points.add(len(co) // 2)

@@ -53,16 +53,12 @@ def start_frame(context) -> int:
     return context.scene.frame_current if s.use_playhead else s.start_frame
 
 
-def _keyed_frames(obj) -> list:
-    action = obj.animation_data.action if obj.animation_data else None
-    return sorted({k.co[0] for fc in action.fcurves for k in fc.keyframe_points}) if action else []
-
-
 def _keyed_empties(context, collection, what: str, hint: str) -> list:
     """[(Empty, its keyed frames, its world location at its first keyframe)] of a collection; a
     SincError naming `what` for an Empty without keys (`hint` says what its keys mean) or a
     collection without Empties. The scene's frame is restored."""
     import sinc
+    from . import keyframes
     scene = context.scene
     found = []
     current = scene.frame_current
@@ -70,7 +66,7 @@ def _keyed_empties(context, collection, what: str, hint: str) -> list:
         for obj in collection.all_objects:
             if obj.type != 'EMPTY':
                 continue
-            frames = _keyed_frames(obj)
+            frames = keyframes.keyed_frames(obj)
             if not frames:
                 raise sinc.SincError(f"{what}: Empty '{obj.name}' has no keyframe ({hint})")
             scene.frame_set(int(round(frames[0])))
@@ -282,81 +278,6 @@ def export_armature(context, obj, filepath: str, file_format: str) -> str:
     if 'FINISHED' not in result:
         raise sinc.SincError(f"export to {path} failed")
     return path
-
-
-def keys_around(obj, frame: int):
-    """The keyed frames (a, b) of an armature around `frame`: the last key at or before it and the
-    next one after that. SincError when there is no such pair."""
-    import sinc
-    frames = _keyed_frames(obj)
-    before = [f for f in frames if f <= frame + 1e-6]
-    after = [f for f in frames if before and f > before[-1] + 0.5]
-    if not before or not after:
-        raise sinc.SincError(f"fill between keys: put the playhead between two keyframes of '{obj.name}' "
-                             f"(it is at {frame}; keys at {', '.join(str(int(f)) for f in frames[:8]) or 'none'})")
-    return int(round(before[-1])), int(round(after[0]))
-
-
-def _pose_joints(context, obj, frame: int) -> list:
-    """The armature's 22 SMPL joint positions at a frame (bone heads, the armature's own space:
-    the coordinates its keyed motion has)."""
-    import sinc
-    context.scene.frame_set(frame)
-    return [list(obj.pose.bones[name].head) for name in sinc.JOINT_NAMES[:22]]
-
-
-def fill_request(context, obj, actions, *, seed: int = 0, model_path=None, frame=None) -> dict:
-    """What Fill Between Keys generates, read from the scene (main thread): the SMPL armature's
-    keyframes (a, b) around `frame` (default the playhead), its poses there as world key poses,
-    the clip's length and the scene's rate."""
-    import sinc
-    from . import armature, keyframes
-    if not armature.is_smpl_armature(obj):
-        raise sinc.SincError("fill between keys: select an SMPL armature made by SINC (its bones are SMPL's joints)")
-    actions = [a.strip() for a in actions if a and a.strip()]
-    if not actions:
-        raise sinc.SincError("fill between keys: add the action(s) the in-between does to the list")
-    scene = context.scene
-    current = scene.frame_current
-    a, b = keys_around(obj, current if frame is None else frame)
-    rate = keyframes.scene_rate(scene)
-    try:
-        keys = [{"time": 0.0, "joints": _pose_joints(context, obj, a), "world": True},
-                {"time": (b - a) / rate, "joints": _pose_joints(context, obj, b), "world": True}]
-    finally:
-        scene.frame_set(current)
-    return dict(actions=actions, keys=keys, a=a, b=b, rate=rate, seed=seed, model_path=model_path,
-                seconds=(b - a) / rate)
-
-
-def fill_motion(request: dict):
-    """The in-between of a fill_request (no scene access: runs in a worker thread): the actions
-    generated with both poses as world keys (the model's latent fitted to them), at the scene's rate."""
-    import sinc
-    from . import keyframes
-    model = sinc.load_model(request["model_path"] or None)
-    seconds = request["seconds"] + 1.0 / model.fps  # the last key on the clip's last frame
-    motion = sinc.generate(request["actions"], seconds=seconds, seed=request["seed"], model=model,
-                           keys=request["keys"])[0]
-    return keyframes.at_rate(motion, request["rate"])
-
-
-def write_fill(obj, request: dict, motion) -> int:
-    """Keys the in-between on every frame strictly between the two keys. Returns the frames written."""
-    import sinc
-    from . import keyframes
-    quaternions, root_location = sinc.armature_channels(motion)
-    keyframes.key_frames_between(obj, quaternions, root_location, sinc.JOINT_NAMES, request["a"], request["b"])
-    return request["b"] - request["a"] - 1
-
-
-def fill_between_keys(context, obj, actions, *, seed: int = 0, model_path=None, frame=None) -> int:
-    """Fills an SMPL armature's motion between two of its keyframes (around `frame`, default the
-    playhead) with the actions: the poses at both keys become world key poses of a generated
-    in-between (sinc.generate keys=..., the model's latent fitted to both), keyed on every frame
-    strictly between them (keys there are replaced; the two keys stay). Returns the frames written."""
-    request = fill_request(context, obj, actions, seed=seed, model_path=model_path, frame=frame)
-    return write_fill(obj, request, fill_motion(request))
 
 
 def _error_text(exc: Exception) -> str:
@@ -609,39 +530,44 @@ class SINC_OT_retarget(bpy.types.Operator):
 
 
 class SINC_OT_fill_between_keys(_ThreadedWork, bpy.types.Operator):
-    """Fill the selected SMPL armature's motion between the keyframes around the playhead with the listed actions (the poses at both keys are kept)"""
+    """Fill the selected armature's motion between the keyframes around the playhead with the listed actions (the poses at both keys are kept; on your own rig through the retargeting's bone map)"""
     bl_idname = "sinc.fill_between_keys"
     bl_label = "Fill Between Keys"
     bl_options = {'REGISTER', 'UNDO'}
 
     @classmethod
     def poll(cls, context):
-        from . import armature
-        return armature.is_smpl_armature(context.active_object)
+        return context.active_object is not None and context.active_object.type == 'ARMATURE'
 
     def _request(self, context):
+        from . import fill
         s = context.scene.sinc
-        return fill_request(context, context.active_object, [a.text for a in s.actions], seed=s.seed,
-                            model_path=preferred_model_path(context))
+        return fill.fill_request(context, context.active_object, [a.text for a in s.actions], seed=s.seed,
+                                 model_path=preferred_model_path(context),
+                                 overrides={p.joint: p.bone for p in s.retarget_picks if p.bone})
 
     def execute(self, context):
+        from . import fill
+
         def work():
             request = self._request(context)
-            return write_fill(context.active_object, request, fill_motion(request))
+            return fill.write_fill(context.active_object, request, fill.fill_channels(request))
         return _reported(self, work, lambda n: f"SINC: {n} frames filled between the keys")
 
     def invoke(self, context, event):
+        from . import fill
         try:
             self._fill = self._request(context)
         except Exception as exc:  # noqa: BLE001 - reported to the user
             self.report({'ERROR'}, _error_text(exc))
             return {'CANCELLED'}
         self._object = context.active_object
-        return self.start_work(context, event, lambda request=self._fill: fill_motion(request),
+        return self.start_work(context, event, lambda request=self._fill: fill.fill_channels(request),
                                f"filling frames {self._fill['a']}-{self._fill['b']}")
 
-    def work_done(self, context, motion):
-        n = write_fill(self._object, self._fill, motion)
+    def work_done(self, context, channels):
+        from . import fill
+        n = fill.write_fill(self._object, self._fill, channels)
         return f"SINC: {n} frames filled between the keys in {time.monotonic() - self._started:.1f} s"
 
 

@@ -42,6 +42,14 @@ def rig_of(obj) -> dict:
     }
 
 
+def keyed_bones(rig: dict, result: dict) -> tuple[list, list]:
+    """The rig bones a retarget keys, root first (it carries the location): (indices, names)."""
+    root = result["root_bone"]
+    index = {name: i for i, name in enumerate(rig["names"])}
+    mapped = [root] + [index[b] for b in result["bones"].values() if index[b] != root]
+    return mapped, [rig["names"][i] for i in mapped]
+
+
 def retarget_to_armature(context, source, target, overrides=None):
     """Keys the motion of SMPL armature `source` onto armature `target` (a new action, which
     the user can push to the NLA). Returns (action, result dict of sinc.retarget_to_rig).
@@ -56,10 +64,7 @@ def retarget_to_armature(context, source, target, overrides=None):
     motion = keyframes.read_motion(source, fps)
     rig = rig_of(target)
     result = sinc.retarget_to_rig(motion, rig, overrides, quality=False)  # measure() checks in Blender
-    root = result["root_bone"]
-    index = {name: i for i, name in enumerate(rig["names"])}
-    mapped = [root] + [index[b] for b in result["bones"].values() if index[b] != root]
-    names = [rig["names"][i] for i in mapped]
+    mapped, names = keyed_bones(rig, result)
     quaternions = result["quaternions"][:, mapped].astype(np.float32)
     for name in names:
         target.pose.bones[name].rotation_mode = 'QUATERNION'

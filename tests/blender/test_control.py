@@ -102,3 +102,60 @@ def test_fill_between_keys_keeps_both_poses(addon, model_path):
     with pytest.raises(RuntimeError, match="between two keyframes"):
         bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True)
     assert scene_snapshot() == before
+
+
+def test_fill_between_keys_on_a_retargeted_rig(addon, model_path):
+    """A walk retargeted onto a Mixamo rig (A-pose, Y-up object, centimetres, 2 m to the side)
+    with frames 31-59 deleted: Fill Between Keys keys them again through the rig's bone map, both
+    keyed poses exact, close to the walk it replaces and without pops. A bone in Euler mode is a
+    clear error that changes nothing."""
+    from test_retarget import MIXAMO, _build_rig
+    scene = bpy.context.scene
+    s = scene.sinc
+    s.character = 'ARMATURE'
+    bpy.ops.sinc.action_add(text="walk forward")
+    s.seconds = 5.0
+    scene.frame_set(1)
+    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
+    source = next(o for o in bpy.data.objects if o.get("sinc_smpl"))
+    rig = _build_rig(MIXAMO, prefix="mixamorig:")
+    _module(addon, "retarget").retarget_to_armature(bpy.context, source, rig)
+    keyframes = _module(addon, "keyframes")
+    bones = ["mixamorig:" + n for n in MIXAMO]
+
+    def heads(frames):
+        out = []
+        for f in frames:
+            scene.frame_set(f)
+            out.append([list(rig.matrix_world @ rig.pose.bones[n].head) for n in bones])
+        return np.array(out)
+
+    original = heads(range(30, 61))
+    for fc in keyframes.fcurves_of(rig):
+        points = fc.keyframe_points
+        for i in reversed(range(len(points))):
+            if 30 < points[i].co[0] < 60:
+                points.remove(points[i], fast=True)
+        fc.update()
+    for obj in bpy.context.view_layer.objects:
+        obj.select_set(False)
+    rig.select_set(True)
+    bpy.context.view_layer.objects.active = rig
+    scene.frame_set(40)
+    assert bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True) == {'FINISHED'}
+    hips = next(fc for fc in keyframes.fcurves_of(rig)
+                if fc.data_path == keyframes.quat_path("mixamorig:Hips") and fc.array_index == 0)
+    assert sorted(int(k.co[0]) for k in hips.keyframe_points if 30 <= k.co[0] <= 60) == list(range(30, 61))
+    filled = heads(range(30, 61))
+    np.testing.assert_allclose(filled[[0, -1]], original[[0, -1]], atol=1e-4)  # both keys untouched
+    error = np.linalg.norm(filled - original, axis=-1).mean()
+    assert error < 0.2, error
+    acc = np.linalg.norm(np.diff(heads(range(26, 65)), 2, axis=0), axis=-1) * 20.0 ** 2
+    assert acc.max() < 116.9, acc.max()
+    travel = np.dot(filled[15, 0, :2] - filled[0, 0, :2], original[15, 0, :2] - original[0, 0, :2])
+    assert travel > 0.3 ** 2  # it walks through the gap, the way the walk went
+    rig.pose.bones["mixamorig:LeftForeArm"].rotation_mode = 'XYZ'
+    before = scene_snapshot()
+    with pytest.raises(RuntimeError, match="rotates in XYZ Euler"):
+        bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True)
+    assert scene_snapshot() == before
