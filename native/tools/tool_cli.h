@@ -82,6 +82,7 @@ void add_epoch_options(CLI::App& app, Params& p, std::string& exclude_pairs_file
   app.add_option("--focus-repeat", p.focus_repeat, "K for --focus entries without one")->capture_default_str();
   app.add_option("--content-floor", p.content_floor, "N: every content appears >= N times per epoch");
   app.add_flag("--augment-locomotion", p.augment_locomotion, "+ walks backwards / in a circle made from the walks");
+  app.add_flag("--mirror", p.mirror, "+ a left-right mirrored copy of every clip (texts, content, parts too)");
   app.add_option("--loop-gaits", p.loop_gaits_seconds, "SECONDS: + short runs extended by their own gait cycle");
   app.add_flag("--straight-jogs", p.straight_jogs, "+ HDM05's circling jogs straightened (content 'jog')");
   app.add_option("--max-crop-seconds", p.max_crop_seconds, "S: longest crop")->capture_default_str();

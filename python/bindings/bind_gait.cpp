@@ -1,6 +1,8 @@
-// Gait figures, the facing they use, foot-contact labels and foot lock (sinc/gait.h, sinc/foot_contact.h).
+// Gait figures, the facing they use, foot-contact labels, foot lock and the training augmentations
+// (sinc/gait.h, sinc/foot_contact.h, sinc/locomotion_augment.h, sinc/mirror.h).
 #include "common.h"
 #include "sinc/foot_contact.h"
+#include "sinc/mirror.h"
 #include "sinc/gait.h"
 #include "sinc/locomotion_augment.h"
 #include "sinc/metrics.h"
@@ -85,6 +87,13 @@ void bind_gait(py::module_& mod) {
   }, py::arg("motion"),
      "The motion bent back by its own mean turn rate, pivoting on the lower ankle: the straight jogs\n"
      "that training's --straight-jogs makes from the data's jogs in a circle.");
+  mod.def("mirrored", [](const sinc::Motion& m) {
+    py::gil_scoped_release release;
+    return sinc::mirrored(m);
+  }, py::arg("motion"),
+     "The motion done with the other side of the body (left and right swapped, X reflected): the copies\n"
+     "training's --mirror adds.");
+  mod.def("mirrored_text", &sinc::mirrored_text, py::arg("text"), "The sentence with 'left' and 'right' swapped.");
   mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
     py::gil_scoped_release release;
     const sinc::GaitCycle cycle = sinc::best_gait_cycle(m, min_cycle_seconds);

@@ -208,6 +208,7 @@ void bind_model(py::module_& mod) {
       .def_readwrite("hard_frame_gamma", &sinc::TrainParams::hard_frame_gamma)
       .def_readwrite("parallel", &sinc::TrainParams::parallel)
       .def_readwrite("augment_locomotion", &sinc::TrainParams::augment_locomotion)
+      .def_readwrite("mirror", &sinc::TrainParams::mirror)
       .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
       .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)
       .def("validate", &sinc::train_params_validate, "Raises SincError naming the first field out of range.");

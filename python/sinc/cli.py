@@ -294,6 +294,7 @@ TRAIN_OPTIONS = [
     ("--hard-clip-gamma", "hard_clip_gamma", "float", "a clip weighs (its reconstruction error / the batch's)^G"),
     ("--hard-frame-gamma", "hard_frame_gamma", "float", "a frame weighs (its error / its clip's)^G on top"),
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
+    ("--mirror", "mirror", "flag", "a left-right mirrored copy of every clip (texts, content and parts swapped)"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
     ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),

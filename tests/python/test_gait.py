@@ -103,14 +103,19 @@ def test_looped_gait_extends_a_real_walk_without_a_pop(walk_bvh):
         sinc.looped_gait(walk.slice(0, 20), 8.0)
 
 
-def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
-    """The data's only jogs (HDM05) circle left; --straight-jogs trains on them straightened."""
+def _hdm05_data(tmp_path) -> str:
+    """The data cache, or on a fresh checkout (CI) HDM05 alone, built from the real archive."""
     data = os.path.join(os.environ.get("SINC_DATA_CACHE", "build/data-cache"), "dataset-20fps.bin")
-    if not os.path.exists(data):  # a fresh checkout (CI): HDM05 alone, built from the real archive
+    if not os.path.exists(data):
         from sinc import cli
         data = str(tmp_path / "hdm05-20fps.bin")
         assert cli.main(["data", "build", "--datasets", "hdm05", "--out", data, "--quiet"]) == 0
-    clips = sinc.dataset_clips(data, split="train", contents=["jogLeftCircle4StepsRstart"])
+    return data
+
+
+def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
+    """The data's only jogs (HDM05) circle left; --straight-jogs trains on them straightened."""
+    clips = sinc.dataset_clips(_hdm05_data(tmp_path), split="train", contents=["jogLeftCircle4StepsRstart"])
     assert clips, "the dataset should hold HDM05's jogs"
     for c in clips[:4]:
         before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(sinc.straightened(c["motion"]))
@@ -118,6 +123,23 @@ def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
         assert abs(after["turn_deg"]) < 5.0, after
         assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.5, (before, after)
         assert after["stance_slip"] < before["stance_slip"] + 0.08, (before, after)
+
+
+def test_mirrored_real_kicks_kick_with_the_other_leg_and_jogs_circle_the_other_way(tmp_path):
+    """--mirror trains on every clip done with the other side: HDM05's left front kicks become
+    right ones as high, its left-circling jogs circle right, and "left" in a sentence is "right"."""
+    data = _hdm05_data(tmp_path)
+    left, right = sinc.JOINT_NAMES.index("left_ankle"), sinc.JOINT_NAMES.index("right_ankle")
+    for c in sinc.dataset_clips(data, split="train", contents=["kickLFront1Reps"])[:4]:
+        j, k = c["motion"].joints(22), sinc.mirrored(c["motion"]).joints(22)
+        lift = lambda p, a: float(p[:, a, 2].max() - p[:, a, 2].min())
+        assert lift(j, left) > 0.5 and lift(j, right) < 0.25, c["id"]  # the real clip kicks with the left
+        assert abs(lift(k, right) - lift(j, left)) < 0.03 and abs(lift(k, left) - lift(j, right)) < 0.03
+    for c in sinc.dataset_clips(data, split="train", contents=["jogLeftCircle4StepsRstart"])[:2]:
+        before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(sinc.mirrored(c["motion"]))
+        assert before["turn_deg"] > 45.0 and abs(after["turn_deg"] + before["turn_deg"]) < 5.0, (before, after)
+        assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.0
+    assert sinc.mirrored_text("kick forward with the Left leg") == "kick forward with the Right leg"
 
 
 def _windows(m, seconds=2.5):

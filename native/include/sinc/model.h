@@ -181,6 +181,9 @@ struct TrainParams {
   // Adds a walk backwards and a walk in a circle made from every training walk
   // (sinc/locomotion_augment.h): the data has few of the first and none of the second.
   bool augment_locomotion = false;
+  // Adds a left-right mirrored copy of every training clip, after the augmentations (sinc/mirror.h:
+  // "left" and "right" swap in its texts, content and parts).
+  bool mirror = false;
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
   // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;
@@ -240,6 +243,7 @@ struct PriorTrainParams {
   int focus_repeat = 1;
   int content_floor = 0;               // as TrainParams::content_floor
   bool augment_locomotion = false;
+  bool mirror = false;                 // as TrainParams::mirror
   double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
   bool straight_jogs = false;          // as TrainParams::straight_jogs
   uint64_t seed = 0;

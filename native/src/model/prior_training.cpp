@@ -129,6 +129,8 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   std::vector<Clip> augmented;
   train_clips = detail::with_locomotion_augmentations(train_clips, p.augment_locomotion, p.loop_gaits_seconds,
                                                           p.straight_jogs, p.seed, augmented);
+  std::vector<Clip> mirrored;
+  train_clips = detail::with_mirrored(train_clips, p.mirror, mirrored);
   detail::SampleMaker train_set(train_clips, settings, labeler);
   const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat, p.content_floor);
   const auto t0 = Clock::now();
@@ -140,7 +142,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
       {"p_unconditional", p.p_unconditional}, {"max_minutes", p.max_minutes}, {"min_crop_seconds", p.min_crop_seconds},
       {"max_crop_seconds", p.max_crop_seconds}, {"crop_from_start", p.crop_from_start}, {"p_synthetic", p.p_synthetic},
       {"random_compose", p.random_compose}, {"focus_contents", p.focus_contents}, {"focus_repeat", p.focus_repeat},
-      {"content_floor", p.content_floor}, {"augment_locomotion", p.augment_locomotion},
+      {"content_floor", p.content_floor}, {"augment_locomotion", p.augment_locomotion}, {"mirror", p.mirror},
       {"loop_gaits_seconds", p.loop_gaits_seconds}, {"straight_jogs", p.straight_jogs}, {"world_size", world},
       {"seed", p.seed}};
   if (group) {

@@ -185,6 +185,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   train_clips = detail::with_locomotion_augmentations(train_clips, params.augment_locomotion,
                                                           params.loop_gaits_seconds, params.straight_jogs, params.seed,
                                                           augmented);
+  std::vector<Clip> mirrored;
+  train_clips = detail::with_mirrored(train_clips, params.mirror, mirrored);
   const auto& normaliser_clips = params.normalizer_on_contents ? train_clips : all_train_clips;
   const bool resuming = params.resume && std::filesystem::exists(model_path) &&
                         std::filesystem::exists(state_path) && std::filesystem::exists(optim_path);
@@ -295,7 +297,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_root_path_weight", params.geometric_root_path_weight},
       {"geometric_root_heading_weight", params.geometric_root_heading_weight},
       {"geometric_velocity_weight", params.geometric_velocity_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
-      {"augment_locomotion", params.augment_locomotion}, {"loop_gaits_seconds", params.loop_gaits_seconds},
+      {"augment_locomotion", params.augment_locomotion}, {"mirror", params.mirror}, {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
       {"hard_frame_gamma", params.hard_frame_gamma}, {"batch_size", params.batch_size},
       {"world_size", world}, {"seed", params.seed}};

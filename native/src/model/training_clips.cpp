@@ -9,6 +9,7 @@
 #include "sinc/error.h"
 #include "sinc/locomotion_augment.h"
 #include "sinc/log.h"
+#include "sinc/mirror.h"
 #include "training_data.h"
 
 namespace sinc {
@@ -28,6 +29,13 @@ std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> 
     for (Clip& l : looped) storage.push_back(std::move(l));
   }
   for (Clip& j : jogs) storage.push_back(std::move(j));
+  for (const Clip& c : storage) clips.push_back(&c);
+  return clips;
+}
+
+std::vector<const Clip*> with_mirrored(std::vector<const Clip*> clips, bool mirror, std::vector<Clip>& storage) {
+  storage = mirror ? mirrored_clips(clips) : std::vector<Clip>{};
+  if (mirror) log_message(SINC_LOG_INFO, "training clips: + " + std::to_string(storage.size()) + " mirrored");
   for (const Clip& c : storage) clips.push_back(&c);
   return clips;
 }

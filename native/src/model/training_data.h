@@ -54,6 +54,8 @@ class SampleMaker {
 std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> clips, bool augment,
                                                         double loop_seconds, bool straight_jogs, uint64_t seed,
                                                         std::vector<Clip>& storage);
+// `clips` plus (mirror) a left-right mirrored copy of each (sinc/mirror.h), owned by `storage`.
+std::vector<const Clip*> with_mirrored(std::vector<const Clip*> clips, bool mirror, std::vector<Clip>& storage);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
 // times for an entry written "content:K" (1 <= K <= 100); every other clip once. Then every
