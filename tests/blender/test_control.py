@@ -54,9 +54,8 @@ def test_keyed_empties_are_targets(addon, model_path):
     assert scene_snapshot() == before
 
 
-def test_fill_between_keys_keeps_both_poses(addon, model_path):
-    """A generated walk with frames 31-59 deleted: Fill Between Keys (playhead at 40) keys them
-    again from the poses at 30 and 60, close to the walk they replace and without pops."""
+def _generated_walk():
+    """A 5 s "walk forward" on a new SMPL armature (the playhead at 1)."""
     scene = bpy.context.scene
     s = scene.sinc
     s.character = 'ARMATURE'
@@ -64,40 +63,55 @@ def test_fill_between_keys_keeps_both_poses(addon, model_path):
     s.seconds = 5.0
     scene.frame_set(1)
     assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
-    arm = next(o for o in bpy.data.objects if o.get("sinc_smpl"))
-    keyframes = _module(addon, "keyframes")
-    names = sinc.JOINT_NAMES[:22]
+    return next(o for o in bpy.data.objects if o.get("sinc_smpl"))
 
-    def joints(frames):
+
+def _check_fill(addon, obj, bones, atol):
+    """Deletes obj's keys strictly between frames 30 and 60 and fills them (playhead at 40): keyed
+    again on every frame, both keyed poses untouched (world bone heads within atol m), close to the
+    walk they replace (measured 0.07 m on real walks), no pop, and walking the way it went."""
+    scene = bpy.context.scene
+    keyframes = _module(addon, "keyframes")
+
+    def heads(frames):
         out = []
         for f in frames:
             scene.frame_set(f)
-            out.append([list(arm.matrix_world @ arm.pose.bones[n].head) for n in names])
+            out.append([list(obj.matrix_world @ obj.pose.bones[n].head) for n in bones])
         return np.array(out)
 
-    original = joints(range(30, 61))
-    for fc in keyframes.fcurves_of(arm):
+    original = heads(range(30, 61))
+    for fc in keyframes.fcurves_of(obj):
         points = fc.keyframe_points
         for i in reversed(range(len(points))):
             if 30 < points[i].co[0] < 60:
                 points.remove(points[i], fast=True)
         fc.update()
-    bpy.context.view_layer.objects.active = arm
+    for other in bpy.context.view_layer.objects:
+        other.select_set(False)
+    obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
     scene.frame_set(40)
     assert bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True) == {'FINISHED'}
-    fcurves = keyframes.fcurves_of(arm)
-    pelvis = next(fc for fc in fcurves if fc.data_path == keyframes.quat_path("pelvis") and fc.array_index == 0)
-    assert sorted(int(k.co[0]) for k in pelvis.keyframe_points if 30 <= k.co[0] <= 60) == list(range(30, 61))
-    filled = joints(range(30, 61))
-    np.testing.assert_allclose(filled[[0, -1]], original[[0, -1]], atol=1e-5)  # both keys untouched
+    root = next(fc for fc in keyframes.fcurves_of(obj)
+                if fc.data_path == keyframes.quat_path(bones[0]) and fc.array_index == 0)
+    assert sorted(int(k.co[0]) for k in root.keyframe_points if 30 <= k.co[0] <= 60) == list(range(30, 61))
+    filled = heads(range(30, 61))
+    np.testing.assert_allclose(filled[[0, -1]], original[[0, -1]], atol=atol)
     error = np.linalg.norm(filled - original, axis=-1).mean()
-    assert error < 0.2, error  # an in-between of the same walk (measured 0.07 m on real walks)
-    acc = np.linalg.norm(np.diff(joints(range(26, 65)), 2, axis=0), axis=-1) * 20.0 ** 2
+    assert error < 0.2, error
+    acc = np.linalg.norm(np.diff(heads(range(26, 65)), 2, axis=0), axis=-1) * 20.0 ** 2
     assert acc.max() < 116.9, acc.max()
-    travel = np.linalg.norm(filled[15, 0, :2] - filled[0, 0, :2])
-    assert travel > 0.3  # it walks through the gap
-    # Outside any pair of keys: a clear error, nothing written.
-    scene.frame_set(200)
+    travel = np.dot(filled[15, 0, :2] - filled[0, 0, :2], original[15, 0, :2] - original[0, 0, :2])
+    assert travel > 0.3 ** 2  # it walks through the gap, the way the walk went
+
+
+def test_fill_between_keys_keeps_both_poses(addon, model_path):
+    """A generated walk with frames 31-59 deleted: Fill Between Keys keys them again from the
+    poses at 30 and 60. Outside any two keys it is a clear error that changes nothing."""
+    arm = _generated_walk()
+    _check_fill(addon, arm, sinc.JOINT_NAMES[:22], atol=1e-5)
+    bpy.context.scene.frame_set(200)
     before = scene_snapshot()
     with pytest.raises(RuntimeError, match="between two keyframes"):
         bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True)
@@ -105,55 +119,14 @@ def test_fill_between_keys_keeps_both_poses(addon, model_path):
 
 
 def test_fill_between_keys_on_a_retargeted_rig(addon, model_path):
-    """A walk retargeted onto a Mixamo rig (A-pose, Y-up object, centimetres, 2 m to the side)
-    with frames 31-59 deleted: Fill Between Keys keys them again through the rig's bone map, both
-    keyed poses exact, close to the walk it replaces and without pops. A bone in Euler mode is a
-    clear error that changes nothing."""
+    """The walk retargeted onto a Mixamo rig (A-pose, Y-up object, centimetres, 2 m to the side),
+    filled on the rig through its bone map. A bone in Euler mode is a clear error that changes
+    nothing."""
     from test_retarget import MIXAMO, _build_rig
-    scene = bpy.context.scene
-    s = scene.sinc
-    s.character = 'ARMATURE'
-    bpy.ops.sinc.action_add(text="walk forward")
-    s.seconds = 5.0
-    scene.frame_set(1)
-    assert bpy.ops.sinc.generate('EXEC_DEFAULT', True) == {'FINISHED'}
-    source = next(o for o in bpy.data.objects if o.get("sinc_smpl"))
+    source = _generated_walk()
     rig = _build_rig(MIXAMO, prefix="mixamorig:")
     _module(addon, "retarget").retarget_to_armature(bpy.context, source, rig)
-    keyframes = _module(addon, "keyframes")
-    bones = ["mixamorig:" + n for n in MIXAMO]
-
-    def heads(frames):
-        out = []
-        for f in frames:
-            scene.frame_set(f)
-            out.append([list(rig.matrix_world @ rig.pose.bones[n].head) for n in bones])
-        return np.array(out)
-
-    original = heads(range(30, 61))
-    for fc in keyframes.fcurves_of(rig):
-        points = fc.keyframe_points
-        for i in reversed(range(len(points))):
-            if 30 < points[i].co[0] < 60:
-                points.remove(points[i], fast=True)
-        fc.update()
-    for obj in bpy.context.view_layer.objects:
-        obj.select_set(False)
-    rig.select_set(True)
-    bpy.context.view_layer.objects.active = rig
-    scene.frame_set(40)
-    assert bpy.ops.sinc.fill_between_keys('EXEC_DEFAULT', True) == {'FINISHED'}
-    hips = next(fc for fc in keyframes.fcurves_of(rig)
-                if fc.data_path == keyframes.quat_path("mixamorig:Hips") and fc.array_index == 0)
-    assert sorted(int(k.co[0]) for k in hips.keyframe_points if 30 <= k.co[0] <= 60) == list(range(30, 61))
-    filled = heads(range(30, 61))
-    np.testing.assert_allclose(filled[[0, -1]], original[[0, -1]], atol=1e-4)  # both keys untouched
-    error = np.linalg.norm(filled - original, axis=-1).mean()
-    assert error < 0.2, error
-    acc = np.linalg.norm(np.diff(heads(range(26, 65)), 2, axis=0), axis=-1) * 20.0 ** 2
-    assert acc.max() < 116.9, acc.max()
-    travel = np.dot(filled[15, 0, :2] - filled[0, 0, :2], original[15, 0, :2] - original[0, 0, :2])
-    assert travel > 0.3 ** 2  # it walks through the gap, the way the walk went
+    _check_fill(addon, rig, ["mixamorig:" + n for n in MIXAMO], atol=1e-4)
     rig.pose.bones["mixamorig:LeftForeArm"].rotation_mode = 'XYZ'
     before = scene_snapshot()
     with pytest.raises(RuntimeError, match="rotates in XYZ Euler"):

@@ -9,21 +9,11 @@
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/skeleton.h"
+#include "test_support.h"
 
 using namespace sinc;
 
 namespace {
-
-Motion random_motion(int frames, int joints, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0.0, 0.6);
-  Motion m(frames, 20.0, joints);
-  for (int t = 0; t < frames; ++t) {
-    for (int j = 0; j < joints; ++j) m.set_axis_angle(t, j, Vec3(n(rng), n(rng), n(rng)));
-    m.set_translation(t, Vec3(n(rng), n(rng), 0.9 + 0.1 * n(rng)));
-  }
-  return m;
-}
 
 // Blender: pose_matrix(child) = pose_matrix(parent) * rest(parent)^-1 * rest(child) * basis(child),
 // basis = [rotation_quaternion | location]; armature-space head = translation of pose_matrix.
@@ -74,7 +64,7 @@ TEST(Armature, RestHeadsAreTheRestJointsTurnedZUp) {
 
 TEST(Armature, BlenderStylePoseEvaluationEqualsForwardKinematics) {
   for (int joints : {22, 24}) {
-    const Motion m = random_motion(12, joints, 7 + joints);
+    const Motion m = sinc_test::random_pose_motion(12, joints, 7 + joints);
     const ArmatureChannels c = armature_channels(m);
     const auto fk = forward_kinematics(m, 24);
     for (int t = 0; t < m.frames(); ++t) {

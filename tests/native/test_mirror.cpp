@@ -2,26 +2,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "sinc/error.h"
 #include "sinc/kinematics.h"
 #include "sinc/mirror.h"
 #include "sinc/rotations.h"
 #include "sinc/skeleton.h"
+#include "test_support.h"
 
 namespace sinc {
 namespace {
 
-Motion random_motion(int frames, int joints, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 0.4);
-  Motion m(frames, 20.0, joints);
-  for (int t = 0; t < frames; ++t) {
-    for (int j = 0; j < joints; ++j) m.set_axis_angle(t, j, Vec3(n(rng), n(rng), n(rng)));
-    m.set_rotation(t, 0, axis_rotation('z', 0.3 * t) * y_up_to_z_up() * m.rotation(t, 0));
-    m.set_translation(t, Vec3(n(rng), n(rng), 0.9 + 0.1 * n(rng)));
-  }
+// Random poses with the body turning about Z (the root: SMPL's Y-up rest in the Z-up world).
+Motion random_motion(int frames, int joints, uint64_t seed) {
+  Motion m = sinc_test::random_pose_motion(frames, joints, seed, 0.4);
+  for (int t = 0; t < frames; ++t) m.set_rotation(t, 0, axis_rotation('z', 0.3 * t) * y_up_to_z_up() * m.rotation(t, 0));
   return m;
 }
 

@@ -521,6 +521,28 @@ TEST_F(ModelTest, ContentFloorRaisesRareContentsWithoutLoweringFocusedOnes) {
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
+TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {
+  std::vector<sinc::Clip> storage(2);
+  storage[0].content = "kickLFront1Reps";
+  storage[0].texts = {"kick with the left leg"};
+  storage[1].content = "walk";
+  storage[1].texts = {"walk"};
+  for (auto& c : storage) c.motion = sinc::Motion(3, 20.0);
+  std::vector<const sinc::Clip*> clips = {&storage[0], &storage[1]};
+  std::vector<sinc::Clip> mirrored;
+  const auto all = sinc::detail::with_mirrored(clips, true, mirrored);
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[2]->content, "kickRFront1Reps");
+  EXPECT_EQ(all[2]->texts[0], "kick with the right leg");
+  EXPECT_EQ(sinc::detail::with_mirrored(clips, false, mirrored).size(), 2u);
+  const std::vector<std::pair<std::string, std::string>> pairs = {{"kickLFront1Reps", "raise-up-right-hand"},
+                                                                  {"walk", "rotateArmsBothBackward1Reps"}};
+  const auto held_out = sinc::detail::with_mirrored_pairs(pairs, true);
+  ASSERT_EQ(held_out.size(), 3u);  // the symmetric pair is its own mirror
+  EXPECT_EQ(held_out[2], (std::pair<std::string, std::string>{"kickRFront1Reps", "raise-up-left-hand"}));
+  EXPECT_EQ(sinc::detail::with_mirrored_pairs(pairs, false), pairs);
+}
+
 namespace {
 // One collated batch of the tiny clips (normalised with the model's statistics).
 sinc::detail::Batch tiny_batch(const sinc::Model& model, const sinc::Dataset& data) {

@@ -1,4 +1,4 @@
-// Helpers shared by the native tests: errors that name their problem, a per-process scratch folder and fixture files in it, the
+// Helpers shared by the native tests: errors that name their problem, random poses, a per-process scratch folder and fixture files in it, the
 // shipped word-vector store, and the rows of the labeler's evaluation sets.
 #pragma once
 #include <unistd.h>
@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "sinc/error.h"
+#include "sinc/motion.h"
 #include "sinc/word_vectors.h"
 
 namespace sinc_test {
@@ -27,6 +29,19 @@ void expect_error_with(F f, std::initializer_list<std::string> pieces) {
     const std::string what = e.what();
     for (const std::string& p : pieces) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
   }
+}
+
+// Every joint at a random axis-angle (normal, `sigma` rad per component), a random root
+// translation about 0.9 m up, 20 fps.
+inline sinc::Motion random_pose_motion(int frames, int joints, uint64_t seed, double sigma = 0.6) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, sigma);
+  sinc::Motion m(frames, 20.0, joints);
+  for (int t = 0; t < frames; ++t) {
+    for (int j = 0; j < joints; ++j) m.set_axis_angle(t, j, sinc::Vec3(n(rng), n(rng), n(rng)));
+    m.set_translation(t, sinc::Vec3(n(rng), n(rng), 0.9 + 0.1 * n(rng)));
+  }
+  return m;
 }
 
 // <tmp>/sinc_<prefix>_<pid>, created on first use.

@@ -120,7 +120,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   settings.p_synthetic = p.p_synthetic;
   settings.random_compose = p.random_compose;
   settings.crop_from_start = p.crop_from_start;
-  settings.exclude_pairs = p.exclude_pairs;
+  settings.exclude_pairs = detail::with_mirrored_pairs(p.exclude_pairs, p.mirror);
   settings.root_velocity = config.root_velocity;  // the VAE's own feature frame
   Labeler labeler(impl.vectors);
   auto train_clips = data.split("train");

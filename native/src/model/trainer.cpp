@@ -168,7 +168,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   settings.p_synthetic = params.single_only ? 0.0 : params.p_synthetic;
   settings.random_compose = params.random_compose;
   settings.crop_from_start = params.crop_from_start;
-  settings.exclude_pairs = params.exclude_pairs;
+  settings.exclude_pairs = detail::with_mirrored_pairs(params.exclude_pairs, params.mirror);
   Labeler labeler(vectors);
   const auto all_train_clips = data.split("train");
   auto train_clips = all_train_clips;

@@ -40,6 +40,17 @@ std::vector<const Clip*> with_mirrored(std::vector<const Clip*> clips, bool mirr
   return clips;
 }
 
+std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector<std::pair<std::string, std::string>> pairs,
+                                                                     bool mirror) {
+  if (!mirror) return pairs;
+  const size_t n = pairs.size();
+  for (size_t i = 0; i < n; ++i) {
+    std::pair<std::string, std::string> m{mirrored_content(pairs[i].first), mirrored_content(pairs[i].second)};
+    if (std::find(pairs.begin(), pairs.end(), m) == pairs.end()) pairs.push_back(std::move(m));
+  }
+  return pairs;
+}
+
 namespace {
 
 // (content, times per epoch) of each focus entry: "content" -> repeat, "content:K" -> K.

@@ -56,6 +56,11 @@ std::vector<const Clip*> with_locomotion_augmentations(std::vector<const Clip*> 
                                                         std::vector<Clip>& storage);
 // `clips` plus (mirror) a left-right mirrored copy of each (sinc/mirror.h), owned by `storage`.
 std::vector<const Clip*> with_mirrored(std::vector<const Clip*> clips, bool mirror, std::vector<Clip>& storage);
+// The held-out content pairs plus (mirror) each pair's mirror ("kickLFront1Reps" with
+// "raise-up-right-hand" also holds out "kickRFront1Reps" with "raise-up-left-hand"): a mirrored
+// copy of a held-out combination is that combination done with the other side.
+std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector<std::pair<std::string, std::string>> pairs,
+                                                                     bool mirror);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
 // times for an entry written "content:K" (1 <= K <= 100); every other clip once. Then every
