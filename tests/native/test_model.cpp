@@ -541,6 +541,10 @@ TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {
   ASSERT_EQ(held_out.size(), 3u);  // the symmetric pair is its own mirror
   EXPECT_EQ(held_out[2], (std::pair<std::string, std::string>{"kickRFront1Reps", "raise-up-left-hand"}));
   EXPECT_EQ(sinc::detail::with_mirrored_pairs(pairs, false), pairs);
+  // Mirrored clips are oversampled as their originals: a sided focus entry gets its mirror.
+  EXPECT_EQ(sinc::detail::with_mirrored_focus({"kickLFront1Reps:100", "walk:8", "grabHighR", "grabHighL:3"}, true),
+            (std::vector<std::string>{"kickLFront1Reps:100", "walk:8", "grabHighR", "grabHighL:3", "kickRFront1Reps:100"}));
+  EXPECT_EQ(sinc::detail::with_mirrored_focus({"kickLFront1Reps:100"}, false), std::vector<std::string>{"kickLFront1Reps:100"});
 }
 
 namespace {

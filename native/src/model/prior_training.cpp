@@ -132,7 +132,8 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   std::vector<Clip> mirrored;
   train_clips = detail::with_mirrored(train_clips, p.mirror, mirrored);
   detail::SampleMaker train_set(train_clips, settings, labeler);
-  const std::vector<int> order = detail::focus_epoch_order(train_clips, p.focus_contents, p.focus_repeat, p.content_floor);
+  const std::vector<int> order = detail::focus_epoch_order(
+      train_clips, detail::with_mirrored_focus(p.focus_contents, p.mirror), p.focus_repeat, p.content_floor);
   const auto t0 = Clock::now();
   auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   // The run's flags: logged by rank 0, and what every rank of a parallel job must share.

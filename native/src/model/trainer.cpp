@@ -336,7 +336,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   };
 
   const std::vector<int> epoch_clips_base =
-      detail::focus_epoch_order(train_clips, params.focus_contents, params.focus_repeat, params.content_floor);
+      detail::focus_epoch_order(train_clips, detail::with_mirrored_focus(params.focus_contents, params.mirror),
+                                params.focus_repeat, params.content_floor);
   const int n = static_cast<int>(epoch_clips_base.size());
   // One step takes batch_size clips per rank (a global batch of world x batch_size). An epoch's
   // last batch with fewer clips than ranks would leave a rank without any: it is skipped.

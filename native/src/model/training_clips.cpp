@@ -51,6 +51,18 @@ std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector
   return pairs;
 }
 
+std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, bool mirror) {
+  if (!mirror) return focus;
+  auto label_of = [](const std::string& entry) { return entry.substr(0, entry.rfind(':')); };
+  const size_t n = focus.size();
+  for (size_t i = 0; i < n; ++i) {
+    const std::string label = label_of(focus[i]), other = mirrored_content(label);
+    const bool listed = std::any_of(focus.begin(), focus.end(), [&](const std::string& e) { return label_of(e) == other; });
+    if (other != label && !listed) focus.push_back(other + focus[i].substr(label.size()));
+  }
+  return focus;
+}
+
 namespace {
 
 // (content, times per epoch) of each focus entry: "content" -> repeat, "content:K" -> K.

@@ -61,6 +61,10 @@ std::vector<const Clip*> with_mirrored(std::vector<const Clip*> clips, bool mirr
 // copy of a held-out combination is that combination done with the other side.
 std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector<std::pair<std::string, std::string>> pairs,
                                                                      bool mirror);
+// The --focus entries plus (mirror) each sided content's mirror at the same count
+// ("kickLFront1Reps:100" adds "kickRFront1Reps:100" unless it has its own entry), so mirrored
+// clips are oversampled as their originals are.
+std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, bool mirror);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
 // times for an entry written "content:K" (1 <= K <= 100); every other clip once. Then every
