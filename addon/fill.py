@@ -92,8 +92,9 @@ def fill_request(context, obj, actions, *, seed: int = 0, model_path=None, frame
     scene = context.scene
     current = scene.frame_current
     a, b = keys_around(obj, current if frame is None else frame)
-    request = dict(actions=actions, a=a, b=b, rate=keyframes.scene_rate(scene), seed=seed, model_path=model_path,
-                   seconds=(b - a) / keyframes.scene_rate(scene), rig=None, overrides=dict(overrides or {}))
+    rate = keyframes.scene_rate(scene)
+    request = dict(actions=actions, a=a, b=b, rate=rate, seed=seed, model_path=model_path, seconds=(b - a) / rate,
+                   rig=None, overrides=dict(overrides or {}))
     if armature.is_smpl_armature(obj):
         pose, names = (lambda: _smpl_joints(obj)), list(sinc.JOINT_NAMES)
     else:
@@ -112,7 +113,7 @@ def fill_request(context, obj, actions, *, seed: int = 0, model_path=None, frame
     try:
         for f in (a, b):
             scene.frame_set(f)
-            keys.append({"time": (f - a) / request["rate"], "joints": pose(), "world": True})
+            keys.append({"time": (f - a) / rate, "joints": pose(), "world": True})
             own.append(_own_channels(obj, names))
     finally:
         scene.frame_set(current)

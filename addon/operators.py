@@ -11,7 +11,7 @@ import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
-from . import prefs
+from . import fill, prefs
 
 METHOD_IDS = {'SINC': "sinc", 'COMPOSE': "compose", 'SINGLE': "single"}
 EXPORT_EXTENSIONS = {'NPZ': ".npz", 'BVH': ".bvh", 'FBX': ".fbx", 'GLTF': ".glb"}
@@ -540,22 +540,18 @@ class SINC_OT_fill_between_keys(_ThreadedWork, bpy.types.Operator):
         return context.active_object is not None and context.active_object.type == 'ARMATURE'
 
     def _request(self, context):
-        from . import fill
         s = context.scene.sinc
         return fill.fill_request(context, context.active_object, [a.text for a in s.actions], seed=s.seed,
                                  model_path=preferred_model_path(context),
                                  overrides={p.joint: p.bone for p in s.retarget_picks if p.bone})
 
     def execute(self, context):
-        from . import fill
-
         def work():
             request = self._request(context)
             return fill.write_fill(context.active_object, request, fill.fill_channels(request))
         return _reported(self, work, lambda n: f"SINC: {n} frames filled between the keys")
 
     def invoke(self, context, event):
-        from . import fill
         try:
             self._fill = self._request(context)
         except Exception as exc:  # noqa: BLE001 - reported to the user
@@ -566,7 +562,6 @@ class SINC_OT_fill_between_keys(_ThreadedWork, bpy.types.Operator):
                                f"filling frames {self._fill['a']}-{self._fill['b']}")
 
     def work_done(self, context, channels):
-        from . import fill
         n = fill.write_fill(self._object, self._fill, channels)
         return f"SINC: {n} frames filled between the keys in {time.monotonic() - self._started:.1f} s"
 

@@ -28,12 +28,11 @@ def main() -> int:
     print("|---|" + "---|" * len(WAYPOINTS))
     for actions in ACTIONS:
         motions = sinc.generate(actions, seconds=6.0, samples=args.samples, seed=0, model=model, waypoints=WAYPOINTS)
+        pelvis = [(m.joints(22)[:, 0, :2], m.fps) for m in motions]
         cells = []
         for w in WAYPOINTS:
-            errors = []
-            for m in motions:
-                f = min(int(round(w["time"] * m.fps)), m.frames - 1)
-                errors.append(np.linalg.norm(m.joints(22)[f, 0, :2] - np.asarray(w["position"], float)))
+            errors = [np.linalg.norm(p[min(int(round(w["time"] * fps)), len(p) - 1)] - np.asarray(w["position"], float))
+                      for p, fps in pelvis]
             cells.append(f"{100 * max(errors):.1f}")
         print(f"| {' + '.join(actions)} | " + " | ".join(cells) + " |", flush=True)
     return 0

@@ -62,9 +62,9 @@ std::string mirrored_text(const std::string& text) {
     const std::string word = text.substr(i, e - i);
     std::string lower = word;
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (lower.rfind("left", 0) == 0 && (lower == "left" || lower == "leftwards" || lower == "leftward"))
+    if (lower == "left" || lower == "leftward" || lower == "leftwards")
       out += swap_case_like(word, "right" + lower.substr(4));
-    else if (lower.rfind("right", 0) == 0 && (lower == "right" || lower == "rightwards" || lower == "rightward"))
+    else if (lower == "right" || lower == "rightward" || lower == "rightwards")
       out += swap_case_like(word, "left" + lower.substr(5));
     else
       out += word;
@@ -74,20 +74,16 @@ std::string mirrored_text(const std::string& text) {
 }
 
 std::string mirrored_content(const std::string& content) {
+  auto at = [&](size_t k, const char* s) { return content.compare(k, std::char_traits<char>::length(s), s) == 0; };
+  // A word ends at the label's end or where no lower-case letter follows.
+  auto word_end = [&](size_t k) { return k == content.size() || !std::islower(static_cast<unsigned char>(content[k])); };
+  auto separated = [&](size_t k) { return k == 0 || content[k - 1] == '-' || content[k - 1] == '_' || content[k - 1] == ' '; };
   std::string out;
   size_t i = 0;
-  auto at = [&](size_t k, const char* s) { return content.compare(k, std::char_traits<char>::length(s), s) == 0; };
   while (i < content.size()) {
     // Whole words: "left"/"right" between separators, "Left"/"Right" in camel case.
-    auto word_end = [&](size_t k) {
-      return k == content.size() || !std::islower(static_cast<unsigned char>(content[k]));
-    };
-    if ((i == 0 || content[i - 1] == '-' || content[i - 1] == '_' || content[i - 1] == ' ') && at(i, "left") && word_end(i + 4)) {
-      out += "right"; i += 4; continue;
-    }
-    if ((i == 0 || content[i - 1] == '-' || content[i - 1] == '_' || content[i - 1] == ' ') && at(i, "right") && word_end(i + 5)) {
-      out += "left"; i += 5; continue;
-    }
+    if (separated(i) && at(i, "left") && word_end(i + 4)) { out += "right"; i += 4; continue; }
+    if (separated(i) && at(i, "right") && word_end(i + 5)) { out += "left"; i += 5; continue; }
     if (at(i, "Left") && word_end(i + 4)) { out += "Right"; i += 4; continue; }
     if (at(i, "Right") && word_end(i + 5)) { out += "Left"; i += 5; continue; }
     // HDM05's side letter: an L or R after a lower-case letter or digit, before a capital, the
