@@ -209,6 +209,8 @@ void bind_model(py::module_& mod) {
       .def_readwrite("parallel", &sinc::TrainParams::parallel)
       .def_readwrite("augment_locomotion", &sinc::TrainParams::augment_locomotion)
       .def_readwrite("mirror", &sinc::TrainParams::mirror)
+      .def_readwrite("time_warp", &sinc::TrainParams::time_warp)
+      .def_readwrite("time_warp_contents", &sinc::TrainParams::time_warp_contents)
       .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
       .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)
       .def("validate", &sinc::train_params_validate, "Raises SincError naming the first field out of range.");

@@ -295,6 +295,8 @@ TRAIN_OPTIONS = [
     ("--hard-frame-gamma", "hard_frame_gamma", "float", "a frame weighs (its error / its clip's)^G on top"),
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
     ("--mirror", "mirror", "flag", "a left-right mirrored copy of every clip (texts, content and parts swapped)"),
+    ("--time-warp", "time_warp", "float", "each view of a clip plays at a speed in [1/R, R] (1: off)"),
+    ("--time-warp-contents", "time_warp_contents", "list", "the content labels --time-warp applies to (default: all)"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
     ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),

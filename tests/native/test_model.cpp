@@ -521,6 +521,56 @@ TEST_F(ModelTest, ContentFloorRaisesRareContentsWithoutLoweringFocusedOnes) {
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
+// --time-warp: a listed content's views play at speeds in [1/R, R] (the same motion over fewer or
+// more frames); other clips and a run without the warp come out as before, draw for draw.
+TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
+  sinc::Dataset data = tiny_dataset();
+  ASSERT_GE(data.clips.size(), 2u);
+  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
+  sinc::Labeler labeler(tiny_vectors());
+  const sinc::Normalizer none;
+  sinc::detail::SampleSettings plain;
+  plain.p_synthetic = 0.0;
+  plain.crop_from_start = true;
+  plain.max_crop_frames = 1000;
+  sinc::detail::SampleSettings warp = plain;
+  warp.time_warp = 1.5;
+  warp.time_warp_contents = {data.clips[0].content};
+  ASSERT_NE(data.clips[0].content, data.clips[1].content);
+  sinc::detail::SampleMaker plain_maker(clips, plain, labeler), warp_maker(clips, warp, labeler);
+  const int frames = data.clips[0].motion.frames();
+  int shorter = 0, longer = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    std::mt19937_64 a(seed), b(seed);
+    const auto warped = warp_maker.make(0, a, none, 1000);
+    EXPECT_GE(warped.frames, static_cast<int>(std::floor((frames - 1) / 1.5)) + 1);
+    EXPECT_LE(warped.frames, static_cast<int>(std::floor((frames - 1) * 1.5)) + 1);
+    shorter += warped.frames < frames - 1;
+    longer += warped.frames > frames + 1;
+    std::mt19937_64 c(seed), d(seed);
+    const auto other = warp_maker.make(1, c, none, 1000), same = plain_maker.make(1, d, none, 1000);
+    EXPECT_EQ(other.features, same.features);  // an unlisted clip draws no speed
+  }
+  EXPECT_GT(shorter, 5);
+  EXPECT_GT(longer, 5);
+  // A warped view is the clip at another speed from the same start: its first frame is the clip's.
+  sinc::detail::SampleSettings all = warp;
+  all.time_warp_contents.clear();
+  sinc::detail::SampleMaker all_maker({&data.clips[0]}, all, labeler);
+  std::mt19937_64 rng(3);
+  const auto view = all_maker.make(0, rng, none, 1000);
+  const auto full = sinc::motion_to_features(data.clips[0].motion);
+  const int channels = static_cast<int>(full.size()) / frames;
+  ASSERT_EQ(channels, sinc::kFeatureDim);
+  for (int k = 0; k < channels; ++k)
+    EXPECT_NEAR(view.features[0 * channels + k], full[k], 1e-6);
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.time_warp = 0.5;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  tp.time_warp = 1.3;
+  EXPECT_NO_THROW(sinc::train_params_validate(tp));
+}
+
 TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {
   std::vector<sinc::Clip> storage(2);
   storage[0].content = "kickLFront1Reps";

@@ -1,5 +1,6 @@
 // Sample making (crops, synthetic pairs, texts) and collation into padded tensors.
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "sinc/compose.h"
@@ -91,6 +92,9 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
     check(!c->texts.empty(), "training: clip " + c->id + " has no text");
     motions_.push_back(at_fps(c->motion, settings.fps));
     parts_.push_back(labeler.parts(c->texts[0]));
+    const auto& warp = settings.time_warp_contents;
+    warped_.push_back(settings.time_warp > 1.0 &&
+                      (warp.empty() || std::find(warp.begin(), warp.end(), c->content) != warp.end()));
   }
   const int n = size();
   partners_.resize(n);
@@ -122,8 +126,18 @@ int SampleMaker::draw_crop_frames(std::mt19937_64& rng) const {
   return std::uniform_int_distribution<int>(settings_.min_crop_frames, settings_.max_crop_frames)(rng);
 }
 
+Motion SampleMaker::random_speed(int index, std::mt19937_64& rng) const {
+  const double reach = std::log(settings_.time_warp);
+  const double speed = std::exp(std::uniform_real_distribution<double>(-reach, reach)(rng));
+  Motion faster = motions_[index];
+  faster.fps *= speed;  // the same frames over 1 / speed of the time, back at the training rate
+  return at_fps(faster, settings_.fps);
+}
+
 Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames) const {
-  const Motion& m = motions_[index];
+  // Unwarped clips draw nothing here, so their samples (and a run without the warp) stay as before.
+  Motion warped;
+  const Motion& m = warped_[index] ? (warped = random_speed(index, rng)) : motions_[index];
   const int frames = m.frames();
   int len;
   if (crop_frames > 0) {

@@ -230,7 +230,10 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     model.set_normalizer(fit_normalizer(normaliser_clips, config.fps, config.root_velocity));
   // Features in the frame of the model trained (a resumed model's own, whatever --config says).
   settings.root_velocity = model.config().root_velocity;
-  detail::SampleMaker train_set(train_clips, settings, labeler);
+  detail::SampleSettings train_settings = settings;  // validation clips play at their own speed
+  train_settings.time_warp = params.time_warp;
+  train_settings.time_warp_contents = detail::with_mirrored_focus(params.time_warp_contents, params.mirror);
+  detail::SampleMaker train_set(train_clips, train_settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
   log_message(SINC_LOG_INFO, "train: " + std::to_string(train_set.size()) + " train clips (" +
@@ -297,7 +300,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_root_path_weight", params.geometric_root_path_weight},
       {"geometric_root_heading_weight", params.geometric_root_heading_weight},
       {"geometric_velocity_weight", params.geometric_velocity_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
-      {"augment_locomotion", params.augment_locomotion}, {"mirror", params.mirror}, {"loop_gaits_seconds", params.loop_gaits_seconds},
+      {"augment_locomotion", params.augment_locomotion}, {"mirror", params.mirror},
+      {"time_warp", params.time_warp}, {"time_warp_contents", params.time_warp_contents},
+      {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
       {"hard_frame_gamma", params.hard_frame_gamma}, {"batch_size", params.batch_size},
       {"world_size", world}, {"seed", params.seed}};

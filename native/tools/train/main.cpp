@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
                  "G: a clip weighs (its reconstruction error / the batch's)^G (0: all alike)");
   app.add_option("--hard-frame-gamma", params.hard_frame_gamma,
                  "G: a frame weighs (its error / its clip's)^G on top (0: all alike)");
+  app.add_option("--time-warp", params.time_warp,
+                 "R: each view of a clip plays at a speed in [1/R, R] (1: off)")->capture_default_str();
+  sinc_tools::add_list(app, "--time-warp-contents", params.time_warp_contents, "LABEL,... the clips --time-warp applies to (all)");
   app.add_option("--learning-rate", params.learning_rate, "LR")->capture_default_str();
   app.add_option("--checkpoint-minutes", params.checkpoint_minutes, "M between checkpoints")->capture_default_str();
   app.add_option("--log-every", params.log_every_steps, "N: a train.jsonl line every N steps")->capture_default_str();
