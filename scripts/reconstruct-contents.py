@@ -7,6 +7,9 @@ of the representation alone (no text, no prior): about 1 s per clip on one core.
 
     PYTHONPATH=python /usr/bin/python3 scripts/reconstruct-contents.py --model M.sinc \
         [--contents lieDownFloor,kickLFront1Reps] [--split train|test|both] [--max-clips 8] [--json out.json]
+
+--speed S plays each real clip S times faster (slerped back to the model's rate) before both
+signatures: a probe of whether a clip's tempo is what the autoencoder misses.
 """
 import argparse
 import collections
@@ -29,6 +32,7 @@ def main() -> int:
     ap.add_argument("--split", default="both", choices=["train", "test", "both"])
     ap.add_argument("--max-clips", type=int, default=8, help="clips per content and split")
     ap.add_argument("--seconds", type=float, default=5.0)
+    ap.add_argument("--speed", type=float, default=1.0, help="play the real clips this many times faster")
     ap.add_argument("--json", help="write the figures here")
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
@@ -47,6 +51,9 @@ def main() -> int:
         real_values, recon_values, kept = [], [], []
         for c in clips[:args.max_clips]:
             m = c["motion"]
+            if args.speed != 1.0:
+                m = m.copy()
+                m.fps *= args.speed  # the same frames over 1 / speed of the time
             if abs(m.fps - model.fps) > 1e-6:
                 m = sinc.resample(m, model.fps)
             m = m.slice(0, min(m.frames, int(round(args.seconds * model.fps))))
@@ -70,7 +77,7 @@ def main() -> int:
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:
-            json.dump({"model": args.model or "default", "rows": rows}, f, indent=1)
+            json.dump({"model": args.model or "default", "speed": args.speed, "rows": rows}, f, indent=1)
     return 0
 
 
