@@ -541,7 +541,7 @@ TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   const int frames = data.clips[0].motion.frames();
   int shorter = 0, longer = 0;
   for (uint64_t seed = 0; seed < 40; ++seed) {
-    std::mt19937_64 a(seed), b(seed);
+    std::mt19937_64 a(seed);
     const auto warped = warp_maker.make(0, a, none, 1000);
     EXPECT_GE(warped.frames, static_cast<int>(std::floor((frames - 1) / 1.5)) + 1);
     EXPECT_LE(warped.frames, static_cast<int>(std::floor((frames - 1) * 1.5)) + 1);
@@ -563,7 +563,7 @@ TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   const int channels = static_cast<int>(full.size()) / frames;
   ASSERT_EQ(channels, sinc::kFeatureDim);
   for (int k = 0; k < channels; ++k)
-    EXPECT_NEAR(view.features[0 * channels + k], full[k], 1e-6);
+    EXPECT_NEAR(view.features[k], full[k], 1e-6);  // frame 0
   sinc::TrainParams tp = sinc::train_params_default();
   tp.time_warp = 0.5;
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);

@@ -186,8 +186,10 @@ struct TrainParams {
   bool mirror = false;
   // Time warp: each view of a clip whose content is in time_warp_contents (every clip when the
   // list is empty) is played at a speed drawn log-uniformly in [1 / time_warp, time_warp]
-  // (1 = off). HDM05's kicks and throws come from three actors, each at its own tempo (test
-  // kicks of 22 frames against train kicks of 26-49): a kick played faster is still a kick.
+  // (1 = off). HDM05's kicks and throws come from three train actors, each at its own tempo: a
+  // kick played faster is still a kick, and each view is one the data did not have. (Playing
+  // the test clips at 0.7-1.2x did not change what the autoencoder keeps: tempo alone is not
+  // what it misses; docs/COVERAGE.md, seventh session.)
   double time_warp = 1.0;
   std::vector<std::string> time_warp_contents;
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
