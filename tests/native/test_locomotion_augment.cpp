@@ -178,10 +178,19 @@ TEST(LocomotionAugment, LoopedTurnKeepsTurning) {
   EXPECT_THROW(looped_gait(turn, GaitCycle{10, 50, 0}, 6.0), Error);
 }
 
-TEST(LocomotionAugment, AStraightenedJogStaysStraightWhenLooped) {
+// The most any frame's heading strays from the first frame's (degrees).
+double largest_heading_offset_deg(const Motion& m) {
+  const JointTrack track = joint_track_from_motion(m);
+  const double h0 = joint_track_heading(track, 0);
+  double worst = 0;
+  for (int t = 0; t < track.frames; ++t)
+    worst = std::max(worst, std::abs(std::remainder(joint_track_heading(track, t) - h0, 2 * M_PI)));
+  return worst * 180.0 / M_PI;
+}
+
+TEST(LocomotionAugment, AStraightenedJogFacesAheadAllAlongAndWhenLooped) {
   // A jog in place that goes straight for 1.2 s, then turns at 90 degrees per second (the data's
-  // jogs in a circle do not turn evenly): straightened, it turns 0 in all but each of its cycles
-  // still turns, so a loop of one cycle would circle again.
+  // jogs in a circle start almost straight and turn hard at the end).
   Clip jog;
   jog.id = "j";
   jog.content = "jogLeftCircle4StepsRstart";
@@ -197,13 +206,18 @@ TEST(LocomotionAugment, AStraightenedJogStaysStraightWhenLooped) {
   const std::vector<Clip> straight = straightened_jogs({&jog});
   ASSERT_EQ(straight.size(), 1u);
   EXPECT_NEAR(figures(straight[0].motion).turn_deg, 0.0, 1.0);
+  // Every frame faces within 15 degrees of the first: the stride-long fit rounds the kink at 1.2 s
+  // (12 degrees there).
+  EXPECT_LT(largest_heading_offset_deg(straight[0].motion), 15.0);
+  // A constant counter-turn at the clip's mean rate ends facing ahead too, but faces 30 degrees
+  // off in between: a "straight" jog that curves.
+  const double mean_rate = -figures(jog.motion).turn_deg / ((jog.motion.frames() - 1) / jog.motion.fps);
+  EXPECT_GT(largest_heading_offset_deg(bent_onto_circle(jog.motion, mean_rate)), 25.0);
   const std::vector<Clip> looped = looped_gaits({&straight[0]}, 6.0);
   ASSERT_EQ(looped.size(), 1u);
   EXPECT_GE(looped[0].motion.seconds(), 6.0);
   EXPECT_NEAR(figures(looped[0].motion).turn_deg, 0.0, 5.0);
-  // What the loop would do without the second straightening: repeat a turning cycle.
-  const Motion raw = looped_gait(straight[0].motion, best_gait_cycle(straight[0].motion), 6.0);
-  EXPECT_GT(std::abs(figures(raw).turn_deg), 20.0);
+  EXPECT_LT(largest_heading_offset_deg(looped[0].motion), 15.0);
 }
 
 TEST(LocomotionAugment, OnlyShortGaitsAreLooped) {

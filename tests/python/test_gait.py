@@ -113,6 +113,15 @@ def _hdm05_data(tmp_path) -> str:
     return data
 
 
+def _largest_heading_offset_deg(motion):
+    """The most the hips' facing strays from the first frame's, degrees."""
+    j = motion.joints(22)
+    left, right = sinc.JOINT_NAMES.index("left_hip"), sinc.JOINT_NAMES.index("right_hip")
+    across = j[:, left, :2] - j[:, right, :2]
+    angle = np.unwrap(np.arctan2(across[:, 1], across[:, 0]))
+    return float(np.degrees(np.abs(angle - angle[0]).max()))
+
+
 def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
     """The data's only jogs (HDM05) circle left; --straight-jogs trains on them straightened."""
     clips = sinc.dataset_clips(_hdm05_data(tmp_path), split="train", contents=["jogLeftCircle4StepsRstart"])
@@ -120,9 +129,15 @@ def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
     for c in clips[:4]:
         before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(sinc.straightened(c["motion"]))
         assert abs(before["turn_deg"]) > 45.0, before
-        assert abs(after["turn_deg"]) < 5.0, after
+        assert abs(after["turn_deg"]) < 10.0, after  # first to last frame: the pelvis' sway in a step
         assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.5, (before, after)
         assert after["stance_slip"] < before["stance_slip"] + 0.08, (before, after)
+        # Straight all along, as training sees it (looped to 6 s): they start almost straight and
+        # turn hard at the end, and a constant counter-turn left them 30-60 degrees off for most
+        # of the clip.
+        looped = sinc.straightened(sinc.looped_gait(sinc.straightened(c["motion"]), 6.0)[0])
+        for m in (sinc.straightened(c["motion"]), looped):
+            assert _largest_heading_offset_deg(m) < 20.0, c["id"]
 
 
 def test_mirrored_real_kicks_kick_with_the_other_leg_and_jogs_circle_the_other_way(tmp_path):

@@ -22,8 +22,9 @@ Motion time_reversed(const Motion& m);
 // counter-clockwise seen from above), each frame's increment pivoting on the lower ankle.
 Motion bent_onto_circle(const Motion& m, double degrees_per_second);
 
-// The motion bent back by its own mean turn rate (first to last frame's heading, unwrapped), so
-// a gait in a circle walks or jogs straight; the stance ankle stays the pivot (bent_onto_circle).
+// The motion turned back, frame by frame, by its own heading smoothed over about one stride, so a
+// gait in a circle walks or jogs straight all along (not only from first to last frame) and
+// keeps the pelvis' sway of each step; the stance ankle stays the pivot (bent_onto_circle).
 Motion straightened(const Motion& m);
 // For every clip of HDM05's circling jog (content "jogLeftCircle4StepsRstart"): the jog
 // straightened, content "jog", id + "#straight", texts "jog", "jog straight ahead", "jog in a

@@ -26,17 +26,18 @@ Motion time_reversed(const Motion& m) {
   return r;
 }
 
-Motion bent_onto_circle(const Motion& m, double degrees_per_second) {
-  // New world point x' = R_t x + b_t with R_t = Rz(w t). Between frames t and t+1 the increment
-  // keeps the stance ankle s_t fixed: b_{t+1} = b_t + R_t s_t - R_{t+1} s_t (ground plane only).
+namespace {
+// The motion turned about Z by yaw[t] (radians) at frame t. New world point x' = R_t x + b_t
+// with R_t = Rz(yaw[t]); between frames t and t+1 the increment keeps the stance ankle s_t fixed:
+// b_{t+1} = b_t + R_t s_t - R_{t+1} s_t (ground plane only), so a planted foot stays planted.
+Motion turned_progressively(const Motion& m, const std::vector<double>& yaw) {
   const int T = m.frames();
   Motion out = m;
   if (T == 0) return out;
   const auto joints = forward_kinematics(m, kNumBodyJoints);
-  const double w = degrees_per_second * M_PI / 180.0 / m.fps;
   Vec3 b = Vec3::Zero();
   for (int t = 0; t < T; ++t) {
-    const Mat3 R = axis_rotation('z', w * t);
+    const Mat3 R = axis_rotation('z', yaw[t]);
     out.set_rotation(t, 0, R * m.rotation(t, 0));
     out.set_translation(t, R * m.translation(t) + b);
     if (t + 1 == T) break;
@@ -44,18 +45,57 @@ Motion bent_onto_circle(const Motion& m, double degrees_per_second) {
     const Vec3& right = joints[static_cast<size_t>(t) * kNumBodyJoints + SMPL_RIGHT_ANKLE];
     Vec3 s = left.z() <= right.z() ? left : right;
     s.z() = 0.0;
-    b += R * s - axis_rotation('z', w * (t + 1)) * s;
+    b += R * s - axis_rotation('z', yaw[t + 1]) * s;
   }
   return out;
+}
+
+// The body's heading (radians, unwrapped) smoothed by a straight-line fit over a centred window
+// of about one stride (shorter at the ends): the path's turning without the pelvis' sway in
+// each step, which a straightened gait keeps.
+std::vector<double> stride_smoothed_heading(const Motion& m) {
+  constexpr double kStrideSeconds = 1.0;  // a jog's stride is ~0.9 s, a walk's ~1.1 s
+  const JointTrack track = joint_track_from_motion(m);
+  const int T = track.frames, half = std::max(1, static_cast<int>(std::lround(0.5 * kStrideSeconds * m.fps)));
+  std::vector<double> heading(static_cast<size_t>(T));
+  for (int t = 0; t < T; ++t) {
+    const double h = joint_track_heading(track, t);
+    heading[t] = t == 0 ? h : heading[t - 1] + std::remainder(h - heading[t - 1], 2 * M_PI);
+  }
+  std::vector<double> smooth(static_cast<size_t>(T));
+  for (int t = 0; t < T; ++t) {
+    const int a = std::max(0, t - half), b = std::min(T - 1, t + half);
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int k = a; k <= b; ++k) {
+      const double x = k - t;
+      n += 1, sx += x, sy += heading[k], sxx += x * x, sxy += x * heading[k];
+    }
+    const double det = n * sxx - sx * sx;
+    // The fitted line's value at x = 0 (frame t): (sy sxx - sx sxy) / det.
+    smooth[t] = det > 1e-12 ? (sy * sxx - sx * sxy) / det : sy / n;
+  }
+  return smooth;
+}
+}  // namespace
+
+Motion bent_onto_circle(const Motion& m, double degrees_per_second) {
+  const double w = degrees_per_second * M_PI / 180.0 / m.fps;
+  std::vector<double> yaw(static_cast<size_t>(m.frames()));
+  for (int t = 0; t < m.frames(); ++t) yaw[t] = w * t;
+  return turned_progressively(m, yaw);
 }
 
 Motion straightened(const Motion& m) {
   m.validate("straightened");
   const int T = m.frames();
   if (T < 2) return m;
-  // The heading's unwrapped turn, as the gait figures measure it.
-  const double turn_deg = gait_figures(joint_track_from_motion(m)).turn_deg;
-  return bent_onto_circle(m, -turn_deg / ((T - 1) / m.fps));
+  // Turned back by its own smoothed heading, frame by frame: HDM05's circling jogs start almost
+  // straight and turn hard at the end, and a constant counter-turn left them facing 30-60 degrees
+  // off their first frame's heading for most of the clip (a "straight" jog that curved).
+  const std::vector<double> smooth = stride_smoothed_heading(m);
+  std::vector<double> yaw(static_cast<size_t>(T));
+  for (int t = 0; t < T; ++t) yaw[t] = smooth[0] - smooth[t];
+  return turned_progressively(m, yaw);
 }
 
 namespace {
