@@ -127,7 +127,8 @@ def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
     clips = sinc.dataset_clips(_hdm05_data(tmp_path), split="train", contents=["jogLeftCircle4StepsRstart"])
     assert clips, "the dataset should hold HDM05's jogs"
     for c in clips[:4]:
-        before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(sinc.straightened(c["motion"]))
+        straight = sinc.straightened(c["motion"])
+        before, after = sinc.gait_figures(c["motion"]), sinc.gait_figures(straight)
         assert abs(before["turn_deg"]) > 45.0, before
         assert abs(after["turn_deg"]) < 10.0, after  # first to last frame: the pelvis' sway in a step
         assert abs(after["thigh_swing_deg"] - before["thigh_swing_deg"]) < 1.5, (before, after)
@@ -135,8 +136,8 @@ def test_straightened_real_jogs_go_straight_and_keep_their_gait(tmp_path):
         # Straight all along, as training sees it (looped to 6 s): they start almost straight and
         # turn hard at the end, and a constant counter-turn left them 30-60 degrees off for most
         # of the clip.
-        looped = sinc.straightened(sinc.looped_gait(sinc.straightened(c["motion"]), 6.0)[0])
-        for m in (sinc.straightened(c["motion"]), looped):
+        looped = sinc.straightened(sinc.looped_gait(straight, 6.0)[0])
+        for m in (straight, looped):
             assert _largest_heading_offset_deg(m) < 20.0, c["id"]
 
 
