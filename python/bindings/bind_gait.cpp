@@ -1,6 +1,7 @@
 // Gait figures, the facing they use, foot-contact labels, foot lock and the training augmentations
-// (sinc/gait.h, sinc/foot_contact.h, sinc/locomotion_augment.h, sinc/mirror.h).
+// (sinc/gait.h, sinc/foot_contact.h, sinc/locomotion_augment.h, sinc/mirror.h, sinc/amplitude.h).
 #include "common.h"
+#include "sinc/amplitude.h"
 #include "sinc/foot_contact.h"
 #include "sinc/mirror.h"
 #include "sinc/gait.h"
@@ -85,7 +86,8 @@ void bind_gait(py::module_& mod) {
     py::gil_scoped_release release;
     return sinc::straightened(m);
   }, py::arg("motion"),
-     "The motion bent back by its own mean turn rate, pivoting on the lower ankle: the straight jogs\n"
+     "The motion turned back frame by frame by its own stride-smoothed heading, pivoting on the lower\n"
+     "ankle: the straight jogs "
      "that training's --straight-jogs makes from the data's jogs in a circle.");
   mod.def("mirrored", [](const sinc::Motion& m) {
     py::gil_scoped_release release;
@@ -93,6 +95,13 @@ void bind_gait(py::module_& mod) {
   }, py::arg("motion"),
      "The motion done with the other side of the body (left and right swapped, X reflected): the copies\n"
      "training's --mirror adds.");
+  mod.def("amplitude_scaled", [](const sinc::Motion& m, const sinc::AmplitudeScales& scales) {
+    py::gil_scoped_release release;
+    return sinc::amplitude_scaled(m, scales);
+  }, py::arg("motion"), py::arg("scales"),
+     "The motion with each body group's swing from its first pose scaled (scales: legs, trunk, left\n"
+     "arm, right arm; 1 keeps it), the lowest joint of each frame kept at its height: the views\n"
+     "training's --amplitude makes.");
   mod.def("mirrored_text", &sinc::mirrored_text, py::arg("text"), "The sentence with 'left' and 'right' swapped.");
   mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
     py::gil_scoped_release release;

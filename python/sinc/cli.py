@@ -297,6 +297,8 @@ TRAIN_OPTIONS = [
     ("--mirror", "mirror", "flag", "a left-right mirrored copy of every clip (texts, content and parts swapped)"),
     ("--time-warp", "time_warp", "float", "each view of a clip plays at a speed in [1/R, R] (1: off)"),
     ("--time-warp-contents", "time_warp_contents", "list", "the content labels --time-warp applies to (default: all)"),
+    ("--amplitude", "amplitude", "float", "each view's body groups swing by a factor in [1/A, A] away from their first pose (1: off)"),
+    ("--amplitude-contents", "amplitude_contents", "list", "the content labels --amplitude applies to (default: all)"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
     ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),

@@ -571,6 +571,40 @@ TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   EXPECT_NO_THROW(sinc::train_params_validate(tp));
 }
 
+// The amplitude augmentation changes the views of listed clips only (same length, another
+// swing), and a run without it draws as before.
+TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
+  sinc::Dataset data = tiny_dataset();
+  ASSERT_GE(data.clips.size(), 2u);
+  ASSERT_NE(data.clips[0].content, data.clips[1].content);
+  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
+  sinc::Labeler labeler(tiny_vectors());
+  const sinc::Normalizer none;
+  sinc::detail::SampleSettings plain;
+  plain.p_synthetic = 0.0;
+  plain.crop_from_start = true;
+  plain.max_crop_frames = 1000;
+  sinc::detail::SampleSettings scaled = plain;
+  scaled.amplitude = 1.5;
+  scaled.amplitude_contents = {data.clips[0].content};
+  sinc::detail::SampleMaker plain_maker(clips, plain, labeler), scaled_maker(clips, scaled, labeler);
+  int changed = 0;
+  for (uint64_t seed = 0; seed < 10; ++seed) {
+    std::mt19937_64 a(seed), b(seed);
+    const auto view = scaled_maker.make(0, a, none, 1000), original = plain_maker.make(0, b, none, 1000);
+    EXPECT_EQ(view.frames, original.frames);
+    changed += view.features != original.features;
+    std::mt19937_64 c(seed), d(seed);
+    EXPECT_EQ(scaled_maker.make(1, c, none, 1000).features, plain_maker.make(1, d, none, 1000).features);
+  }
+  EXPECT_EQ(changed, 10);
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.amplitude = 0.8;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  tp.amplitude = 1.3;
+  EXPECT_NO_THROW(sinc::train_params_validate(tp));
+}
+
 TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {
   std::vector<sinc::Clip> storage(2);
   storage[0].content = "kickLFront1Reps";

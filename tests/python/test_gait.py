@@ -158,6 +158,28 @@ def test_mirrored_real_kicks_kick_with_the_other_leg_and_jogs_circle_the_other_w
     assert sinc.mirrored_text("kick forward with the Left leg") == "kick forward with the Right leg"
 
 
+def test_amplitude_scaled_real_throws_swing_wider_and_keep_their_feet_on_the_floor(tmp_path):
+    """--amplitude trains on views whose body groups swing wider or narrower away from their first
+    pose: HDM05's real throws scaled 1.3x throw faster (+7-21 %; the root's turn, which is kept,
+    carries part of the wrist's speed), scaled 0.7x slower (-16-25 %), and the lowest joint of every
+    frame stays at its height (the feet stay on the floor)."""
+    from sinc import coverage
+    data = _hdm05_data(tmp_path)
+    clips = sinc.dataset_clips(data, split="train", contents=["throwBasketball"])[:3]
+    assert clips
+    peak = lambda m: coverage.wrist_peak_speed(coverage.positions(m), m.fps)
+    for c in clips:
+        m = c["motion"]
+        wide, narrow = sinc.amplitude_scaled(m, [1.3] * 4), sinc.amplitude_scaled(m, [0.7] * 4)
+        assert peak(wide) > 1.05 * peak(m) and peak(narrow) < 0.88 * peak(m), (c["id"], peak(narrow), peak(m), peak(wide))
+        for scaled in (wide, narrow, sinc.amplitude_scaled(m, [1.3, 0.8, 1.2, 0.9])):
+            j, k = m.joints(22), scaled.joints(22)
+            np.testing.assert_allclose(k[:, :, 2].min(axis=1), j[:, :, 2].min(axis=1), atol=1e-6)
+            np.testing.assert_allclose(scaled.trans[:, :2], m.trans[:, :2], atol=1e-9)
+    with pytest.raises(sinc.SincError, match="scale"):
+        sinc.amplitude_scaled(clips[0]["motion"], [1, 1, 0, 1])
+
+
 def _windows(m, seconds=2.5):
     n = int(round(seconds * m.fps))
     return [m.slice(k, k + n) for k in range(0, m.frames - n + 1, n)]

@@ -192,6 +192,12 @@ struct TrainParams {
   // what it misses; docs/COVERAGE.md, seventh session.)
   double time_warp = 1.0;
   std::vector<std::string> time_warp_contents;
+  // Amplitude: each view of a clip whose content is in amplitude_contents (every clip when the
+  // list is empty) has each body group's swing away from its first pose scaled by a factor drawn
+  // log-uniformly in [1 / amplitude, amplitude] (sinc/amplitude.h; 1 = off): views with wider and
+  // narrower swings than the train actors made (tempo alone was ruled out; see time_warp).
+  double amplitude = 1.0;
+  std::vector<std::string> amplitude_contents;
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
   // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;

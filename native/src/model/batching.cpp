@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "sinc/amplitude.h"
 #include "sinc/compose.h"
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
@@ -92,9 +93,11 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
     check(!c->texts.empty(), "training: clip " + c->id + " has no text");
     motions_.push_back(at_fps(c->motion, settings.fps));
     parts_.push_back(labeler.parts(c->texts[0]));
-    const auto& warp = settings.time_warp_contents;
-    warped_.push_back(settings.time_warp > 1.0 &&
-                      (warp.empty() || std::find(warp.begin(), warp.end(), c->content) != warp.end()));
+    auto listed = [&](const std::vector<std::string>& contents) {
+      return contents.empty() || std::find(contents.begin(), contents.end(), c->content) != contents.end();
+    };
+    warped_.push_back(settings.time_warp > 1.0 && listed(settings.time_warp_contents));
+    amplified_.push_back(settings.amplitude > 1.0 && listed(settings.amplitude_contents));
   }
   const int n = size();
   partners_.resize(n);
@@ -134,6 +137,14 @@ Motion SampleMaker::random_speed(int index, std::mt19937_64& rng) const {
   return at_fps(faster, settings_.fps);
 }
 
+Motion SampleMaker::random_amplitude(const Motion& m, std::mt19937_64& rng) const {
+  const double reach = std::log(settings_.amplitude);
+  std::uniform_real_distribution<double> log_scale(-reach, reach);
+  AmplitudeScales scales;
+  for (double& s : scales) s = std::exp(log_scale(rng));
+  return amplitude_scaled(m, scales);
+}
+
 Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames) const {
   // Unwarped clips draw nothing here, so their samples (and a run without the warp) stay as before.
   Motion warped;
@@ -148,6 +159,8 @@ Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames
     len = std::uniform_int_distribution<int>(lo, hi)(rng);
   }
   const int start = settings_.crop_from_start ? 0 : std::uniform_int_distribution<int>(0, frames - len)(rng);
+  // Scaled about the crop's own mean pose; clips without it draw nothing more (as above).
+  if (amplified_[index]) return random_amplitude(m.slice(start, start + len), rng);
   return m.slice(start, start + len);
 }
 

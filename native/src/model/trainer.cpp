@@ -233,6 +233,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   detail::SampleSettings train_settings = settings;  // validation clips play at their own speed
   train_settings.time_warp = params.time_warp;
   train_settings.time_warp_contents = detail::with_mirrored_focus(params.time_warp_contents, params.mirror);
+  train_settings.amplitude = params.amplitude;
+  train_settings.amplitude_contents = detail::with_mirrored_focus(params.amplitude_contents, params.mirror);
   detail::SampleMaker train_set(train_clips, train_settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -302,6 +304,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_velocity_weight", params.geometric_velocity_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
       {"augment_locomotion", params.augment_locomotion}, {"mirror", params.mirror},
       {"time_warp", params.time_warp}, {"time_warp_contents", params.time_warp_contents},
+      {"amplitude", params.amplitude}, {"amplitude_contents", params.amplitude_contents},
       {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
       {"hard_frame_gamma", params.hard_frame_gamma}, {"batch_size", params.batch_size},

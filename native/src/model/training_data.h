@@ -23,6 +23,8 @@ struct SampleSettings {
   std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels, unordered
   double time_warp = 1.0;                       // TrainParams::time_warp (1 = off)
   std::vector<std::string> time_warp_contents;  // empty: every clip
+  double amplitude = 1.0;                       // TrainParams::amplitude (1 = off)
+  std::vector<std::string> amplitude_contents;  // empty: every clip
 };
 
 class SampleMaker {
@@ -43,11 +45,13 @@ class SampleMaker {
  private:
   Motion random_crop(int index, std::mt19937_64& rng, int crop_frames) const;
   Motion random_speed(int index, std::mt19937_64& rng) const;
+  Motion random_amplitude(const Motion& m, std::mt19937_64& rng) const;
   std::vector<const Clip*> clips_;
   std::vector<Motion> motions_;                 // at settings.fps
   std::vector<PartSet> parts_;                  // labeler parts of texts[0]
   std::vector<std::vector<int>> partners_;      // compatible, not excluded
   std::vector<char> warped_;                    // clips whose views are time-warped
+  std::vector<char> amplified_;                 // clips whose views are amplitude-scaled
   SampleSettings settings_;
 };
 

@@ -77,6 +77,10 @@ int main(int argc, char** argv) {
   app.add_option("--time-warp", params.time_warp,
                  "R: each view of a clip plays at a speed in [1/R, R] (1: off)")->capture_default_str();
   sinc_tools::add_list(app, "--time-warp-contents", params.time_warp_contents, "LABEL,... the clips --time-warp applies to (all)");
+  app.add_option("--amplitude", params.amplitude,
+                 "A: each view's body groups swing by a factor in [1/A, A] away from their first pose (1: off)")
+      ->capture_default_str();
+  sinc_tools::add_list(app, "--amplitude-contents", params.amplitude_contents, "LABEL,... the clips --amplitude applies to (all)");
   app.add_option("--learning-rate", params.learning_rate, "LR")->capture_default_str();
   app.add_option("--checkpoint-minutes", params.checkpoint_minutes, "M between checkpoints")->capture_default_str();
   app.add_option("--log-every", params.log_every_steps, "N: a train.jsonl line every N steps")->capture_default_str();
