@@ -1,45 +1,47 @@
 #!/usr/bin/env bash
-# Trains the latent prior of a trained VAE checkpoint, measures it the way docs/GAIT.md and
-# docs/RESULTS.md report the shipped default, and installs it as models/default (weights with
-# the prior, the VAE's resume state when TRAIN_DIR has one, logs, strips, render).
-#   scripts/ship-default.sh TRAIN_DIR [PRIOR_STEPS] [GUIDANCE] [SAMPLE_STEPS]
-# With SKIP_PRIOR=1 an existing TRAIN_DIR/model-prior.sinc (trained with the same flags) is used.
-# FOCUS overrides the prior's --focus list (default: LOCO below, each twice per pass); HIDDEN its
-# width (default 384); LOOP_GAITS its --loop-gaits seconds (default: none).
-# TRAIN_DIR may be models/default itself (a new prior over the shipped VAE: the prior in
-# model.sinc is replaced).
+# Trains the latent prior of a trained VAE run by the default's recipe, installs it as
+# models/default (weights with the prior, the run's resume state, flags and logs), and redraws
+# what models/default/README.md and docs/COVERAGE.md show of it: the loss curve, the strips, a
+# Blender render, the coverage table, the everyday prompts and the gait table.
+#   scripts/ship-default.sh RUN_DIR
+# RUN_DIR holds a sinc-train run (model.sinc, resume.*, train.jsonl, config.txt, flags.txt).
+# With SKIP_PRIOR=1 an existing RUN_DIR/model-prior.sinc (the same recipe) is used. PRIOR_SEED
+# sets the prior's seed (default 0). About 25 minutes on one core (the prior 5, coverage 3).
+# Measure a candidate before shipping it: scripts/evaluate-candidate.sh.
+# Until 2026-12-22 this script took PRIOR_STEPS GUIDANCE SAMPLE_STEPS and FOCUS, HIDDEN and
+# LOOP_GAITS (the older commands in docs/GAIT-HISTORY.md and models/default/README.md): that
+# version is `git show d83f36e:scripts/ship-default.sh`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SRC=$1
-STEPS=${2:-6000}
-GUIDANCE=${3:-2}
-SAMPLE_STEPS=${4:-16}
 PY="env PYTHONPATH=python /usr/bin/python3"
 DATA=${SINC_DATA_CACHE:-build/data-cache}/dataset-20fps.bin
-OUT=docs/results/gait
-LOCO=walk,run,dash,walk-back,walk-left,walk-right,walk-turn-left,walk-turn-right,jogLeftCircle4StepsRstart,sneak2StepsLStart,walk-circle
-mkdir -p "$OUT" models/default
-# 1. the latent prior over the VAE (frozen), crops and pairs as the VAE's last stage saw them
-# (walks backwards / in a circle made from the walks, as the VAE's training had them)
-[ "${SKIP_PRIOR:-0}" = 1 ] && [ -f "$SRC/model-prior.sinc" ] ||
-build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
-  --hidden "${HIDDEN:-384}" --passes 4 --steps "$STEPS" --guidance "$GUIDANCE" --sample-steps "$SAMPLE_STEPS" \
-  --exclude-pairs models/unseen-pairs.txt --focus "${FOCUS:-$LOCO}" --focus-repeat 2 --augment-locomotion \
-  ${LOOP_GAITS:+--loop-gaits "$LOOP_GAITS"}
-# 2. install: weights with the prior, the VAE's resume state, logs
-cp "$SRC/model-prior.sinc" models/default/model.sinc
-for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl; do
-  [ ! -f "$SRC/$f" ] || [ "$SRC/$f" -ef "models/default/$f" ] || cp "$SRC/$f" models/default/
+DEFAULT=models/default
+# 1. the latent prior over the frozen VAE: crops, pairs and focus as the default's (focus.txt)
+if [ "${SKIP_PRIOR:-0}" != 1 ] || [ ! -f "$SRC/model-prior.sinc" ]; then
+  build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
+    --hidden 192 --passes 1 --steps 12000 --guidance 3 --sample-steps 8 --batch-size 256 --seed "${PRIOR_SEED:-0}" \
+    --exclude-pairs models/unseen-pairs.txt --focus "$(cat "$DEFAULT/focus.txt")" --focus-repeat 2 \
+    --content-floor 400 --augment-locomotion --loop-gaits 6 --straight-jogs
+fi
+# 2. install: weights with the prior, the VAE's resume state, its flags and logs
+cp "$SRC/model-prior.sinc" "$DEFAULT/model.sinc"
+for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl flags.txt; do
+  [ ! -f "$SRC/$f" ] || [ "$SRC/$f" -ef "$DEFAULT/$f" ] || cp "$SRC/$f" "$DEFAULT/"
 done
-build/sinc-train --plot-only --out models/default
-# 3. gait table, evaluation with the committed evaluator, strips, a Blender render
-$PY scripts/gait.py --samples 8 --json "$OUT/shipped-after.json"
-build/sinc-eval --model models/default/model.sinc --data "$DATA" --set all --seed 0 \
-  --unseen-pairs models/unseen-pairs.txt --json docs/results/evaluator-2026-12-16/default-prior-sinc.json
-for p in "walk forward" "run forward" "walk backwards" "walk forward|wave with the right hand"; do
+build/sinc-train --plot-only --out "$DEFAULT"
+# 3. the strips and the Blender render the model's README shows
+for p in "walk forward" "run forward" "walk backwards" "walk forward|wave with the right hand" \
+         "stand still|wave with the left hand" "sit down" "lie down on the floor" "crawl on all fours"; do
   IFS='|' read -ra acts <<< "$p"
   name=$(echo "$p" | tr ' |' '_+')
-  $PY -m sinc generate "${acts[@]}" --seconds 5 --seed 0 --png "models/default/strip-$name.png" --out /tmp/ship-$name.npz >/dev/null
+  $PY -m sinc generate "${acts[@]}" --seconds 5 --seed 0 --png "$DEFAULT/strip-$name.png" --out "/tmp/ship-$name.npz" >/dev/null
 done
-blender -b --python addon/batch.py -- --action "walk forward" --action "wave with the right hand" --seconds 5 \
-  --out /tmp/ship-walk-wave.blend --render models/default/render-walk-wave.png > /dev/null 2>&1 || echo "render failed"
+blender -b --python addon/batch.py -- --action "walk in a circle" --action "wave with the right hand" --seconds 5 \
+  --samples 3 --out /tmp/ship-walk-wave.blend --render "$DEFAULT/render-walk-wave.png" > /dev/null 2>&1 || echo "render failed"
+# 4. the tables docs/COVERAGE.md and README's known limits quote
+$PY scripts/coverage.py --model "$DEFAULT/model.sinc" --label default --update docs/COVERAGE.md \
+  --json docs/results/coverage/default.json | grep "contents with"
+$PY scripts/everyday.py --model "$DEFAULT/model.sinc" --json docs/results/coverage/everyday-default.json | tail -n 3
+$PY scripts/gait.py --model "$DEFAULT/model.sinc" --samples 8 --json "docs/results/gait/shipped-$(date +%F).json" > /dev/null
+echo "shipped $SRC; now update models/default/README.md, README's known limits and docs/COVERAGE.md"
