@@ -15,15 +15,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SRC=$1
 PY="env PYTHONPATH=python /usr/bin/python3"
-DATA=${SINC_DATA_CACHE:-build/data-cache}/dataset-20fps.bin
 DEFAULT=models/default
-# 1. the latent prior over the frozen VAE: crops, pairs and focus as the default's (focus.txt)
-if [ "${SKIP_PRIOR:-0}" != 1 ] || [ ! -f "$SRC/model-prior.sinc" ]; then
-  build/sinc-train-prior --model "$SRC/model.sinc" --data "$DATA" --out "$SRC/model-prior.sinc" --log "$SRC/prior.jsonl" \
-    --hidden 192 --passes 1 --steps 12000 --guidance 3 --sample-steps 8 --batch-size 256 --seed "${PRIOR_SEED:-0}" \
-    --exclude-pairs models/unseen-pairs.txt --focus "$(cat "$DEFAULT/focus.txt")" --focus-repeat 2 \
-    --content-floor 400 --augment-locomotion --loop-gaits 6 --straight-jogs
-fi
+# 1. the latent prior over the frozen VAE, by the default's recipe
+[ "${SKIP_PRIOR:-0}" = 1 ] && [ -f "$SRC/model-prior.sinc" ] || scripts/train-default-prior.sh "$SRC" "${PRIOR_SEED:-0}"
 # 2. install: weights with the prior, the VAE's resume state, its flags and logs
 cp "$SRC/model-prior.sinc" "$DEFAULT/model.sinc"
 for f in resume.optim resume.rng resume.state train.jsonl config.txt prior.jsonl flags.txt; do

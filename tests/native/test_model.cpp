@@ -24,6 +24,7 @@
 #include "sinc/kinematics.h"
 #include "sinc/locomotion_augment.h"
 #include "sinc/model.h"
+#include "sinc/resample.h"
 #include "sinc/skeleton.h"
 #include "tiny_model.h"
 
@@ -603,6 +604,50 @@ TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
   tp.amplitude = 1.3;
   EXPECT_NO_THROW(sinc::train_params_validate(tp));
+}
+
+// A delayed start lengthens a listed clip's view only within its crop's slack: the clip's own
+// frames follow the held first pose whole, and a crop no longer than the clip is as before.
+TEST_F(ModelTest, DelayedStartHoldsTheFirstPoseWithinTheCropsSlack) {
+  sinc::Dataset data = tiny_dataset();
+  ASSERT_GE(data.clips.size(), 2u);
+  ASSERT_NE(data.clips[0].content, data.clips[1].content);
+  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
+  sinc::Labeler labeler(tiny_vectors());
+  const sinc::Normalizer none;
+  sinc::detail::SampleSettings plain;
+  plain.p_synthetic = 0.0;
+  plain.crop_from_start = true;
+  plain.max_crop_frames = 1000;
+  sinc::detail::SampleSettings late = plain;
+  late.delay_start_seconds = 1.0;
+  late.delay_start_contents = {data.clips[0].content};
+  sinc::detail::SampleMaker plain_maker(clips, plain, labeler), late_maker(clips, late, labeler);
+  const int frames = sinc::at_fps(data.clips[0].motion, late.fps).frames();
+  const int crop = frames + 10;  // 10 frames of slack, less than the 20 frames of --delay-start
+  const auto original = sinc::motion_to_features(sinc::at_fps(data.clips[0].motion, late.fps));
+  const size_t channels = sinc::kFeatureDim;
+  int delayed = 0;
+  for (uint64_t seed = 0; seed < 30; ++seed) {
+    std::mt19937_64 a(seed);
+    const auto view = late_maker.make(0, a, none, crop);
+    ASSERT_GE(view.frames, frames);
+    ASSERT_LE(view.frames, crop);
+    const int hold = view.frames - frames;
+    delayed += hold > 0;
+    // After the hold the clip plays as it is (features past the first frame: velocities differ
+    // only where the hold meets the motion).
+    for (size_t k = 2 * channels; k < original.size(); ++k)
+      ASSERT_NEAR(view.features[hold * channels + k], original[k], 1e-5) << seed;
+    std::mt19937_64 b(seed), c(seed);
+    EXPECT_EQ(late_maker.make(0, b, none, frames).features, plain_maker.make(0, c, none, frames).features);
+    std::mt19937_64 d(seed), e(seed);
+    EXPECT_EQ(late_maker.make(1, d, none, 1000).features, plain_maker.make(1, e, none, 1000).features);
+  }
+  EXPECT_GT(delayed, 20);
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.delay_start_seconds = -1;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
 TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {

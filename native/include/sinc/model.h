@@ -198,6 +198,13 @@ struct TrainParams {
   // narrower swings than the train actors made (tempo alone was ruled out; see time_warp).
   double amplitude = 1.0;
   std::vector<std::string> amplitude_contents;
+  // Delayed start: each view of a clip whose content is in delay_start_contents (every clip when
+  // empty) and that is shorter than its batch's crop holds its first pose for a time drawn
+  // uniformly in [0, delay_start_seconds] (at most the crop's slack) before it plays
+  // (sinc/delayed_start.h; 0 = off): the data's throws and bows mostly come early, and the
+  // autoencoder lost the late ones, train clips too.
+  double delay_start_seconds = 0.0;
+  std::vector<std::string> delay_start_contents;
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
   // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;

@@ -5,6 +5,7 @@
 
 #include "sinc/amplitude.h"
 #include "sinc/compose.h"
+#include "sinc/delayed_start.h"
 #include "sinc/error.h"
 #include "sinc/foot_contact.h"
 #include "sinc/resample.h"
@@ -98,6 +99,7 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
     };
     warped_.push_back(settings.time_warp > 1.0 && listed(settings.time_warp_contents));
     amplified_.push_back(settings.amplitude > 1.0 && listed(settings.amplitude_contents));
+    delayed_.push_back(settings.delay_start_seconds > 0.0 && listed(settings.delay_start_contents));
   }
   const int n = size();
   partners_.resize(n);
@@ -148,7 +150,17 @@ Motion SampleMaker::random_amplitude(const Motion& m, std::mt19937_64& rng) cons
 Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames) const {
   // Unwarped clips draw nothing here, so their samples (and a run without the warp) stay as before.
   Motion warped;
-  const Motion& m = warped_[index] ? (warped = random_speed(index, rng)) : motions_[index];
+  const Motion* view = warped_[index] ? &(warped = random_speed(index, rng)) : &motions_[index];
+  // A delayed start fills only the slack of a crop longer than the clip, so it never cuts the
+  // action off more than the crop already does.
+  Motion delayed;
+  if (delayed_[index] && crop_frames > view->frames()) {
+    const int most = std::min(crop_frames - view->frames(),
+                              static_cast<int>(std::lround(settings_.delay_start_seconds * settings_.fps)));
+    const int hold = std::uniform_int_distribution<int>(0, most)(rng);
+    if (hold > 0) view = &(delayed = delayed_start(*view, hold));
+  }
+  const Motion& m = *view;
   const int frames = m.frames();
   int len;
   if (crop_frames > 0) {

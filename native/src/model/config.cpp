@@ -195,6 +195,7 @@ void train_params_validate(const TrainParams& p) {
   check_range("hard_frame_gamma", p.hard_frame_gamma, 0, 4);
   check_range("time_warp", p.time_warp, 1, 2);
   check_range("amplitude", p.amplitude, 1, 2);
+  check_range("delay_start_seconds", p.delay_start_seconds, 0, 10);
   parallel_params_validate(p.parallel);
   // The geometric losses' weights: each in [0, 100] (NaN fails too).
   auto check_weight = [](const char* name, double w) {

@@ -25,6 +25,8 @@ struct SampleSettings {
   std::vector<std::string> time_warp_contents;  // empty: every clip
   double amplitude = 1.0;                       // TrainParams::amplitude (1 = off)
   std::vector<std::string> amplitude_contents;  // empty: every clip
+  double delay_start_seconds = 0.0;             // TrainParams::delay_start_seconds (0 = off)
+  std::vector<std::string> delay_start_contents;  // empty: every clip
 };
 
 class SampleMaker {
@@ -52,6 +54,7 @@ class SampleMaker {
   std::vector<std::vector<int>> partners_;      // compatible, not excluded
   std::vector<char> warped_;                    // clips whose views are time-warped
   std::vector<char> amplified_;                 // clips whose views are amplitude-scaled
+  std::vector<char> delayed_;                   // clips whose views may start late
   SampleSettings settings_;
 };
 
