@@ -572,6 +572,16 @@ TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   EXPECT_NO_THROW(sinc::train_params_validate(tp));
 }
 
+// Settings under which each view of a clip is the whole clip from its first frame, unpaired: what
+// an augmentation changes in a view is then all that differs from it.
+static sinc::detail::SampleSettings whole_clip_settings() {
+  sinc::detail::SampleSettings plain;
+  plain.p_synthetic = 0.0;
+  plain.crop_from_start = true;
+  plain.max_crop_frames = 1000;
+  return plain;
+}
+
 // The amplitude augmentation changes the views of listed clips only (same length, another
 // swing), and a run without it draws as before.
 TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
@@ -581,10 +591,7 @@ TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
   std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
   sinc::Labeler labeler(tiny_vectors());
   const sinc::Normalizer none;
-  sinc::detail::SampleSettings plain;
-  plain.p_synthetic = 0.0;
-  plain.crop_from_start = true;
-  plain.max_crop_frames = 1000;
+  const sinc::detail::SampleSettings plain = whole_clip_settings();
   sinc::detail::SampleSettings scaled = plain;
   scaled.amplitude = 1.5;
   scaled.amplitude_contents = {data.clips[0].content};
@@ -615,10 +622,7 @@ TEST_F(ModelTest, DelayedStartHoldsTheFirstPoseWithinTheCropsSlack) {
   std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
   sinc::Labeler labeler(tiny_vectors());
   const sinc::Normalizer none;
-  sinc::detail::SampleSettings plain;
-  plain.p_synthetic = 0.0;
-  plain.crop_from_start = true;
-  plain.max_crop_frames = 1000;
+  const sinc::detail::SampleSettings plain = whole_clip_settings();
   sinc::detail::SampleSettings late = plain;
   late.delay_start_seconds = 1.0;
   late.delay_start_contents = {data.clips[0].content};
