@@ -2,7 +2,7 @@
 //
 // HDM05's train throws and bows mostly happen in their first two seconds; the autoencoder keeps
 // them there but loses the ones that come late (on the default 2026-12-21h, train throws peaking
-// at frames 29-48 come back at 2.2-2.9 m/s, the two peaking at frames 63-65 at 0.9-1.0, and test
+// by frame 48 come back at 2.2-4.5 m/s, the two peaking at frames 63-65 at 0.9-1.0, and test
 // throws peaking at frames 55 and 89 at 0.9-1.1). A view that holds the clip's first pose for a
 // while before it starts shows the action at a time the data rarely had.
 #pragma once
