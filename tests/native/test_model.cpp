@@ -522,22 +522,33 @@ TEST_F(ModelTest, ContentFloorRaisesRareContentsWithoutLoweringFocusedOnes) {
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
-// --time-warp: a listed content's views play at speeds in [1/R, R] (the same motion over fewer or
-// more frames); other clips and a run without the warp come out as before, draw for draw.
-TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
+// Two tiny clips of different contents and settings under which each view of a clip is the whole
+// clip from its first frame, unpaired: what an augmentation changes in a view is then all that
+// differs from the plain view.
+class AugmentationTest : public ModelTest {
+ protected:
+  void SetUp() override {
+    ModelTest::SetUp();
+    ASSERT_GE(data.clips.size(), 2u);
+    ASSERT_NE(data.clips[0].content, data.clips[1].content);
+    clips = {&data.clips[0], &data.clips[1]};
+    plain.p_synthetic = 0.0;
+    plain.crop_from_start = true;
+    plain.max_crop_frames = 1000;
+  }
   sinc::Dataset data = tiny_dataset();
-  ASSERT_GE(data.clips.size(), 2u);
-  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
-  sinc::Labeler labeler(tiny_vectors());
+  std::vector<const sinc::Clip*> clips;
+  sinc::Labeler labeler{tiny_vectors()};
   const sinc::Normalizer none;
   sinc::detail::SampleSettings plain;
-  plain.p_synthetic = 0.0;
-  plain.crop_from_start = true;
-  plain.max_crop_frames = 1000;
+};
+
+// --time-warp: a listed content's views play at speeds in [1/R, R] (the same motion over fewer or
+// more frames); other clips and a run without the warp come out as before, draw for draw.
+TEST_F(AugmentationTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   sinc::detail::SampleSettings warp = plain;
   warp.time_warp = 1.5;
   warp.time_warp_contents = {data.clips[0].content};
-  ASSERT_NE(data.clips[0].content, data.clips[1].content);
   sinc::detail::SampleMaker plain_maker(clips, plain, labeler), warp_maker(clips, warp, labeler);
   const int frames = data.clips[0].motion.frames();
   int shorter = 0, longer = 0;
@@ -572,26 +583,9 @@ TEST_F(ModelTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOthers) {
   EXPECT_NO_THROW(sinc::train_params_validate(tp));
 }
 
-// Settings under which each view of a clip is the whole clip from its first frame, unpaired: what
-// an augmentation changes in a view is then all that differs from it.
-static sinc::detail::SampleSettings whole_clip_settings() {
-  sinc::detail::SampleSettings plain;
-  plain.p_synthetic = 0.0;
-  plain.crop_from_start = true;
-  plain.max_crop_frames = 1000;
-  return plain;
-}
-
 // The amplitude augmentation changes the views of listed clips only (same length, another
 // swing), and a run without it draws as before.
-TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
-  sinc::Dataset data = tiny_dataset();
-  ASSERT_GE(data.clips.size(), 2u);
-  ASSERT_NE(data.clips[0].content, data.clips[1].content);
-  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
-  sinc::Labeler labeler(tiny_vectors());
-  const sinc::Normalizer none;
-  const sinc::detail::SampleSettings plain = whole_clip_settings();
+TEST_F(AugmentationTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
   sinc::detail::SampleSettings scaled = plain;
   scaled.amplitude = 1.5;
   scaled.amplitude_contents = {data.clips[0].content};
@@ -615,14 +609,7 @@ TEST_F(ModelTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {
 
 // A delayed start lengthens a listed clip's view only within its crop's slack: the clip's own
 // frames follow the held first pose whole, and a crop no longer than the clip is as before.
-TEST_F(ModelTest, DelayedStartHoldsTheFirstPoseWithinTheCropsSlack) {
-  sinc::Dataset data = tiny_dataset();
-  ASSERT_GE(data.clips.size(), 2u);
-  ASSERT_NE(data.clips[0].content, data.clips[1].content);
-  std::vector<const sinc::Clip*> clips = {&data.clips[0], &data.clips[1]};
-  sinc::Labeler labeler(tiny_vectors());
-  const sinc::Normalizer none;
-  const sinc::detail::SampleSettings plain = whole_clip_settings();
+TEST_F(AugmentationTest, DelayedStartHoldsTheFirstPoseWithinTheCropsSlack) {
   sinc::detail::SampleSettings late = plain;
   late.delay_start_seconds = 1.0;
   late.delay_start_contents = {data.clips[0].content};

@@ -171,7 +171,7 @@ Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames
     len = std::uniform_int_distribution<int>(lo, hi)(rng);
   }
   const int start = settings_.crop_from_start ? 0 : std::uniform_int_distribution<int>(0, frames - len)(rng);
-  // Scaled about the crop's own mean pose; clips without it draw nothing more (as above).
+  // Scaled from the crop's first pose; clips without it draw nothing more (as above).
   if (amplified_[index]) return random_amplitude(m.slice(start, start + len), rng);
   return m.slice(start, start + len);
 }
