@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Side by side: the figures of scripts/evaluate-candidate.sh folders, first folder the baseline.
+
+    scripts/compare-candidates.py docs/results/candidates/2026-12-21h OUT_A OUT_B ...
+
+Prints the headline figures per folder (coverage passes, everyday prompts, circle turn, "jog
+forward" curve, walk slip, trunk flips, TEMOS single / pairs / unseen, latency), then only the
+coverage rows and everyday prompts whose verdict differs between folders, with the figures that
+decide them (signature counts, recognition), so a candidate's gains and losses read at a glance.
+"""
+import argparse
+import json
+import os
+import re
+import sys
+
+
+def load(folder: str, name: str):
+    path = os.path.join(folder, name)
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def headline(folder: str) -> dict:
+    cov, day, gait = load(folder, "coverage.json"), load(folder, "everyday.json"), load(folder, "gait.json")
+    ev, flips = load(folder, "eval.json"), load(folder, "trunk-flips.json")
+    out = {}
+    if cov:
+        judged = [r for r in cov["rows"] if r["judged"]]
+        out["coverage"] = f"{sum(r['passes'] for r in judged)}/{len(judged)}"
+    if day:
+        out["everyday"] = f"{day['passed']}/{len(day['rows'])}"
+    if gait:
+        rows = gait["rows"]
+        out["circle"] = f"{rows['walk in a circle']['turn_deg']:.0f}°"
+        out["jog curve"] = f"{rows['jog forward']['turn_deg']:.1f}°"
+        out["walk slip"] = f"{rows['walk forward']['stance_slip']:.2f}"
+    if flips:
+        (entry,) = flips.values()
+        out["flips"] = f"{len(entry['flipped'])}/{entry['samples']}"
+    if ev:
+        scores = {s["set"]: s["temos_score"] for s in ev["sets"] if s.get("method", "sinc") == "sinc"}
+        out["TEMOS"] = " / ".join(f"{scores[k]:.3f}" for k in ("single", "pairs", "unseen") if k in scores)
+    latency = os.path.join(folder, "latency.txt")
+    if os.path.isfile(latency):
+        # the fast path's median for one sample, text to motion (sinc-bench-inference's first row)
+        m = re.search(r"text->motion\s+[0-9.]+ ms med\s+([0-9.]+) ms med", open(latency).read())
+        out["5 s sample"] = f"{m.group(1)} ms" if m else "?"
+    return out
+
+
+def coverage_verdicts(folder: str) -> dict:
+    cov = load(folder, "coverage.json")
+    if not cov:
+        return {}
+    verdicts = {}
+    for r in cov["rows"]:
+        if not r["judged"]:
+            continue
+        c = r["signature_counts"]
+        verdicts[r["content"]] = (r["passes"], f"{'pass' if r['passes'] else 'FAIL'} rec {c['reconstructed_kept']} "
+                                  f"gen {c['generated']} acc {r['accuracy_generated']:.2f}/{r['accuracy_real']:.2f}")
+    return verdicts
+
+
+def everyday_verdicts(folder: str) -> dict:
+    day = load(folder, "everyday.json")
+    if not day:
+        return {}
+    verdicts = {}
+    for r in day["rows"]:
+        detail = " ".join(f"{fam} {v['passes']}/{len(v['values'])}" for fam, v in r["families"].items())
+        verdicts[" + ".join(r["actions"])] = (r["passes"], f"{'pass' if r['passes'] else 'FAIL'} {detail}")
+    return verdicts
+
+
+def print_differences(title: str, per_folder: list, labels: list) -> None:
+    keys = sorted({k for v in per_folder for k in v})
+    differing = [k for k in keys if len({v.get(k, (None,))[0] for v in per_folder}) > 1]
+    print(f"\n{title}: {len(differing)} differ")
+    for k in differing:
+        print(f"  {k}")
+        for label, v in zip(labels, per_folder):
+            print(f"    {label:28s} {v.get(k, (None, '-'))[1]}")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("folders", nargs="+", help="evaluate-candidate.sh output folders; the first is the baseline")
+    args = ap.parse_args()
+    missing = [f for f in args.folders if not os.path.isdir(f)]
+    if missing:
+        print(f"compare-candidates: not a folder: {', '.join(missing)}", file=sys.stderr)
+        return 2
+    labels = [os.path.basename(os.path.normpath(f)) for f in args.folders]
+    heads = [headline(f) for f in args.folders]
+    columns = list(dict.fromkeys(k for h in heads for k in h))
+    print("| folder | " + " | ".join(columns) + " |")
+    print("|---" * (len(columns) + 1) + "|")
+    for label, h in zip(labels, heads):
+        print(f"| {label} | " + " | ".join(h.get(c, "-") for c in columns) + " |")
+    print_differences("coverage rows", [coverage_verdicts(f) for f in args.folders], labels)
+    print_differences("everyday prompts", [everyday_verdicts(f) for f in args.folders], labels)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
