@@ -9,7 +9,9 @@ of the representation alone (no text, no prior): about 1 s per clip on one core.
         [--contents lieDownFloor,kickLFront1Reps] [--split train|test|both] [--max-clips 8] [--json out.json]
 
 --speed S plays each real clip S times faster (slerped back to the model's rate) before both
-signatures: a probe of whether a clip's tempo is what the autoencoder misses.
+signatures: a probe of whether a clip's tempo is what the autoencoder misses. --delay S holds
+each clip's first pose S seconds before it (`sinc.delayed_start`, training's --delay-start): a
+probe of whether the autoencoder keeps an action that comes late.
 """
 import argparse
 import collections
@@ -33,6 +35,7 @@ def main() -> int:
     ap.add_argument("--max-clips", type=int, default=8, help="clips per content and split")
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--speed", type=float, default=1.0, help="play the real clips this many times faster")
+    ap.add_argument("--delay", type=float, default=0.0, help="hold each clip's first pose this many seconds first")
     ap.add_argument("--json", help="write the figures here")
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
@@ -56,6 +59,8 @@ def main() -> int:
                 m.fps *= args.speed  # the same frames over 1 / speed of the time
             if abs(m.fps - model.fps) > 1e-6:
                 m = sinc.resample(m, model.fps)
+            if args.delay > 0:
+                m = sinc.delayed_start(m, int(round(args.delay * model.fps)))
             m = m.slice(0, min(m.frames, int(round(args.seconds * model.fps))))
             real = coverage.signature(m, content)
             recon = coverage.signature(sinc.reconstruct(m, model), content)
@@ -77,7 +82,7 @@ def main() -> int:
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:
-            json.dump({"model": args.model or "default", "speed": args.speed, "rows": rows}, f, indent=1)
+            json.dump({"model": args.model or "default", "speed": args.speed, "delay": args.delay, "rows": rows}, f, indent=1)
     return 0
 
 

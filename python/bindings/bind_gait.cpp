@@ -1,7 +1,9 @@
 // Gait figures, the facing they use, foot-contact labels, foot lock and the training augmentations
-// (sinc/gait.h, sinc/foot_contact.h, sinc/locomotion_augment.h, sinc/mirror.h, sinc/amplitude.h).
+// (sinc/gait.h, sinc/foot_contact.h, sinc/locomotion_augment.h, sinc/mirror.h, sinc/amplitude.h,
+// sinc/delayed_start.h).
 #include "common.h"
 #include "sinc/amplitude.h"
+#include "sinc/delayed_start.h"
 #include "sinc/foot_contact.h"
 #include "sinc/mirror.h"
 #include "sinc/gait.h"
@@ -102,6 +104,12 @@ void bind_gait(py::module_& mod) {
      "The motion with each body group's swing from its first pose scaled (scales: legs, trunk, left\n"
      "arm, right arm; 1 keeps it), the lowest joint of each frame kept at its height: the views\n"
      "training's --amplitude makes.");
+  mod.def("delayed_start", [](const sinc::Motion& m, int frames) {
+    py::gil_scoped_release release;
+    return sinc::delayed_start(m, frames);
+  }, py::arg("motion"), py::arg("frames"),
+     "The motion with its first frame (pose and root) held `frames` times before it: the views\n"
+     "training's --delay-start makes.");
   mod.def("mirrored_text", &sinc::mirrored_text, py::arg("text"), "The sentence with 'left' and 'right' swapped.");
   mod.def("looped_gait", [](const sinc::Motion& m, double seconds, double min_cycle_seconds) {
     py::gil_scoped_release release;

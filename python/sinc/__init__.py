@@ -19,7 +19,7 @@ from ._native import (  # noqa: E402,F401
     join_actions, gerund, gerund_phrase, armature_rest_heads, armature_bone_lengths, armature_channels,
     motion_from_armature_channels, mannequin_mesh, log_to_python, axis_angle_to_matrix, axis_angle_to_quat,
     quat_to_axis_angle, gait_figures, facing_headings, foot_contact_labels, foot_lock, looped_gait, bent_onto_circle, straightened, mirrored, mirrored_text,
-    amplitude_scaled, dataset_clips,
+    amplitude_scaled, delayed_start, dataset_clips,
 )
 from .api import (  # noqa: E402,F401
     SincWarning, PART_NAMES, JOINT_NAMES, METHODS, load, load_npz, load_bvh, load_amc, label_parts, involved_parts,

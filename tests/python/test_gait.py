@@ -180,6 +180,29 @@ def test_amplitude_scaled_real_throws_swing_wider_and_keep_their_feet_on_the_flo
         sinc.amplitude_scaled(clips[0]["motion"], [1, 1, 0, 1])
 
 
+def test_delayed_start_real_throws_peak_later_by_the_hold(tmp_path):
+    """--delay-start trains on views that hold the first pose before the action: a real throw held
+    1 s has its fastest wrist frame 20 frames (at 20 fps) later, the same speed, and the held
+    frames are the first pose and root; a negative hold is refused by name."""
+    from sinc import coverage
+    data = _hdm05_data(tmp_path)
+    clips = sinc.dataset_clips(data, split="train", contents=["throwBasketball"])[:3]
+    assert clips
+    for c in clips:
+        m = c["motion"]
+        hold = int(round(m.fps))
+        late = sinc.delayed_start(m, hold)
+        assert late.frames == m.frames + hold
+        np.testing.assert_array_equal(late.poses[:hold + 1], np.repeat(m.poses[:1], hold + 1, axis=0))
+        np.testing.assert_array_equal(late.trans[hold:], m.trans)
+        speed = lambda x: np.linalg.norm(np.diff(coverage.positions(x)[:, 20:22], axis=0), axis=-1).max(axis=1)
+        assert int(np.argmax(speed(late))) == int(np.argmax(speed(m))) + hold, c["id"]
+        assert abs(coverage.wrist_peak_speed(coverage.positions(late), late.fps)
+                   - coverage.wrist_peak_speed(coverage.positions(m), m.fps)) < 1e-6
+    with pytest.raises(sinc.SincError, match="delay"):
+        sinc.delayed_start(clips[0]["motion"], -1)
+
+
 def _windows(m, seconds=2.5):
     n = int(round(seconds * m.fps))
     return [m.slice(k, k + n) for k in range(0, m.frames - n + 1, n)]
