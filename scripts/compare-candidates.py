@@ -51,29 +51,23 @@ def headline(folder: str) -> dict:
     return out
 
 
+def verdict(passes: bool, detail: str) -> tuple:
+    return passes, f"{'pass' if passes else 'FAIL'} {detail}"
+
+
 def coverage_verdicts(folder: str) -> dict:
-    cov = load(folder, "coverage.json")
-    if not cov:
-        return {}
-    verdicts = {}
-    for r in cov["rows"]:
-        if not r["judged"]:
-            continue
-        c = r["signature_counts"]
-        verdicts[r["content"]] = (r["passes"], f"{'pass' if r['passes'] else 'FAIL'} rec {c['reconstructed_kept']} "
-                                  f"gen {c['generated']} acc {r['accuracy_generated']:.2f}/{r['accuracy_real']:.2f}")
-    return verdicts
+    cov = load(folder, "coverage.json") or {"rows": []}
+    return {r["content"]: verdict(r["passes"], f"rec {r['signature_counts']['reconstructed_kept']} "
+                                  f"gen {r['signature_counts']['generated']} "
+                                  f"acc {r['accuracy_generated']:.2f}/{r['accuracy_real']:.2f}")
+            for r in cov["rows"] if r["judged"]}
 
 
 def everyday_verdicts(folder: str) -> dict:
-    day = load(folder, "everyday.json")
-    if not day:
-        return {}
-    verdicts = {}
-    for r in day["rows"]:
-        detail = " ".join(f"{fam} {v['passes']}/{len(v['values'])}" for fam, v in r["families"].items())
-        verdicts[" + ".join(r["actions"])] = (r["passes"], f"{'pass' if r['passes'] else 'FAIL'} {detail}")
-    return verdicts
+    day = load(folder, "everyday.json") or {"rows": []}
+    return {" + ".join(r["actions"]): verdict(r["passes"], " ".join(f"{fam} {v['passes']}/{len(v['values'])}"
+                                                                   for fam, v in r["families"].items()))
+            for r in day["rows"]}
 
 
 def print_differences(title: str, per_folder: list, labels: list) -> None:
