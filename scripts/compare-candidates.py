@@ -15,17 +15,25 @@ import re
 import sys
 
 
-def load(folder: str, name: str):
-    path = os.path.join(folder, name)
-    if not os.path.isfile(path):
-        return None
-    with open(path) as f:
-        return json.load(f)
+FILES = {"coverage": "coverage.json", "everyday": "everyday.json", "gait": "gait.json", "eval": "eval.json",
+         "flips": "trunk-flips.json", "latency": "latency.txt"}
 
 
-def headline(folder: str) -> dict:
-    cov, day, gait = load(folder, "coverage.json"), load(folder, "everyday.json"), load(folder, "gait.json")
-    ev, flips = load(folder, "eval.json"), load(folder, "trunk-flips.json")
+def load(folder: str) -> dict:
+    """The folder's result files, each read once (JSON parsed, latency as text); absent ones None."""
+    out = {}
+    for key, name in FILES.items():
+        path = os.path.join(folder, name)
+        if not os.path.isfile(path):
+            out[key] = None
+            continue
+        with open(path) as f:
+            out[key] = f.read() if name.endswith(".txt") else json.load(f)
+    return out
+
+
+def headline(res: dict) -> dict:
+    cov, day, gait, ev, flips = res["coverage"], res["everyday"], res["gait"], res["eval"], res["flips"]
     out = {}
     if cov:
         judged = [r for r in cov["rows"] if r["judged"]]
@@ -43,10 +51,9 @@ def headline(folder: str) -> dict:
     if ev:
         scores = {s["set"]: s["temos_score"] for s in ev["sets"] if s.get("method", "sinc") == "sinc"}
         out["TEMOS"] = " / ".join(f"{scores[k]:.3f}" for k in ("single", "pairs", "unseen") if k in scores)
-    latency = os.path.join(folder, "latency.txt")
-    if os.path.isfile(latency):
+    if res["latency"] is not None:
         # the fast path's median for one sample, text to motion (sinc-bench-inference's first row)
-        m = re.search(r"text->motion\s+[0-9.]+ ms med\s+([0-9.]+) ms med", open(latency).read())
+        m = re.search(r"text->motion\s+[0-9.]+ ms med\s+([0-9.]+) ms med", res["latency"])
         out["5 s sample"] = f"{m.group(1)} ms" if m else "?"
     return out
 
@@ -55,16 +62,16 @@ def verdict(passes: bool, detail: str) -> tuple:
     return passes, f"{'pass' if passes else 'FAIL'} {detail}"
 
 
-def coverage_verdicts(folder: str) -> dict:
-    cov = load(folder, "coverage.json") or {"rows": []}
+def coverage_verdicts(res: dict) -> dict:
+    cov = res["coverage"] or {"rows": []}
     return {r["content"]: verdict(r["passes"], f"rec {r['signature_counts']['reconstructed_kept']} "
                                   f"gen {r['signature_counts']['generated']} "
                                   f"acc {r['accuracy_generated']:.2f}/{r['accuracy_real']:.2f}")
             for r in cov["rows"] if r["judged"]}
 
 
-def everyday_verdicts(folder: str) -> dict:
-    day = load(folder, "everyday.json") or {"rows": []}
+def everyday_verdicts(res: dict) -> dict:
+    day = res["everyday"] or {"rows": []}
     return {" + ".join(r["actions"]): verdict(r["passes"], " ".join(f"{fam} {v['passes']}/{len(v['values'])}"
                                                                    for fam, v in r["families"].items()))
             for r in day["rows"]}
@@ -89,14 +96,15 @@ def main() -> int:
         print(f"compare-candidates: not a folder: {', '.join(missing)}", file=sys.stderr)
         return 2
     labels = [os.path.basename(os.path.normpath(f)) for f in args.folders]
-    heads = [headline(f) for f in args.folders]
+    results = [load(f) for f in args.folders]
+    heads = [headline(r) for r in results]
     columns = list(dict.fromkeys(k for h in heads for k in h))
     print("| folder | " + " | ".join(columns) + " |")
     print("|---" * (len(columns) + 1) + "|")
     for label, h in zip(labels, heads):
         print(f"| {label} | " + " | ".join(h.get(c, "-") for c in columns) + " |")
-    print_differences("coverage rows", [coverage_verdicts(f) for f in args.folders], labels)
-    print_differences("everyday prompts", [everyday_verdicts(f) for f in args.folders], labels)
+    print_differences("coverage rows", [coverage_verdicts(r) for r in results], labels)
+    print_differences("everyday prompts", [everyday_verdicts(r) for r in results], labels)
     return 0
 
 

@@ -195,7 +195,8 @@ def test_delayed_start_real_throws_peak_later_by_the_hold(tmp_path):
         assert late.frames == m.frames + hold
         np.testing.assert_array_equal(late.poses[:hold + 1], np.repeat(m.poses[:1], hold + 1, axis=0))
         np.testing.assert_array_equal(late.trans[hold:], m.trans)
-        speed = lambda x: np.linalg.norm(np.diff(coverage.positions(x)[:, 20:22], axis=0), axis=-1).max(axis=1)
+        wrists = [coverage.L_WRIST, coverage.R_WRIST]
+        speed = lambda x: np.linalg.norm(np.diff(coverage.positions(x)[:, wrists], axis=0), axis=-1).max(axis=1)
         assert int(np.argmax(speed(late))) == int(np.argmax(speed(m))) + hold, c["id"]
         assert abs(coverage.wrist_peak_speed(coverage.positions(late), late.fps)
                    - coverage.wrist_peak_speed(coverage.positions(m), m.fps)) < 1e-6
