@@ -94,6 +94,12 @@ def pelvis_rise(p, fps):
     return float(np.median(tail) - p[:3, PELVIS, 2].mean())
 
 
+def hand_floor_gap(p, fps):
+    """The lowest either wrist gets above the floor (m): a hand reaches the floor, whether the
+    body squats or bends at the waist to get it there."""
+    return float(p[:, [L_WRIST, R_WRIST], 2].min() - _floor(p))
+
+
 def head_below_pelvis(p, fps):
     """The deepest the head gets below the pelvis (m; > 0 when upside down at some frame)."""
     return float((p[:, PELVIS, 2] - p[:, HEAD, 2]).max())
@@ -176,6 +182,7 @@ SIGNATURES = {s.family: s for s in [
     Signature("kick", "highest ankle above the floor, m", foot_peak, 0.40),
     Signature("lie", "pelvis above the floor over the last fifth, m", pelvis_end_height, 0.40, above=False),
     Signature("low", "pelvis drop below its start, m", pelvis_drop, 0.15),
+    Signature("floor_reach", "lowest wrist above the floor, m", hand_floor_gap, 0.35, above=False),
     Signature("fast_wrist", "fastest wrist, m/s", wrist_peak_speed, 2.0),
     Signature("bow", "head drop relative to the pelvis, m", head_drop, 0.12),
     Signature("dance", "mean wrist and ankle speed, m/s", limb_speed, 0.4),
@@ -197,7 +204,11 @@ FAMILY = {
     "hopBothLegs1hops": "airborne", "hop": "airborne", "jump": "airborne", "jump-across": "airborne",
     "kickLFront1Reps": "kick", "kick": "kick",
     "lieDownFloor": "lie",
-    "squat1Reps": "low", "sit": "low", "depositFloorR": "low",
+    "squat1Reps": "low",
+    # HDM05's actors put the object down squatting (pelvis 0.3-0.6 m lower) or bent at the waist
+    # (0.05-0.1 m): the hand at the floor is what all 30 real clips share (wrist 0.28 m or lower;
+    # squats 0.32 m or higher, standing actions 0.5 m or higher).
+    "depositFloorR": "floor_reach",
     "throwBasketball": "fast_wrist", "punch": "fast_wrist", "box": "fast_wrist", "slash": "fast_wrist",
     "bow": "bow",
     "dance-long": "dance", "dance-short": "dance", "dance": "dance",

@@ -40,11 +40,12 @@ def test_signatures_pass_on_real_clips_of_their_family_and_fail_on_others(real_c
         assert sum(passed) >= 0.55 * len(passed), (content, family, sum(passed), len(passed))
         checked += 1
     assert checked >= 8
-    # ... and they tell families apart: real squats do not lie, real kicks do not leave the floor
-    # with both feet, real lie-downs do not kick.
+    # ... and they tell families apart: real squats do not lie or put a hand on the floor, real
+    # kicks do not leave the floor with both feet, real lie-downs do not kick.
     sig = coverage.SIGNATURES
     for content, family in [("squat1Reps", "lie"), ("kickLFront1Reps", "airborne"), ("lieDownFloor", "kick"),
-                            ("squat1Reps", "fast_wrist")]:
+                            ("squat1Reps", "fast_wrist"), ("squat1Reps", "floor_reach"),
+                            ("throwBasketball", "floor_reach")]:
         motions = real_clips[content]
         rate = sum(sig[family].passes(sig[family].measure(coverage.positions(m), m.fps)) for m in motions) / len(motions)
         assert rate < 0.2, (content, family, rate)
