@@ -86,6 +86,14 @@ void add_epoch_options(CLI::App& app, Params& p, std::string& exclude_pairs_file
   app.add_option("--loop-gaits", p.loop_gaits_seconds, "SECONDS: + short runs extended by their own gait cycle");
   app.add_flag("--straight-jogs", p.straight_jogs, "+ HDM05's circling jogs straightened (content 'jog')");
   app.add_option("--max-crop-seconds", p.max_crop_seconds, "S: longest crop")->capture_default_str();
+  app.add_option("--delay-start", p.delay_start_seconds,
+                 "S: a view shorter than its crop holds its first pose up to S seconds first (0: off)")
+      ->capture_default_str();
+  add_list(app, "--delay-start-contents", p.delay_start_contents, "LABEL,... the clips --delay-start applies to (all)");
+  app.add_option("--hold-end", p.hold_end_seconds,
+                 "S: a view shorter than its crop holds its last pose up to S seconds after, in the slack the delay left (0: off)")
+      ->capture_default_str();
+  add_list(app, "--hold-end-contents", p.hold_end_contents, "LABEL,... the clips --hold-end applies to (all)");
   app.add_option("--max-minutes", p.max_minutes, "M (0: no limit)");
   app.add_option("--seed", p.seed, "S")->capture_default_str();
   add_parallel_options(app, p.parallel);

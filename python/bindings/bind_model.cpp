@@ -215,6 +215,8 @@ void bind_model(py::module_& mod) {
       .def_readwrite("amplitude_contents", &sinc::TrainParams::amplitude_contents)
       .def_readwrite("delay_start_seconds", &sinc::TrainParams::delay_start_seconds)
       .def_readwrite("delay_start_contents", &sinc::TrainParams::delay_start_contents)
+      .def_readwrite("hold_end_seconds", &sinc::TrainParams::hold_end_seconds)
+      .def_readwrite("hold_end_contents", &sinc::TrainParams::hold_end_contents)
       .def_readwrite("loop_gaits_seconds", &sinc::TrainParams::loop_gaits_seconds)
       .def_readwrite("straight_jogs", &sinc::TrainParams::straight_jogs)
       .def("validate", &sinc::train_params_validate, "Raises SincError naming the first field out of range.");

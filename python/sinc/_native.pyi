@@ -192,6 +192,14 @@ class TrainParams:
     parallel: ParallelParams
     augment_locomotion: bool
     mirror: bool
+    time_warp: float
+    time_warp_contents: list[str]
+    amplitude: float
+    amplitude_contents: list[str]
+    delay_start_seconds: float
+    delay_start_contents: list[str]
+    hold_end_seconds: float
+    hold_end_contents: list[str]
     loop_gaits_seconds: float
     straight_jogs: bool
     def __init__(self) -> None: ...

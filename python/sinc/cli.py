@@ -301,6 +301,8 @@ TRAIN_OPTIONS = [
     ("--amplitude-contents", "amplitude_contents", "list", "the content labels --amplitude applies to (default: all)"),
     ("--delay-start", "delay_start_seconds", "float", "a view shorter than its crop holds its first pose up to S seconds first (0: off)"),
     ("--delay-start-contents", "delay_start_contents", "list", "the content labels --delay-start applies to (default: all)"),
+    ("--hold-end", "hold_end_seconds", "float", "a view shorter than its crop holds its last pose up to S seconds after, in the slack the delay left (0: off)"),
+    ("--hold-end-contents", "hold_end_contents", "list", "the content labels --hold-end applies to (default: all)"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
     ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),

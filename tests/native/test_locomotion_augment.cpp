@@ -112,6 +112,8 @@ TEST(LocomotionAugment, StraightenedCircleGoesStraightWithTheSameGait) {
   EXPECT_EQ(made[0].id, "j#straight");
   EXPECT_EQ(std::count(made[0].texts.begin(), made[0].texts.end(), "jog forward"), 0);
   EXPECT_TRUE(is_loopable_gait("jog"));
+  EXPECT_TRUE(is_loopable_gait("sneak2StepsLStart"));
+  EXPECT_FALSE(is_loopable_gait("walk-turn-left"));
   EXPECT_EQ(straightened(Motion(1, 20.0)).frames(), 1);
 }
 

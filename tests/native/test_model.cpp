@@ -641,6 +641,47 @@ TEST_F(AugmentationTest, DelayedStartHoldsTheFirstPoseWithinTheCropsSlack) {
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
+// A held end follows a listed clip's own frames with its last pose, within the slack the delayed
+// start left: the view never outgrows its crop, and the clip plays whole before the hold.
+TEST_F(AugmentationTest, HeldEndHoldsTheLastPoseInTheSlackTheDelayedStartLeft) {
+  sinc::detail::SampleSettings held = plain;
+  held.hold_end_seconds = 1.0;
+  held.hold_end_contents = {data.clips[0].content};
+  sinc::detail::SampleSettings both = held;
+  both.delay_start_seconds = 1.0;
+  both.delay_start_contents = held.hold_end_contents;
+  sinc::detail::SampleMaker plain_maker(clips, plain, labeler), held_maker(clips, held, labeler),
+      both_maker(clips, both, labeler);
+  const int frames = sinc::at_fps(data.clips[0].motion, held.fps).frames();
+  const int crop = frames + 15;  // 15 frames of slack, less than 20 frames of either
+  const auto original = sinc::motion_to_features(sinc::at_fps(data.clips[0].motion, held.fps));
+  const size_t channels = sinc::kFeatureDim;
+  int lengthened = 0, both_lengthened = 0;
+  for (uint64_t seed = 0; seed < 30; ++seed) {
+    std::mt19937_64 a(seed);
+    const auto view = held_maker.make(0, a, none, crop);
+    ASSERT_GE(view.frames, frames);
+    ASSERT_LE(view.frames, crop);
+    lengthened += view.frames > frames;
+    // The clip's own frames come first, as they are (but the last, whose velocities may meet the hold).
+    for (size_t k = 0; k + channels < original.size(); ++k) ASSERT_NEAR(view.features[k], original[k], 1e-5) << seed;
+    std::mt19937_64 b(seed);
+    const auto view2 = both_maker.make(0, b, none, crop);
+    ASSERT_GE(view2.frames, frames);
+    ASSERT_LE(view2.frames, crop);
+    both_lengthened += view2.frames > frames;
+    std::mt19937_64 c(seed), d(seed);
+    EXPECT_EQ(held_maker.make(0, c, none, frames).features, plain_maker.make(0, d, none, frames).features);
+    std::mt19937_64 e(seed), f(seed);
+    EXPECT_EQ(held_maker.make(1, e, none, 1000).features, plain_maker.make(1, f, none, 1000).features);
+  }
+  EXPECT_GT(lengthened, 20);
+  EXPECT_GT(both_lengthened, 20);
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.hold_end_seconds = -1;
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+}
+
 TEST(TrainingClips, MirroringAddsACopyOfEveryClipAndHoldsOutTheMirroredPairs) {
   std::vector<sinc::Clip> storage(2);
   storage[0].content = "kickLFront1Reps";

@@ -142,7 +142,8 @@ def test_sinc_train_passes_its_options_to_the_trainer(tmp_path):
             "--focus", "kickLFront1Reps:2", "--content-floor", "3", "--geometric-weight", "0.25",
             "--learning-rate", "0.0001", "--time-warp", "1.2", "--time-warp-contents", "kickLFront1Reps",
             "--amplitude", "1.25", "--amplitude-contents", "kickLFront1Reps",
-            "--delay-start", "1.5", "--delay-start-contents", "kickLFront1Reps", "--quiet")
+            "--delay-start", "1.5", "--delay-start-contents", "kickLFront1Reps",
+            "--hold-end", "2", "--hold-end-contents", "kickLFront1Reps,squat1Reps", "--quiet")
     assert r.returncode == 0, r.stderr
     config = next(json.loads(line) for line in open(out / "train.jsonl") if '"config"' in line)
     assert config["focus_contents"] == ["kickLFront1Reps:2"] and config["content_floor"] == 3
@@ -150,6 +151,7 @@ def test_sinc_train_passes_its_options_to_the_trainer(tmp_path):
     assert config["time_warp"] == 1.2 and config["time_warp_contents"] == ["kickLFront1Reps"]
     assert config["amplitude"] == 1.25 and config["amplitude_contents"] == ["kickLFront1Reps"]
     assert config["delay_start_seconds"] == 1.5 and config["delay_start_contents"] == ["kickLFront1Reps"]
+    assert config["hold_end_seconds"] == 2 and config["hold_end_contents"] == ["kickLFront1Reps", "squat1Reps"]
     resume = [json.loads(line) for line in open(out / "train.jsonl") if '"resume"' in line]
     assert resume == []
     r = run("train", "--data", str(data), "--out", str(out), "--content-floor", "-1", "--quiet")

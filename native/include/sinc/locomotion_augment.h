@@ -54,7 +54,8 @@ GaitCycle best_gait_cycle(const Motion& m, double min_cycle_seconds = kMinGaitCy
 Motion looped_gait(const Motion& m, const GaitCycle& cycle, double seconds);
 
 // Contents whose clips looped_gaits() extends: steady gaits (runs, dashes, HDM05's circling jog
-// and its straightened copy "jog", walks forwards and sideways).
+// and its straightened copy "jog", walks forwards and sideways, and sneaking: HDM05's sneaks are
+// two steps, 1.8-2.6 s, and 5 s of "sneak forward" took them and stopped, 0.1-0.2 m/s).
 bool is_loopable_gait(const std::string& content);
 // For every clip of a loopable gait shorter than `seconds` whose best cycle's seam is under
 // max_seam_m: the clip extended by looped_gait (id + "#loop", same texts, content and split).

@@ -205,6 +205,11 @@ struct TrainParams {
   // autoencoder lost the late ones, train clips too.
   double delay_start_seconds = 0.0;
   std::vector<std::string> delay_start_contents;
+  // Held end: the same for the clip's last pose held after it plays, within what of the slack the
+  // delayed start left (0 = off): Quaternius' one "sit down" lasts 1.3 s, and 5 s of it asked for
+  // sat down and rose halfway again.
+  double hold_end_seconds = 0.0;
+  std::vector<std::string> hold_end_contents;
   // Runs, dashes, jogs and walks shorter than this are also seen extended to it by repeating their
   // own best-matching gait cycle (sinc/locomotion_augment.h, looped_gaits); 0 = off.
   double loop_gaits_seconds = 0.0;
@@ -267,6 +272,12 @@ struct PriorTrainParams {
   bool mirror = false;                 // as TrainParams::mirror
   double loop_gaits_seconds = 0.0;     // as TrainParams::loop_gaits_seconds
   bool straight_jogs = false;          // as TrainParams::straight_jogs
+  // As the TrainParams fields of the same names: the prior is conditioned on the length asked for,
+  // and without them it never saw a 1.3 s "sit down" at 5 s.
+  double delay_start_seconds = 0.0;
+  std::vector<std::string> delay_start_contents;
+  double hold_end_seconds = 0.0;
+  std::vector<std::string> hold_end_contents;
   uint64_t seed = 0;
   ParallelParams parallel;             // data-parallel ranks (batch_size per rank), as TrainParams
 };

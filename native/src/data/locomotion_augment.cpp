@@ -231,7 +231,7 @@ bool is_loopable_gait(const std::string& content) {
   // (a turn is not a cycle: looped, it would spiral)
   return content == "run" || content == "dash" || content == "jogLeftCircle4StepsRstart" || content == "jog" ||
          content == "walk" ||
-         content == "walk-left" || content == "walk-right";
+         content == "walk-left" || content == "walk-right" || content == "sneak2StepsLStart";
 }
 
 std::vector<Clip> looped_gaits(const std::vector<const Clip*>& clips, double seconds, double max_seam_m) {

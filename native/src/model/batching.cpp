@@ -100,6 +100,7 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
     warped_.push_back(settings.time_warp > 1.0 && listed(settings.time_warp_contents));
     amplified_.push_back(settings.amplitude > 1.0 && listed(settings.amplitude_contents));
     delayed_.push_back(settings.delay_start_seconds > 0.0 && listed(settings.delay_start_contents));
+    held_.push_back(settings.hold_end_seconds > 0.0 && listed(settings.hold_end_contents));
   }
   const int n = size();
   partners_.resize(n);
@@ -151,14 +152,21 @@ Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames
   // Unwarped clips draw nothing here, so their samples (and a run without the warp) stay as before.
   Motion warped;
   const Motion* view = warped_[index] ? &(warped = random_speed(index, rng)) : &motions_[index];
-  // A delayed start fills only the slack of a crop longer than the clip, so it never cuts the
-  // action off more than the crop already does.
-  Motion delayed;
+  // A delayed start and a held end fill only the slack of a crop longer than the clip, so they
+  // never cut the action off more than the crop already does; the end takes what the start left.
+  // Clips with neither draw nothing here (as above).
+  auto draw_hold = [&](double seconds) {
+    const int most = std::min(crop_frames - view->frames(), static_cast<int>(std::lround(seconds * settings_.fps)));
+    return std::uniform_int_distribution<int>(0, most)(rng);
+  };
+  Motion delayed, held;
   if (delayed_[index] && crop_frames > view->frames()) {
-    const int most = std::min(crop_frames - view->frames(),
-                              static_cast<int>(std::lround(settings_.delay_start_seconds * settings_.fps)));
-    const int hold = std::uniform_int_distribution<int>(0, most)(rng);
+    const int hold = draw_hold(settings_.delay_start_seconds);
     if (hold > 0) view = &(delayed = delayed_start(*view, hold));
+  }
+  if (held_[index] && crop_frames > view->frames()) {
+    const int hold = draw_hold(settings_.hold_end_seconds);
+    if (hold > 0) view = &(held = held_end(*view, hold));
   }
   const Motion& m = *view;
   const int frames = m.frames();

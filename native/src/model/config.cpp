@@ -196,6 +196,7 @@ void train_params_validate(const TrainParams& p) {
   check_range("time_warp", p.time_warp, 1, 2);
   check_range("amplitude", p.amplitude, 1, 2);
   check_range("delay_start_seconds", p.delay_start_seconds, 0, 10);
+  check_range("hold_end_seconds", p.hold_end_seconds, 0, 10);
   parallel_params_validate(p.parallel);
   // The geometric losses' weights: each in [0, 100] (NaN fails too).
   auto check_weight = [](const char* name, double w) {

@@ -93,6 +93,8 @@ void validate_params(const PriorTrainParams& p) {
   check(p.focus_repeat >= 1 && p.focus_repeat <= 100, "train_latent_prior: focus_repeat must be in [1, 100]");
   check(p.content_floor >= 0 && p.content_floor <= 100000, "train_latent_prior: content_floor must be in [0, 100000]");
   check(p.loop_gaits_seconds >= 0 && p.loop_gaits_seconds <= 60, "train_latent_prior: loop_gaits_seconds must be in [0, 60]");
+  check(p.delay_start_seconds >= 0 && p.delay_start_seconds <= 10, "train_latent_prior: delay_start_seconds must be in [0, 10]");
+  check(p.hold_end_seconds >= 0 && p.hold_end_seconds <= 10, "train_latent_prior: hold_end_seconds must be in [0, 10]");
   parallel_params_validate(p.parallel);
 }
 }  // namespace
@@ -122,6 +124,10 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   settings.crop_from_start = p.crop_from_start;
   settings.exclude_pairs = detail::with_mirrored_pairs(p.exclude_pairs, p.mirror);
   settings.root_velocity = config.root_velocity;  // the VAE's own feature frame
+  settings.delay_start_seconds = p.delay_start_seconds;
+  settings.delay_start_contents = detail::with_mirrored_focus(p.delay_start_contents, p.mirror);
+  settings.hold_end_seconds = p.hold_end_seconds;
+  settings.hold_end_contents = detail::with_mirrored_focus(p.hold_end_contents, p.mirror);
   Labeler labeler(impl.vectors);
   auto train_clips = data.split("train");
   const auto val_clips = data.split("val");
@@ -144,7 +150,9 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
       {"max_crop_seconds", p.max_crop_seconds}, {"crop_from_start", p.crop_from_start}, {"p_synthetic", p.p_synthetic},
       {"random_compose", p.random_compose}, {"focus_contents", p.focus_contents}, {"focus_repeat", p.focus_repeat},
       {"content_floor", p.content_floor}, {"augment_locomotion", p.augment_locomotion}, {"mirror", p.mirror},
-      {"loop_gaits_seconds", p.loop_gaits_seconds}, {"straight_jogs", p.straight_jogs}, {"world_size", world},
+      {"loop_gaits_seconds", p.loop_gaits_seconds}, {"straight_jogs", p.straight_jogs},
+      {"delay_start_seconds", p.delay_start_seconds}, {"delay_start_contents", p.delay_start_contents},
+      {"hold_end_seconds", p.hold_end_seconds}, {"hold_end_contents", p.hold_end_contents}, {"world_size", world},
       {"seed", p.seed}};
   if (group) {
     group->check_same("prior training flags", detail::text_hash(flags.dump()));

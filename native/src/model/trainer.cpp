@@ -237,6 +237,8 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   train_settings.amplitude_contents = detail::with_mirrored_focus(params.amplitude_contents, params.mirror);
   train_settings.delay_start_seconds = params.delay_start_seconds;
   train_settings.delay_start_contents = detail::with_mirrored_focus(params.delay_start_contents, params.mirror);
+  train_settings.hold_end_seconds = params.hold_end_seconds;
+  train_settings.hold_end_contents = detail::with_mirrored_focus(params.hold_end_contents, params.mirror);
   detail::SampleMaker train_set(train_clips, train_settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);
@@ -308,6 +310,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"time_warp", params.time_warp}, {"time_warp_contents", params.time_warp_contents},
       {"amplitude", params.amplitude}, {"amplitude_contents", params.amplitude_contents},
       {"delay_start_seconds", params.delay_start_seconds}, {"delay_start_contents", params.delay_start_contents},
+      {"hold_end_seconds", params.hold_end_seconds}, {"hold_end_contents", params.hold_end_contents},
       {"loop_gaits_seconds", params.loop_gaits_seconds},
       {"straight_jogs", params.straight_jogs}, {"normalizer_on_contents", params.normalizer_on_contents},
       {"hard_frame_gamma", params.hard_frame_gamma}, {"batch_size", params.batch_size},

@@ -27,6 +27,8 @@ struct SampleSettings {
   std::vector<std::string> amplitude_contents;  // empty: every clip
   double delay_start_seconds = 0.0;             // TrainParams::delay_start_seconds (0 = off)
   std::vector<std::string> delay_start_contents;  // empty: every clip
+  double hold_end_seconds = 0.0;                // TrainParams::hold_end_seconds (0 = off)
+  std::vector<std::string> hold_end_contents;   // empty: every clip
 };
 
 class SampleMaker {
@@ -55,6 +57,7 @@ class SampleMaker {
   std::vector<char> warped_;                    // clips whose views are time-warped
   std::vector<char> amplified_;                 // clips whose views are amplitude-scaled
   std::vector<char> delayed_;                   // clips whose views may start late
+  std::vector<char> held_;                      // clips whose views may hold their last pose
   SampleSettings settings_;
 };
 

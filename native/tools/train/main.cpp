@@ -81,10 +81,6 @@ int main(int argc, char** argv) {
                  "A: each view's body groups swing by a factor in [1/A, A] away from their first pose (1: off)")
       ->capture_default_str();
   sinc_tools::add_list(app, "--amplitude-contents", params.amplitude_contents, "LABEL,... the clips --amplitude applies to (all)");
-  app.add_option("--delay-start", params.delay_start_seconds,
-                 "S: a view shorter than its crop holds its first pose up to S seconds first (0: off)")
-      ->capture_default_str();
-  sinc_tools::add_list(app, "--delay-start-contents", params.delay_start_contents, "LABEL,... the clips --delay-start applies to (all)");
   app.add_option("--learning-rate", params.learning_rate, "LR")->capture_default_str();
   app.add_option("--checkpoint-minutes", params.checkpoint_minutes, "M between checkpoints")->capture_default_str();
   app.add_option("--log-every", params.log_every_steps, "N: a train.jsonl line every N steps")->capture_default_str();
