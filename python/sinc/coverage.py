@@ -207,7 +207,7 @@ FAMILY = {
     "squat1Reps": "low",
     # HDM05's actors put the object down squatting (pelvis 0.3-0.6 m lower) or bent at the waist
     # (0.05-0.1 m): the hand at the floor is what all 30 real clips share (wrist 0.28 m or lower;
-    # squats 0.32 m or higher, standing actions 0.5 m or higher).
+    # squats 0.32 m or higher; walks, waves, throws, kicks, HDM05's hops, bows 0.5 m or higher).
     "depositFloorR": "floor_reach",
     "throwBasketball": "fast_wrist", "punch": "fast_wrist", "box": "fast_wrist", "slash": "fast_wrist",
     "bow": "bow",
