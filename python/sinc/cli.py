@@ -296,7 +296,7 @@ TRAIN_OPTIONS = [
     ("--augment-locomotion", "augment_locomotion", "flag", "walks backwards and in circles made from the walks"),
     ("--mirror", "mirror", "flag", "a left-right mirrored copy of every clip (texts, content and parts swapped)"),
     ("--time-warp", "time_warp", "float", "each view of a clip plays at a speed in [1/R, R] (1: off)"),
-    ("--time-warp-contents", "time_warp_contents", "list", "the content labels --time-warp applies to (default: all)"),
+    ("--time-warp-contents", "time_warp_contents", "list", "the content labels --time-warp applies to (default: all); LABEL:R gives one its own reach R"),
     ("--amplitude", "amplitude", "float", "each view's body groups swing by a factor in [1/A, A] away from their first pose (1: off)"),
     ("--amplitude-contents", "amplitude_contents", "list", "the content labels --amplitude applies to (default: all)"),
     ("--delay-start", "delay_start_seconds", "float", "a view shorter than its crop holds its first pose up to S seconds first (0: off)"),

@@ -583,6 +583,31 @@ TEST_F(AugmentationTest, TimeWarpPlaysListedClipsFasterOrSlowerAndLeavesTheOther
   EXPECT_NO_THROW(sinc::train_params_validate(tp));
 }
 
+// "content:R" gives one content its own reach: its views stretch up to R even with --time-warp
+// off, a bare entry takes --time-warp, an unlisted content none; a malformed reach is refused.
+TEST_F(AugmentationTest, TimeWarpEntryWithItsOwnReachWarpsThatContentAsFar) {
+  using sinc::detail::time_warp_reach;
+  EXPECT_EQ(time_warp_reach({"bow:2", "kick"}, "bow", 1.3), 2.0);
+  EXPECT_EQ(time_warp_reach({"bow:2", "kick"}, "kick", 1.3), 1.3);
+  EXPECT_EQ(time_warp_reach({"bow:2", "kick"}, "walk", 1.3), 1.0);
+  EXPECT_EQ(time_warp_reach({}, "walk", 1.3), 1.3);
+  for (const char* bad : {"bow:1", "bow:4", "bow:x", "bow:", ":2"})
+    EXPECT_THROW(time_warp_reach({"kick", bad}, "kick", 1.3), sinc::Error) << bad;
+  sinc::detail::SampleSettings own = plain;  // time_warp stays 1 (off)
+  own.time_warp_contents = {data.clips[0].content + ":2.5"};
+  sinc::detail::SampleMaker maker(clips, own, labeler);
+  const int frames = data.clips[0].motion.frames();
+  int beyond_one_and_a_half = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto view = maker.make(0, rng, none, 1000);
+    EXPECT_GE(view.frames, static_cast<int>(std::floor((frames - 1) / 2.5)) + 1);
+    EXPECT_LE(view.frames, static_cast<int>(std::floor((frames - 1) * 2.5)) + 1);
+    beyond_one_and_a_half += view.frames > (frames - 1) * 1.5 + 1 || view.frames < (frames - 1) / 1.5;
+  }
+  EXPECT_GT(beyond_one_and_a_half, 5);
+}
+
 // The amplitude augmentation changes the views of listed clips only (same length, another
 // swing), and a run without it draws as before.
 TEST_F(AugmentationTest, AmplitudeScalesListedClipsAndLeavesTheOthers) {

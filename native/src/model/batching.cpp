@@ -97,7 +97,7 @@ SampleMaker::SampleMaker(const std::vector<const Clip*>& clips, const SampleSett
     auto listed = [&](const std::vector<std::string>& contents) {
       return contents.empty() || std::find(contents.begin(), contents.end(), c->content) != contents.end();
     };
-    warped_.push_back(settings.time_warp > 1.0 && listed(settings.time_warp_contents));
+    warp_.push_back(time_warp_reach(settings.time_warp_contents, c->content, settings.time_warp));
     amplified_.push_back(settings.amplitude > 1.0 && listed(settings.amplitude_contents));
     delayed_.push_back(settings.delay_start_seconds > 0.0 && listed(settings.delay_start_contents));
     held_.push_back(settings.hold_end_seconds > 0.0 && listed(settings.hold_end_contents));
@@ -133,7 +133,7 @@ int SampleMaker::draw_crop_frames(std::mt19937_64& rng) const {
 }
 
 Motion SampleMaker::random_speed(int index, std::mt19937_64& rng) const {
-  const double reach = std::log(settings_.time_warp);
+  const double reach = std::log(warp_[index]);
   const double speed = std::exp(std::uniform_real_distribution<double>(-reach, reach)(rng));
   Motion faster = motions_[index];
   faster.fps *= speed;  // the same frames over 1 / speed of the time, back at the training rate
@@ -151,7 +151,7 @@ Motion SampleMaker::random_amplitude(const Motion& m, std::mt19937_64& rng) cons
 Motion SampleMaker::random_crop(int index, std::mt19937_64& rng, int crop_frames) const {
   // Unwarped clips draw nothing here, so their samples (and a run without the warp) stay as before.
   Motion warped;
-  const Motion* view = warped_[index] ? &(warped = random_speed(index, rng)) : &motions_[index];
+  const Motion* view = warp_[index] > 1.0 ? &(warped = random_speed(index, rng)) : &motions_[index];
   // A delayed start and a held end fill only the slack of a crop longer than the clip, so they
   // never cut the action off more than the crop already does; the end takes what the start left.
   // Clips with neither draw nothing here (as above).

@@ -63,6 +63,24 @@ std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, boo
   return focus;
 }
 
+double time_warp_reach(const std::vector<std::string>& contents, const std::string& content, double reach) {
+  if (contents.empty()) return reach;
+  double found = 1.0;
+  for (const std::string& entry : contents) {  // every entry is checked, not just the one that matches
+    const size_t colon = entry.rfind(':');
+    double r = reach;
+    if (colon != std::string::npos) {
+      const std::string value = entry.substr(colon + 1);
+      char* end = nullptr;
+      r = std::strtod(value.c_str(), &end);
+      check(colon > 0 && !value.empty() && *end == '\0' && r > 1.0 && r <= 3.0,
+            "time-warp entry '" + entry + "': expected CONTENT or CONTENT:R with R a number in (1, 3]");
+    }
+    if (found == 1.0 && entry.substr(0, colon) == content) found = r;
+  }
+  return found;
+}
+
 namespace {
 
 // (content, times per epoch) of each focus entry: "content" -> repeat, "content:K" -> K.

@@ -22,7 +22,7 @@ struct SampleSettings {
   RootVelocityFrame root_velocity = RootVelocityFrame::World;  // the model's feature frame
   std::vector<std::pair<std::string, std::string>> exclude_pairs;  // content labels, unordered
   double time_warp = 1.0;                       // TrainParams::time_warp (1 = off)
-  std::vector<std::string> time_warp_contents;  // empty: every clip
+  std::vector<std::string> time_warp_contents;  // empty: every clip; "content:R" its own reach R
   double amplitude = 1.0;                       // TrainParams::amplitude (1 = off)
   std::vector<std::string> amplitude_contents;  // empty: every clip
   double delay_start_seconds = 0.0;             // TrainParams::delay_start_seconds (0 = off)
@@ -54,7 +54,7 @@ class SampleMaker {
   std::vector<Motion> motions_;                 // at settings.fps
   std::vector<PartSet> parts_;                  // labeler parts of texts[0]
   std::vector<std::vector<int>> partners_;      // compatible, not excluded
-  std::vector<char> warped_;                    // clips whose views are time-warped
+  std::vector<double> warp_;                    // each clip's time-warp reach (1: not warped)
   std::vector<char> amplified_;                 // clips whose views are amplitude-scaled
   std::vector<char> delayed_;                   // clips whose views may start late
   std::vector<char> held_;                      // clips whose views may hold their last pose
@@ -79,6 +79,11 @@ std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector
 // ("kickLFront1Reps:100" adds "kickRFront1Reps:100" unless it has its own entry), so mirrored
 // clips are oversampled as their originals are.
 std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, bool mirror);
+
+// The time-warp reach of a clip of `content`: 1 (none) unless `contents` is empty or lists it,
+// then the entry's own R for "content:R" (1 < R <= 3) and `reach` for a bare "content". A
+// malformed entry throws SincError naming it.
+double time_warp_reach(const std::vector<std::string>& contents, const std::string& content, double reach);
 
 // One epoch's clip indices: a clip whose content is in `focus` appears `repeat` times, or K
 // times for an entry written "content:K" (1 <= K <= 100); every other clip once. Then every

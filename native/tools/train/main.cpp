@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
                  "G: a frame weighs (its error / its clip's)^G on top (0: all alike)");
   app.add_option("--time-warp", params.time_warp,
                  "R: each view of a clip plays at a speed in [1/R, R] (1: off)")->capture_default_str();
-  sinc_tools::add_list(app, "--time-warp-contents", params.time_warp_contents, "LABEL,... the clips --time-warp applies to (all)");
+  sinc_tools::add_list(app, "--time-warp-contents", params.time_warp_contents, "LABEL[:R],... the clips --time-warp applies to (all); LABEL:R its own reach R");
   app.add_option("--amplitude", params.amplitude,
                  "A: each view's body groups swing by a factor in [1/A, A] away from their first pose (1: off)")
       ->capture_default_str();
