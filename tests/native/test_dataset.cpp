@@ -2,6 +2,7 @@
 // synthetic motions, then on the real archives when they are unpacked).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -209,6 +210,9 @@ TEST(DatasetLabels, Hdm05) {
   EXPECT_THROW(hdm05_class_from_filename("squat.amc"), Error);
   EXPECT_EQ(hdm05_labels("kickLFront1Reps").texts[0], "kick forward with the left leg");
   EXPECT_EQ(hdm05_labels("kickLFront1Reps").parts, part_set_from_names({"left_leg"}));
+  // the plain words a user types for a kick reach HDM05's front kicks too (not only Bandai's 4)
+  const auto kick_texts = hdm05_labels("kickLFront1Reps").texts;
+  EXPECT_NE(std::find(kick_texts.begin(), kick_texts.end(), "do a kick"), kick_texts.end());
   EXPECT_EQ(hdm05_labels("throwBasketball").texts[0], "throw a basketball");
   EXPECT_EQ(hdm05_labels("lieDownFloor").parts.count(), 6);
   EXPECT_EQ(hdm05_known_classes().size(), 11u);

@@ -108,7 +108,10 @@ const std::map<std::string, Hdm05Entry>& hdm05_classes() {
       {"grabHighR", {{"reach up and grab something with the right hand", "grab something high up with the right hand",
                       "reach up high with the right arm", "reach up"},
                      parts_of({PART_RIGHT_ARM})}},
-      {"kickLFront1Reps", {{"kick forward with the left leg", "do a front kick with the left leg", "kick with the left foot", "kick with the left leg"},
+      // A front kick is what "do a kick" means to most users; Bandai's few plain kicks alone
+      // (4 train clips) gave that prompt a 0.2-0.3 m ankle lift.
+      {"kickLFront1Reps", {{"kick forward with the left leg", "do a front kick with the left leg", "kick with the left foot", "kick with the left leg",
+                            "do a kick", "kick forward"},
                            parts_of({PART_LEFT_LEG})}},
       {"elbowToKnee1RepsLelbowStart", {{"touch the knee with the opposite elbow", "bring each elbow to the opposite knee",
                                         "touch the left elbow to the right knee", "touch the elbows to the knees"},
