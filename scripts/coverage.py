@@ -33,15 +33,6 @@ def first_seconds(motion, fps, seconds):
     return motion.slice(0, min(motion.frames, int(round(seconds * fps))))
 
 
-def content_text(clips):
-    """The content's plain sentence: the first text of its clips without a style adverb
-    (Bandai's styled clips carry 'walk forward happily' first and 'walk forward' second)."""
-    plain = [c["texts"][0] for c in clips if c["style"] in ("", "normal")]
-    if plain:
-        return collections.Counter(plain).most_common(1)[0][0]
-    return clips[0]["texts"][1 if len(clips[0]["texts"]) > 1 and clips[0]["style"] else 0]
-
-
 def generated_seconds(real_clips, args):
     """--length real: the content's real clips' median length (1 s to --seconds); fixed: --seconds."""
     if args.length == "fixed":
@@ -131,7 +122,7 @@ def main() -> int:
         minutes = sum(c["motion"].seconds for c in v["train"] + v["test"]) / 60.0
         real = [c["short"] for c in v["test"]]
         recon = [sinc.reconstruct(m, model) for m in real]
-        text = content_text(v["train"] or v["test"])
+        text = coverage.content_text(v["train"] or v["test"], lambda t: not model.repertoire_check(t)["outside"])
         gen_seconds = generated_seconds([c["short"] for c in v["train"] or v["test"]], args)
         generated_all = sinc.generate(text, seconds=gen_seconds, samples=max(args.samples, args.recognition_samples),
                                       seed=args.seed, model=model, foot_lock=not args.no_foot_lock, allow_unknown=True)

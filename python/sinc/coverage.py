@@ -16,6 +16,7 @@ reconstructions through the autoencoder, and motions generated from each content
 """
 from __future__ import annotations
 
+import collections
 from dataclasses import dataclass
 
 import numpy as np
@@ -244,6 +245,19 @@ def signature(motion, content: str):
     s = SIGNATURES[family]
     value = s.measure(positions(motion), motion.fps)
     return family, value, s.passes(value)
+
+
+def content_text(clips, readable=lambda text: True):
+    """The content's plain sentence: the most common first text of its clips without a style
+    adverb (Bandai's styled clips carry 'walk forward happily' first and 'walk forward' second),
+    among those whose every word the model knows when there are any: CMU's ballet takes are
+    described in words no vocabulary has ('dance, attitude or arabesque, jete en tourant and bend
+    backwards'), and a text the model cannot read tests its vocabulary, not the content."""
+    plain = [c["texts"][0] for c in clips if c["style"] in ("", "normal")]
+    if plain:
+        known = [t for t in plain if readable(t)]
+        return collections.Counter(known or plain).most_common(1)[0][0]
+    return clips[0]["texts"][1 if len(clips[0]["texts"]) > 1 and clips[0]["style"] else 0]
 
 
 def generation_seconds(real_seconds, longest: float, shortest: float = 1.0) -> float:

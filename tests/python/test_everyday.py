@@ -89,3 +89,17 @@ def test_shipped_model_passes_its_share_of_everyday_prompts(model):
     passed = [" + ".join(r["actions"]) for r in rows if r["passes"]]
     assert len(rows) >= 20
     assert len(passed) >= SHIPPED_MIN_PASSING, passed
+
+
+def test_a_content_is_generated_from_the_plain_text_the_model_can_read():
+    clips = [{"texts": ["dance, attitude or arabesque, jete en tourant"], "style": ""}] * 4 + \
+            [{"texts": ["dance", "do a dance"], "style": ""}] * 2 + \
+            [{"texts": ["dance happily", "dance"], "style": "happy"}]
+    known = {"dance", "do", "a", "happily"}
+    readable = lambda text: all(w.strip(",") in known for w in text.split())  # noqa: E731
+    assert coverage.content_text(clips) == "dance, attitude or arabesque, jete en tourant"  # the most common
+    assert coverage.content_text(clips, readable) == "dance"
+    # no plain text the model can read: the most common plain one all the same
+    assert coverage.content_text(clips[:4], readable) == "dance, attitude or arabesque, jete en tourant"
+    # only styled clips: the plain second sentence of the first
+    assert coverage.content_text(clips[6:], readable) == "dance"
