@@ -124,10 +124,7 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   settings.crop_from_start = p.crop_from_start;
   settings.exclude_pairs = detail::with_mirrored_pairs(p.exclude_pairs, p.mirror);
   settings.root_velocity = config.root_velocity;  // the VAE's own feature frame
-  settings.delay_start_seconds = p.delay_start_seconds;
-  settings.delay_start_contents = detail::with_mirrored_focus(p.delay_start_contents, p.mirror);
-  settings.hold_end_seconds = p.hold_end_seconds;
-  settings.hold_end_contents = detail::with_mirrored_focus(p.hold_end_contents, p.mirror);
+  detail::set_pose_holds(settings, p);
   Labeler labeler(impl.vectors);
   auto train_clips = data.split("train");
   const auto val_clips = data.split("val");

@@ -235,10 +235,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   train_settings.time_warp_contents = detail::with_mirrored_focus(params.time_warp_contents, params.mirror);
   train_settings.amplitude = params.amplitude;
   train_settings.amplitude_contents = detail::with_mirrored_focus(params.amplitude_contents, params.mirror);
-  train_settings.delay_start_seconds = params.delay_start_seconds;
-  train_settings.delay_start_contents = detail::with_mirrored_focus(params.delay_start_contents, params.mirror);
-  train_settings.hold_end_seconds = params.hold_end_seconds;
-  train_settings.hold_end_contents = detail::with_mirrored_focus(params.hold_end_contents, params.mirror);
+  detail::set_pose_holds(train_settings, params);
   detail::SampleMaker train_set(train_clips, train_settings, labeler);
   std::unique_ptr<detail::SampleMaker> val_set;
   if (!val_clips.empty()) val_set = std::make_unique<detail::SampleMaker>(val_clips, settings, labeler);

@@ -80,6 +80,16 @@ std::vector<std::pair<std::string, std::string>> with_mirrored_pairs(std::vector
 // clips are oversampled as their originals are.
 std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, bool mirror);
 
+// Copies the delayed start and the held end of a TrainParams or PriorParams into `settings`, each
+// list with its sided contents' mirrors (as the focus), for both trainers alike.
+template <class Params>
+void set_pose_holds(SampleSettings& settings, const Params& p) {
+  settings.delay_start_seconds = p.delay_start_seconds;
+  settings.delay_start_contents = with_mirrored_focus(p.delay_start_contents, p.mirror);
+  settings.hold_end_seconds = p.hold_end_seconds;
+  settings.hold_end_contents = with_mirrored_focus(p.hold_end_contents, p.mirror);
+}
+
 // The time-warp reach of a clip of `content`: 1 (none) unless `contents` is empty or lists it,
 // then the entry's own R for "content:R" (1 < R <= 3) and `reach` for a bare "content". A
 // malformed entry throws SincError naming it.
