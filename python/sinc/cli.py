@@ -305,7 +305,8 @@ TRAIN_OPTIONS = [
     ("--hold-end-contents", "hold_end_contents", "list", "the content labels --hold-end applies to (default: all)"),
     ("--loop-gaits", "loop_gaits_seconds", "float", "short runs and walks extended to SECONDS by their own cycle"),
     ("--straight-jogs", "straight_jogs", "flag", "the data's jogs in a circle straightened (content 'jog')"),
-    ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser)"),
+    ("--init-from", "init_from", "str", "start from this checkpoint's weights (fresh optimiser); one with a narrower "
+                                         "ff_size than --config asks is widened, computing the same"),
     ("--resume", "resume", "flag", "continue from the checkpoint folder's resume state"),
     ("--seed", "seed", "int", "data order, crops, pairing, templates, initial weights"),
     ("--device", "device", "str", "cpu or cuda"),

@@ -292,6 +292,51 @@ TEST_F(ModelTest, FastDecodingEqualsReference) {
   EXPECT_EQ(fast, again);
 }
 
+// Widening the feed-forward blocks keeps what the model computes (encodings and decodings alike),
+// adds parameters, and trains from there; a narrower width is refused.
+TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
+  sinc::Model model = fresh_model(6);
+  sinc::Dataset data = tiny_dataset();
+  const int ff = model.config().ff_size;
+  sinc::Model wide = sinc::widen_feedforward(model, 2 * ff, 1);
+  EXPECT_EQ(wide.config().ff_size, 2 * ff);
+  EXPECT_GT(wide.parameter_count(), model.parameter_count());
+  std::vector<sinc::Motion> clips = {data.clips[0].motion, data.clips[1].motion};
+  auto close = [](const std::vector<float>& a, const std::vector<float>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (size_t i = 0; i < a.size() && i < b.size(); ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
+    return worst;
+  };
+  EXPECT_LT(close(model.encode_motion_mean(clips), wide.encode_motion_mean(clips)), 1e-5);
+  EXPECT_LT(close(model.encode_text_mean({data.clips[0].texts[0]}), wide.encode_text_mean({data.clips[0].texts[0]})), 1e-5);
+  std::vector<float> z(2 * model.config().latent_dim);
+  std::mt19937_64 rng(2);
+  std::normal_distribution<float> n;
+  for (auto& x : z) x = n(rng);
+  const auto a = flatten(model.decode(z, 30)), b = flatten(wide.decode(z, 30));
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_THROW(sinc::widen_feedforward(model, ff - 1), sinc::Error);
+  // sinc-train --init-from a narrower checkpoint with a wider --config: grown, then trained
+  const std::string dir = temp_dir("widen");
+  model.save(dir + "/narrow.sinc");
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.out_dir = dir + "/run";
+  tp.init_from = dir + "/narrow.sinc";
+  tp.epochs = 1;
+  tp.batch_size = 4;
+  tp.log_every_steps = 0;
+  tp.save_best = false;
+  sinc::ModelConfig config = tiny_config();
+  config.ff_size = 2 * ff;
+  sinc::Model trained = sinc::train_model(data, config, tp, tiny_vectors());
+  EXPECT_EQ(trained.config().ff_size, 2 * ff);
+  EXPECT_EQ(trained.parameter_count(), wide.parameter_count());
+}
+
 TEST_F(ModelTest, PaddingDoesNotChangeTheTextEncoding) {
   sinc::Model model = fresh_model();
   auto alone = model.encode_text_mean({"wave"});

@@ -382,6 +382,12 @@ class Model {
   std::unique_ptr<Impl> impl_;
 };
 
+// The model with every feed-forward block widened to ff_size hidden units (>= its own), computing
+// the same function: new linear1 rows freshly initialised (seeded), new linear2 columns zero.
+// The latent prior is dropped (it fits the VAE it was trained on). train_model widens an
+// --init-from model whose config asks only for a wider ff_size this way.
+Model widen_feedforward(const Model& model, int ff_size, uint64_t seed = 0);
+
 // Trains on the dataset's "train" split (validation on "val"); writes checkpoints to
 // params.out_dir (model.sinc + resume.state + resume.optim) and train.jsonl. Returns the model.
 Model train_model(const Dataset& data, const ModelConfig& config, const TrainParams& params,

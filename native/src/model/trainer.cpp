@@ -199,6 +199,13 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     log_message(SINC_LOG_INFO, "train: the latent prior of the starting model is dropped (retrain it with sinc-train-prior)");
     model.drop_latent_prior();
   }
+  if (initialising && config.ff_size > model.config().ff_size) {
+    // A wider feed-forward than the checkpoint's: grown from it, computing the same function
+    // (widen_feedforward); the config check below then compares the rest.
+    log_message(SINC_LOG_INFO, "train: --init-from " + params.init_from + ": feed-forward widened from " +
+                                   std::to_string(model.config().ff_size) + " to " + std::to_string(config.ff_size));
+    model = widen_feedforward(model, config.ff_size, params.seed);
+  }
   if (initialising) {
     // The text-side positional encoding has no weights (and the name is a label), so one
     // checkpoint seeds either setting (the ablation rows share a text-free first stage).
