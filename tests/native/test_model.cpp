@@ -450,15 +450,21 @@ TEST_F(ModelTest, InitFromStartsAtTheCheckpointsWeights) {
   for (int k = 0; k < sinc::kFeatureDim; ++k)
     if (k != 1 && k != 2) EXPECT_EQ(source.normalizer().mean[k], turned.normalizer().mean[k]) << k;
   EXPECT_NE(source.normalizer().mean[1], turned.normalizer().mean[1]);
-  sinc::ModelConfig other = tiny_config();
-  other.name = "tiny-wide";
-  other.ff_size = 256;
-  ft.out_dir = temp_dir("init-bad");
-  try {
-    sinc::train_model(data, other, ft, tiny_vectors());
-    FAIL() << "a config mismatch must be refused";
-  } catch (const sinc::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("differs from the config"), std::string::npos) << e.what();
+  // Another depth, or a narrower feed-forward, is refused (a wider one is grown: see
+  // WidenedFeedForwardComputesTheSameAndTrains).
+  sinc::ModelConfig deeper = tiny_config(), narrower = tiny_config();
+  deeper.name = "tiny-deep";
+  deeper.decoder_layers += 1;
+  narrower.name = "tiny-narrow";
+  narrower.ff_size /= 2;
+  for (const sinc::ModelConfig& other : {deeper, narrower}) {
+    ft.out_dir = temp_dir("init-bad-" + other.name);
+    try {
+      sinc::train_model(data, other, ft, tiny_vectors());
+      ADD_FAILURE() << "a config mismatch must be refused: " << other.name;
+    } catch (const sinc::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("differs from the config"), std::string::npos) << e.what();
+    }
   }
 }
 
