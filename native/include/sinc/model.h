@@ -187,8 +187,9 @@ struct TrainParams {
   // Time warp: each view of a clip whose content is in time_warp_contents (every clip when the
   // list is empty) is played at a speed drawn log-uniformly in [1 / time_warp, time_warp]
   // (1 = off); an entry "content:R" (1 < R <= 3) gives that content its own reach R, e.g. "bow:2"
-  // (Bandai's angry test bow dips in 0.6 s, faster than any train bow: the autoencoder kept a
-  // third of its head drop, and half of it with the clip played at 0.75x). HDM05's kicks and throws come from three train actors, each at its own tempo: a
+  // (tried for Bandai's angry test bow, which dips in 0.6 s, faster than any train bow: 10,391
+  // steps of it kept no more of its head drop; docs/COVERAGE.md, twelfth session). HDM05's kicks
+  // and throws come from three train actors, each at its own tempo: a
   // kick played faster is still a kick, and each view is one the data did not have. (Playing
   // the test clips at 0.7-1.2x did not change what the autoencoder keeps: tempo alone is not
   // what it misses; docs/COVERAGE.md, seventh session.)
