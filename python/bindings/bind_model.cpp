@@ -22,6 +22,7 @@ py::dict config_to_dict(const sinc::ModelConfig& c) {
   d["text_layers"] = c.text_layers;
   d["motion_layers"] = c.motion_layers;
   d["decoder_layers"] = c.decoder_layers;
+  d["memory_tokens"] = c.memory_tokens;
   d["dropout"] = c.dropout;
   d["text_positional_encoding"] = c.text_positional_encoding;
   d["fps"] = c.fps;

@@ -337,6 +337,58 @@ TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
   EXPECT_EQ(trained.parameter_count(), wide.parameter_count());
 }
 
+// Decoder memory tokens (ModelConfig::memory_tokens): a one-token model grown to K tokens starts
+// near what it computed, the cached inference path agrees with the reference one, a K-token
+// checkpoint round-trips, and --init-from grows a one-token checkpoint.
+TEST_F(ModelTest, MemoryTokensStartNearTheOneTokenDecoderAndTrain) {
+  sinc::Model model = fresh_model(6);
+  sinc::Dataset data = tiny_dataset();
+  const int ff = model.config().ff_size;
+  sinc::Model grown = sinc::grow_model(model, ff, 4, 1);
+  EXPECT_EQ(grown.config().memory_tokens, 4);
+  EXPECT_GT(grown.parameter_count(), model.parameter_count());
+  std::vector<float> z(2 * model.config().latent_dim);
+  std::mt19937_64 rng(2);
+  std::normal_distribution<float> n;
+  for (auto& x : z) x = n(rng);
+  const auto one = flatten(model.decode(z, 30)), cached = flatten(grown.decode(z, 30)),
+             reference = flatten(grown.decode(z, 30, false));
+  ASSERT_EQ(one.size(), cached.size());
+  ASSERT_EQ(cached.size(), reference.size());
+  double from_one = 0, paths = 0;
+  for (size_t i = 0; i < one.size(); ++i) {
+    from_one = std::max(from_one, static_cast<double>(std::abs(one[i] - cached[i])));
+    paths = std::max(paths, static_cast<double>(std::abs(cached[i] - reference[i])));
+  }
+  EXPECT_GT(from_one, 0.0);   // the tokens' maps are there...
+  EXPECT_LT(from_one, 0.05);  // ...and small: the decoder starts near the one-token one
+  EXPECT_LT(paths, 1e-4);
+  // The config text names the tokens; a checkpoint round-trips them.
+  EXPECT_NE(sinc::model_config_to_text(grown.config()).find("memory_tokens 4"), std::string::npos);
+  const std::string dir = temp_dir("memory-tokens");
+  grown.save(dir + "/grown.sinc");
+  sinc::Model back = sinc::Model::load(dir + "/grown.sinc", tiny_vectors());
+  EXPECT_EQ(back.config().memory_tokens, 4);
+  const auto again = flatten(back.decode(z, 30));
+  for (size_t i = 0; i < again.size(); ++i) ASSERT_NEAR(again[i], cached[i], 1e-6);
+  EXPECT_THROW(sinc::grow_model(grown, ff, 2), sinc::Error);  // from one token only
+  EXPECT_THROW(sinc::model_config_from_text("memory_tokens 0\n", "x"), sinc::Error);
+  // sinc-train --init-from a one-token checkpoint with a K-token --config: grown, then trained
+  model.save(dir + "/one.sinc");
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.out_dir = dir + "/run";
+  tp.init_from = dir + "/one.sinc";
+  tp.epochs = 1;
+  tp.batch_size = 4;
+  tp.log_every_steps = 0;
+  tp.save_best = false;
+  sinc::ModelConfig config = tiny_config();
+  config.memory_tokens = 4;
+  sinc::Model trained = sinc::train_model(data, config, tp, tiny_vectors());
+  EXPECT_EQ(trained.config().memory_tokens, 4);
+  EXPECT_EQ(trained.parameter_count(), grown.parameter_count());
+}
+
 TEST_F(ModelTest, PaddingDoesNotChangeTheTextEncoding) {
   sinc::Model model = fresh_model();
   auto alone = model.encode_text_mean({"wave"});

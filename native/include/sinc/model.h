@@ -54,6 +54,12 @@ struct ModelConfig {
   // The frame of the root's ground velocity features (sinc/features.h); World for every model
   // trained before Heading existed (a config text without the key means World).
   RootVelocityFrame root_velocity = RootVelocityFrame::World;
+  // Decoder memory tokens made from z. 1 = the TEMOS/SINC decoder (memory = z alone, so
+  // cross-attention adds the same vector to every frame and all timing comes from the
+  // positional queries); K > 1 = z + K learned linear maps of z, which each frame's query
+  // attends over, so a short event (a bow's dip, a throw's release) can draw on its own part
+  // of z. A config text without the key means 1.
+  int memory_tokens = 1;
   // Latent diffusion prior (model/latent_prior.cpp): z is sampled by a denoiser conditioned on
   // the text's Gaussian instead of from the Gaussian itself. 0 = none (the TEMOS/SINC sampling;
   // also what a config text without the key means). Trained after the VAE by train_latent_prior.
@@ -388,6 +394,11 @@ class Model {
 // The latent prior is dropped (it fits the VAE it was trained on). train_model widens an
 // --init-from model whose config asks only for a wider ff_size this way.
 Model widen_feedforward(const Model& model, int ff_size, uint64_t seed = 0);
+// Grows a one-memory-token model to `memory_tokens` > 1 (and its feed-forward to `ff_size`,
+// as widen_feedforward) so that it computes nearly the same function: each token starts as z
+// plus a small seeded map of z (the maps differ, or the tokens would stay alike forever).
+// train_model grows an --init-from model whose config asks for more tokens this way.
+Model grow_model(const Model& model, int ff_size, int memory_tokens, uint64_t seed = 0);
 
 // Trains on the dataset's "train" split (validation on "val"); writes checkpoints to
 // params.out_dir (model.sinc + resume.state + resume.optim) and train.jsonl. Returns the model.

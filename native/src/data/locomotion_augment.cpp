@@ -13,6 +13,7 @@
 #include "sinc/metrics.h"
 #include "sinc/rotations.h"
 #include "sinc/skeleton.h"
+#include "sinc/strings.h"
 
 namespace sinc {
 
@@ -100,10 +101,6 @@ Motion straightened(const Motion& m) {
 
 namespace {
 constexpr const char* kStraightSuffix = "#straight";  // id suffix of straightened_jogs' clips
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 // A made clip: the source's split, style and parts, a new id suffix, content, texts and motion.
 Clip derived_clip(const Clip& source, const std::string& id_suffix, const std::string& content,

@@ -53,6 +53,8 @@ std::string model_config_to_text(const ModelConfig& c) {
     << "sample_temperature " << c.sample_temperature << "\n";
   if (c.root_velocity == RootVelocityFrame::Heading)  // absent = world: older files stay byte-identical
     s << "root_velocity " << root_velocity_frame_name(c.root_velocity) << "\n";
+  if (c.memory_tokens != 1)  // absent = one token: older files stay byte-identical
+    s << "memory_tokens " << c.memory_tokens << "\n";
   if (c.prior_hidden > 0)  // absent = no prior: files without one stay byte-identical
     s << "prior_hidden " << c.prior_hidden << "\n"
       << "prior_blocks " << c.prior_blocks << "\n"
@@ -77,6 +79,7 @@ void config_validate(const ModelConfig& c, const std::string& where) {
   if (c.max_frames < 2 || c.max_frames > 100000) bad("max_frames", "must be in [2, 100000]");
   if (c.contact_outputs != 0 && c.contact_outputs != 4) bad("contact_outputs", "must be 0 or 4");
   if (!(c.sample_temperature >= 0 && c.sample_temperature <= 10)) bad("sample_temperature", "must be in [0, 10]");
+  if (c.memory_tokens < 1 || c.memory_tokens > 64) bad("memory_tokens", "must be in [1, 64]");
   if (c.prior_hidden < 0 || c.prior_hidden > 8192) bad("prior_hidden", "must be in [0, 8192]");
   if (c.prior_blocks < 1 || c.prior_blocks > 32) bad("prior_blocks", "must be in [1, 32]");
   if (c.prior_sample_steps < 1 || c.prior_sample_steps > 1000) bad("prior_sample_steps", "must be in [1, 1000]");
@@ -129,6 +132,7 @@ ModelConfig model_config_from_text(const std::string& text, const std::string& w
       else if (key == "contact_outputs") c.contact_outputs = std::stoi(value);
       else if (key == "sample_temperature") c.sample_temperature = std::stod(value);
       else if (key == "root_velocity") c.root_velocity = root_velocity_frame_from_name(value, where);
+      else if (key == "memory_tokens") c.memory_tokens = std::stoi(value);
       else if (key == "prior_hidden") c.prior_hidden = std::stoi(value);
       else if (key == "prior_blocks") c.prior_blocks = std::stoi(value);
       else if (key == "prior_sample_steps") c.prior_sample_steps = std::stoi(value);

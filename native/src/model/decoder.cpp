@@ -1,5 +1,6 @@
 // Motion decoder: one query per frame = sinusoidal positional encoding, memory = z (one
-// token), transformer decoder, Linear(d -> 135 + contact outputs), padded frames set to 0.
+// token, as TEMOS/SINC) or K tokens made from z, transformer decoder, Linear(d -> 135 +
+// contact outputs), padded frames set to 0.
 #include "model_impl.h"
 #include "row_noise.h"
 
@@ -11,13 +12,28 @@ MotionDecoderImpl::MotionDecoderImpl(const ModelConfig& c) : dim(c.latent_dim), 
   for (int i = 0; i < c.decoder_layers; ++i)
     layers->push_back(DecoderLayer(c.latent_dim, c.num_heads, c.ff_size, c.dropout));
   final_layer = register_module("final_layer", torch::nn::Linear(c.latent_dim, kFeatureDim + c.contact_outputs));
+  memory_tokens = c.memory_tokens;
+  if (memory_tokens > 1) {
+    // Small maps: every token starts near z, so the decoder starts near the one-token one (and a
+    // grown checkpoint near its source); their differences let each frame's query tell them apart.
+    memory_maps = register_module("memory_maps", torch::nn::Linear(c.latent_dim, memory_tokens * c.latent_dim));
+    torch::NoGradGuard no_grad;
+    torch::nn::init::normal_(memory_maps->weight, 0.0, 0.5 / c.latent_dim);
+    torch::nn::init::zeros_(memory_maps->bias);
+  }
+}
+
+torch::Tensor MotionDecoderImpl::memory_of(const torch::Tensor& z) {
+  auto one = z.unsqueeze(1);
+  if (memory_tokens == 1) return one;
+  return one + memory_maps(z).view({z.size(0), memory_tokens, dim});
 }
 
 torch::Tensor MotionDecoderImpl::forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast) {
   const int64_t B = z.size(0), T = valid.size(1);
   auto queries = sinusoidal_encoding(T, dim).to(z.device()).unsqueeze(0).expand({B, T, dim});
   auto x = noise_dropout(queries, dropout, is_training());
-  auto memory = z.unsqueeze(1);
+  auto memory = memory_of(z);
   for (auto& layer : *layers) x = layer->as<DecoderLayer>()->forward(x, valid, memory, fast);
   auto out = final_layer(x);
   return out * valid.unsqueeze(-1).to(out.dtype());
@@ -26,7 +42,7 @@ torch::Tensor MotionDecoderImpl::forward(const torch::Tensor& z, const torch::Te
 torch::Tensor MotionDecoderImpl::forward_cached(const torch::Tensor& z, int64_t frames) {
   TORCH_CHECK(!is_training(), "forward_cached needs eval mode");
   const int64_t B = z.size(0);
-  auto memory = z.unsqueeze(1);
+  auto memory = memory_of(z);
   torch::Tensor first;
   {
     std::lock_guard<std::mutex> lock(cache_mutex);

@@ -69,10 +69,10 @@ struct EncoderLayerImpl : torch::nn::Module {
 };
 TORCH_MODULE(EncoderLayer);
 
-// Post-LN decoder layer with GELU (nn.TransformerDecoderLayer) over a one-token memory.
+// Post-LN decoder layer with GELU (nn.TransformerDecoderLayer) over the latent's memory tokens.
 struct DecoderLayerImpl : torch::nn::Module {
   DecoderLayerImpl(int64_t dim, int64_t heads, int64_t ff, double dropout);
-  // x [B,T,d], valid [B,T], memory [B,1,d]; fast = single-key cross-attention shortcut.
+  // x [B,T,d], valid [B,T], memory [B,K,d]; fast = single-key cross-attention shortcut (K = 1).
   torch::Tensor forward(torch::Tensor x, const torch::Tensor& valid, const torch::Tensor& memory,
                         bool fast);
   // The self-attention block alone: norm1(x + SA(x)).
@@ -134,8 +134,12 @@ struct MotionDecoderImpl : torch::nn::Module {
   // Inference, all samples the same length, eval mode: first self-attention block cached per
   // length (it sees only positional encodings) plus the single-key cross-attention.
   torch::Tensor forward_cached(const torch::Tensor& z, int64_t frames);
+  // z [B,d] -> memory [B,K,d]: z itself for K = 1, z + memory_maps(z) split in K tokens else.
+  torch::Tensor memory_of(const torch::Tensor& z);
   torch::nn::ModuleList layers{nullptr};
   torch::nn::Linear final_layer{nullptr};
+  torch::nn::Linear memory_maps{nullptr};  // only with memory_tokens > 1
+  int64_t memory_tokens = 1;
   int64_t dim;
   double dropout;
   std::mutex cache_mutex;

@@ -199,12 +199,14 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
     log_message(SINC_LOG_INFO, "train: the latent prior of the starting model is dropped (retrain it with sinc-train-prior)");
     model.drop_latent_prior();
   }
-  if (initialising && config.ff_size > model.config().ff_size) {
-    // A wider feed-forward than the checkpoint's: grown from it, computing the same function
-    // (widen_feedforward); the config check below then compares the rest.
-    log_message(SINC_LOG_INFO, "train: --init-from " + params.init_from + ": feed-forward widened from " +
-                                   std::to_string(model.config().ff_size) + " to " + std::to_string(config.ff_size));
-    model = widen_feedforward(model, config.ff_size, params.seed);
+  if (initialising && (config.ff_size > model.config().ff_size || config.memory_tokens != model.config().memory_tokens)) {
+    // A wider feed-forward or more decoder memory tokens than the checkpoint's: grown from it,
+    // computing (nearly) the same function (grow_model); the config check below compares the rest.
+    log_message(SINC_LOG_INFO, "train: --init-from " + params.init_from + ": grown from ff " +
+                                   std::to_string(model.config().ff_size) + ", " +
+                                   std::to_string(model.config().memory_tokens) + " memory token(s) to ff " +
+                                   std::to_string(config.ff_size) + ", " + std::to_string(config.memory_tokens));
+    model = grow_model(model, config.ff_size, config.memory_tokens, params.seed);
   }
   if (initialising) {
     // The text-side positional encoding has no weights (and the name is a label), so one

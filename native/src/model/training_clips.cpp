@@ -63,20 +63,30 @@ std::vector<std::string> with_mirrored_focus(std::vector<std::string> focus, boo
   return focus;
 }
 
+namespace {
+// "LABEL" -> (LABEL, fallback); "LABEL:N" -> (LABEL, N), split at the last colon, N read whole
+// (an integer when `integer`) and inside `valid`; anything else an Error naming the entry.
+template <class Valid>
+std::pair<std::string, double> label_and_number(const std::string& entry, double fallback, bool integer, Valid valid,
+                                                const std::string& what, const std::string& expected) {
+  const size_t colon = entry.rfind(':');
+  if (colon == std::string::npos) return {entry, fallback};
+  const std::string value = entry.substr(colon + 1);
+  char* end = nullptr;
+  const double n = integer ? static_cast<double>(std::strtol(value.c_str(), &end, 10)) : std::strtod(value.c_str(), &end);
+  check(colon > 0 && !value.empty() && *end == '\0' && valid(n), what + " entry '" + entry + "': expected " + expected);
+  return {entry.substr(0, colon), n};
+}
+}  // namespace
+
 double time_warp_reach(const std::vector<std::string>& contents, const std::string& content, double reach) {
   if (contents.empty()) return reach;
   double found = 1.0;
   for (const std::string& entry : contents) {  // every entry is checked, not just the one that matches
-    const size_t colon = entry.rfind(':');
-    double r = reach;
-    if (colon != std::string::npos) {
-      const std::string value = entry.substr(colon + 1);
-      char* end = nullptr;
-      r = std::strtod(value.c_str(), &end);
-      check(colon > 0 && !value.empty() && *end == '\0' && r > 1.0 && r <= 3.0,
-            "time-warp entry '" + entry + "': expected CONTENT or CONTENT:R with R a number in (1, 3]");
-    }
-    if (found == 1.0 && entry.substr(0, colon) == content) found = r;
+    const auto [label, r] = label_and_number(
+        entry, reach, false, [](double v) { return v > 1.0 && v <= 3.0; }, "time-warp",
+        "CONTENT or CONTENT:R with R a number in (1, 3]");
+    if (found == 1.0 && label == content) found = r;
   }
   return found;
 }
@@ -87,17 +97,10 @@ namespace {
 std::vector<std::pair<std::string, int>> parse_focus(const std::vector<std::string>& focus, int repeat) {
   std::vector<std::pair<std::string, int>> out;
   for (const std::string& entry : focus) {
-    const size_t colon = entry.rfind(':');
-    if (colon == std::string::npos) {
-      out.emplace_back(entry, repeat);
-      continue;
-    }
-    const std::string count = entry.substr(colon + 1);
-    char* end = nullptr;
-    const long k = std::strtol(count.c_str(), &end, 10);
-    check(colon > 0 && !count.empty() && *end == '\0' && k >= 1 && k <= 100,
-          "focus entry '" + entry + "': expected CONTENT or CONTENT:K with K an integer in [1, 100]");
-    out.emplace_back(entry.substr(0, colon), static_cast<int>(k));
+    const auto [label, k] = label_and_number(
+        entry, repeat, true, [](double v) { return v >= 1 && v <= 100; }, "focus",
+        "CONTENT or CONTENT:K with K an integer in [1, 100]");
+    out.emplace_back(label, static_cast<int>(k));
   }
   return out;
 }

@@ -107,7 +107,7 @@ torch::Tensor DecoderLayerImpl::self_block(const torch::Tensor& x, const torch::
 torch::Tensor DecoderLayerImpl::rest(torch::Tensor x, const torch::Tensor& memory, bool fast) {
   const bool train = is_training();
   torch::Tensor cross;
-  if (fast)
+  if (fast && memory.size(1) == 1)
     cross = cross_attn->single_key(memory.squeeze(1), x.size(1));
   else
     cross = cross_attn(x, memory, torch::Tensor());

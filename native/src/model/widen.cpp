@@ -1,29 +1,28 @@
-// Widening a trained VAE's feed-forward blocks without changing what it computes (Net2Net's
-// function-preserving growth, in its simplest form): each layer's linear1 keeps its rows and
+// Growing a trained VAE without changing what it computes (Net2Net's function-preserving
+// growth, in its simplest form). Widening the feed-forward blocks: each layer's linear1 keeps its rows and
 // gains new ones at a fresh initialisation, linear2 keeps its columns and gains zero ones, so the
 // new hidden units add nothing until training moves them. Capacity can then be measured from a
-// trained model instead of from scratch (the default took about 10 hours on one core).
+// trained model instead of from scratch (the default took about 10 hours on one core). More
+// decoder memory tokens: each starts as z plus a small map of z (the decoder's initialisation).
 #include "model_impl.h"
 #include "sinc/error.h"
+#include "sinc/strings.h"
 
 namespace sinc {
 
-namespace {
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-}  // namespace
-
-Model widen_feedforward(const Model& source, int ff_size, uint64_t seed) {
+Model grow_model(const Model& source, int ff_size, int memory_tokens, uint64_t seed) {
   const Model::Impl& src = source.impl();
-  const int old_ff = src.config.ff_size;
-  check(ff_size >= old_ff, "widen_feedforward: ff_size " + std::to_string(ff_size) + " is narrower than the model's " +
+  const int old_ff = src.config.ff_size, old_tokens = src.config.memory_tokens;
+  check(ff_size >= old_ff, "grow_model: ff_size " + std::to_string(ff_size) + " is narrower than the model's " +
                                std::to_string(old_ff));
+  check(memory_tokens == old_tokens || old_tokens == 1,
+        "grow_model: memory tokens grow from a one-token model only (this one has " + std::to_string(old_tokens) + ")");
   ModelConfig config = src.config;
   config.ff_size = ff_size;
+  config.memory_tokens = memory_tokens;
   config.prior_hidden = 0;  // a latent prior fits the VAE it was trained on: retrain it after
-  Model wide(config, src.vectors, seed);
-  Model::Impl& dst = wide.impl();
+  Model grown(config, src.vectors, seed);
+  Model::Impl& dst = grown.impl();
   dst.normalizer = src.normalizer;
   dst.vectors_checksum = src.vectors_checksum;
   dst.vectors_name = src.vectors_name;
@@ -31,7 +30,8 @@ Model widen_feedforward(const Model& source, int ff_size, uint64_t seed) {
   auto from = src.vae->named_parameters();
   for (auto& p : dst.vae->named_parameters()) {
     const torch::Tensor* old = from.find(p.key());
-    check(old != nullptr, "widen_feedforward: the model has no parameter '" + p.key() + "'");
+    if (old == nullptr && p.key().find("memory_maps") != std::string::npos) continue;  // new: its small init
+    check(old != nullptr, "grow_model: the model has no parameter '" + p.key() + "'");
     torch::Tensor& t = p.value();
     if (old->sizes() == t.sizes()) {
       t.copy_(*old);
@@ -41,10 +41,14 @@ Model widen_feedforward(const Model& source, int ff_size, uint64_t seed) {
       t.zero_();
       t.narrow(1, 0, old_ff).copy_(*old);  // new columns zero: the new units add nothing yet
     } else {
-      throw Error("widen_feedforward: parameter '" + p.key() + "' changes shape and is not a feed-forward weight");
+      throw Error("grow_model: parameter '" + p.key() + "' changes shape and is not a feed-forward weight");
     }
   }
-  return wide;
+  return grown;
+}
+
+Model widen_feedforward(const Model& source, int ff_size, uint64_t seed) {
+  return grow_model(source, ff_size, source.config().memory_tokens, seed);
 }
 
 }  // namespace sinc

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   app.add_flag("--crop-from-start", params.crop_from_start, "crops start at frame 0");
   sinc_tools::add_epoch_options(app, params, exclude_pairs);
   app.add_option("--init-from", params.init_from,
-                 "MODEL.sinc to start from (one with a narrower ff_size than --config asks is widened, computing the same)");
+                 "MODEL.sinc to start from (one with a narrower ff_size or one memory token where --config asks for more is grown, computing about the same)");
   app.add_option("--root-velocity", root_velocity, "world|heading");
   app.add_option("--text-recon", params.text_recon, "full|encoder|off|latent (what reaches the decoder)")
       ->capture_default_str();
