@@ -292,6 +292,20 @@ TEST_F(ModelTest, FastDecodingEqualsReference) {
   EXPECT_EQ(fast, again);
 }
 
+// One epoch of sinc-train --init-from `start` (saved to DIR/start.sinc) with `config`.
+sinc::Model train_one_epoch_from(const sinc::Model& start, const sinc::ModelConfig& config, const sinc::Dataset& data,
+                                 const std::string& dir) {
+  start.save(dir + "/start.sinc");
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.out_dir = dir + "/run";
+  tp.init_from = dir + "/start.sinc";
+  tp.epochs = 1;
+  tp.batch_size = 4;
+  tp.log_every_steps = 0;
+  tp.save_best = false;
+  return sinc::train_model(data, config, tp, tiny_vectors());
+}
+
 // Widening the feed-forward blocks keeps what the model computes (encodings and decodings alike),
 // adds parameters, and trains from there; a narrower width is refused.
 TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
@@ -321,18 +335,9 @@ TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
   EXPECT_LT(worst, 1e-4);
   EXPECT_THROW(sinc::widen_feedforward(model, ff - 1), sinc::Error);
   // sinc-train --init-from a narrower checkpoint with a wider --config: grown, then trained
-  const std::string dir = temp_dir("widen");
-  model.save(dir + "/narrow.sinc");
-  sinc::TrainParams tp = sinc::train_params_default();
-  tp.out_dir = dir + "/run";
-  tp.init_from = dir + "/narrow.sinc";
-  tp.epochs = 1;
-  tp.batch_size = 4;
-  tp.log_every_steps = 0;
-  tp.save_best = false;
   sinc::ModelConfig config = tiny_config();
   config.ff_size = 2 * ff;
-  sinc::Model trained = sinc::train_model(data, config, tp, tiny_vectors());
+  sinc::Model trained = train_one_epoch_from(model, config, data, temp_dir("widen"));
   EXPECT_EQ(trained.config().ff_size, 2 * ff);
   EXPECT_EQ(trained.parameter_count(), wide.parameter_count());
 }
@@ -374,17 +379,9 @@ TEST_F(ModelTest, MemoryTokensStartNearTheOneTokenDecoderAndTrain) {
   EXPECT_THROW(sinc::grow_model(grown, ff, 2), sinc::Error);  // from one token only
   EXPECT_THROW(sinc::model_config_from_text("memory_tokens 0\n", "x"), sinc::Error);
   // sinc-train --init-from a one-token checkpoint with a K-token --config: grown, then trained
-  model.save(dir + "/one.sinc");
-  sinc::TrainParams tp = sinc::train_params_default();
-  tp.out_dir = dir + "/run";
-  tp.init_from = dir + "/one.sinc";
-  tp.epochs = 1;
-  tp.batch_size = 4;
-  tp.log_every_steps = 0;
-  tp.save_best = false;
   sinc::ModelConfig config = tiny_config();
   config.memory_tokens = 4;
-  sinc::Model trained = sinc::train_model(data, config, tp, tiny_vectors());
+  sinc::Model trained = train_one_epoch_from(model, config, data, dir);
   EXPECT_EQ(trained.config().memory_tokens, 4);
   EXPECT_EQ(trained.parameter_count(), grown.parameter_count());
 }
