@@ -18,7 +18,7 @@ MotionDecoderImpl::MotionDecoderImpl(const ModelConfig& c) : dim(c.latent_dim), 
     // grown checkpoint near its source); their differences let each frame's query tell them apart.
     memory_maps = register_module("memory_maps", torch::nn::Linear(c.latent_dim, memory_tokens * c.latent_dim));
     torch::NoGradGuard no_grad;
-    torch::nn::init::normal_(memory_maps->weight, 0.0, 0.5 / c.latent_dim);
+    torch::nn::init::normal_(memory_maps->weight, 0.0, 2.0 / c.latent_dim);
     torch::nn::init::zeros_(memory_maps->bias);
   }
 }
