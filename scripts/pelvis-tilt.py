@@ -8,6 +8,10 @@ stay upright), and so are putting something on the floor and a throw's follow-th
 
     PYTHONPATH=python /usr/bin/python3 scripts/pelvis-tilt.py [--model M.sinc] \
         [--contents bow,depositFloorR,squat1Reps,throwBasketball,grabHighR] [--json out.json]
+
+--feature-spread also prints the spread (std over the train clips' frames) of the root's 6D
+rotation channels against the other joints' (the model's features, heading frame): how much a
+tilt error weighs in the normalised reconstruction loss, against the same angle at a joint.
 """
 import argparse
 import json
@@ -44,6 +48,7 @@ def main() -> int:
     ap.add_argument("--max-clips", type=int, default=8)
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--json", help="write the figures here")
+    ap.add_argument("--feature-spread", action="store_true", help="also the root's and the joints' 6D channel spread")
     args = ap.parse_args()
     sinc._native.set_num_threads(1)
     model = sinc.load_model(args.model)
@@ -67,10 +72,20 @@ def main() -> int:
             print(f"{content:16s} {split:5s} largest pelvis tilt (deg): real median {np.median(real):5.1f}, "
                   f"reconstructed {np.median(recon):5.1f}   "
                   + " ".join(f"{a:.0f}/{b:.0f}" for a, b in zip(real, recon)), flush=True)
+    spread = None
+    if args.feature_spread:
+        frames = []
+        for c in sinc.dataset_clips(args.data, split="train"):
+            m = c["motion"] if abs(c["motion"].fps - model.fps) < 1e-6 else sinc.resample(c["motion"], model.fps)
+            frames.append(np.asarray(sinc._native.motion_to_features(m, "heading")).reshape(m.frames, -1))
+        std = np.concatenate(frames).std(0)
+        spread = {"root_6d": [round(float(v), 3) for v in std[3:9]], "joints_6d_median": round(float(np.median(std[9:])), 3)}
+        print(f"6D channel spread over the train frames: root {spread['root_6d']}, "
+              f"the other joints' median {spread['joints_6d_median']}")
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as f:
-            json.dump({"model": args.model or "default", "rows": rows}, f, indent=1)
+            json.dump({"model": args.model or "default", "rows": rows, "feature_spread": spread}, f, indent=1)
     return 0
 
 
