@@ -204,6 +204,7 @@ void bind_model(py::module_& mod) {
       .def_readwrite("geometric_root_acceleration_weight", &sinc::TrainParams::geometric_root_acceleration_weight)
       .def_readwrite("geometric_root_path_weight", &sinc::TrainParams::geometric_root_path_weight)
       .def_readwrite("geometric_root_heading_weight", &sinc::TrainParams::geometric_root_heading_weight)
+      .def_readwrite("geometric_root_tilt_weight", &sinc::TrainParams::geometric_root_tilt_weight)
       .def_readwrite("geometric_velocity_weight", &sinc::TrainParams::geometric_velocity_weight)
       .def_readwrite("hard_clip_gamma", &sinc::TrainParams::hard_clip_gamma)
       .def_readwrite("hard_frame_gamma", &sinc::TrainParams::hard_frame_gamma)

@@ -290,6 +290,7 @@ TRAIN_OPTIONS = [
      "root-acceleration term inside them"),
     ("--geometric-root-path-weight", "geometric_root_path_weight", "float", "root-path term inside them"),
     ("--geometric-root-heading-weight", "geometric_root_heading_weight", "float", "root-heading term inside them"),
+    ("--geometric-root-tilt-weight", "geometric_root_tilt_weight", "float", "root-tilt term inside them"),
     ("--geometric-velocity-weight", "geometric_velocity_weight", "float", "world joint-velocity term inside them (0.1 so far)"),
     ("--hard-clip-gamma", "hard_clip_gamma", "float", "a clip weighs (its reconstruction error / the batch's)^G"),
     ("--hard-frame-gamma", "hard_frame_gamma", "float", "a frame weighs (its error / its clip's)^G on top"),

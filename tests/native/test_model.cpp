@@ -1235,6 +1235,29 @@ TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
   EXPECT_NEAR(added, mean_turn, 0.1 * mean_turn) << T;
 }
 
+// The root-tilt term costs the angle between the decoded and the real pelvis' up axes: a pelvis
+// decoded upright where the real one tilts 30 deg forward pays 30 deg in radians per frame.
+TEST_F(ModelTest, GeometricRootTiltTermChargesATiltNotMade) {
+  sinc::Dataset data = tiny_dataset();
+  const sinc::Motion& upright = data.clips[0].motion;
+  sinc::Motion tilted = upright;
+  const double tilt = 30.0 * M_PI / 180.0;
+  for (int t = 0; t < tilted.frames(); ++t)  // about the world's X axis: up moves off +Z, heading kept
+    tilted.set_rotation(t, 0, sinc::axis_rotation('X', tilt) * upright.rotation(t, 0));
+  const auto real = heading_features(tilted), decoded = heading_features(upright);
+  const auto g = identity_heading_geometry();
+  auto valid = torch::ones({1, upright.frames()}, torch::kBool);
+  auto contacts = torch::zeros({1, upright.frames(), sinc::kNumContacts});
+  sinc::detail::GeometricWeights without, with;
+  with.root_tilt = 1.0;
+  auto loss = [&](const sinc::detail::GeometricWeights& w, const torch::Tensor& pred) {
+    return sinc::detail::geometric_loss(pred, real, contacts, valid, g, w).item<double>();
+  };
+  EXPECT_NEAR(loss(with, real), 0.0, 1e-5);
+  EXPECT_NEAR(loss(with, decoded) - loss(without, decoded), tilt, 0.05 * tilt);
+  EXPECT_DOUBLE_EQ(sinc::TrainParams().geometric_root_tilt_weight, 0.0);  // off unless asked
+}
+
 // The velocity term's weight scales what a limb moving at the wrong speed costs: a knee that
 // flicks for one frame (a kick made too slow, seen the other way round) pays in proportion.
 TEST_F(ModelTest, GeometricVelocityWeightScalesTheVelocityTerm) {

@@ -169,6 +169,10 @@ struct TrainParams {
   // any other channel's, and reconstructed turns came out short (walks turning 90 deg made
   // 9-82 deg, circles 190 of 216 deg). 0 = off.
   double geometric_root_heading_weight = 0.0;
+  // Weight of a term on the root's tilt (radians between the decoded and the real pelvis' up
+  // axes, each frame): the shipped default keeps about a third of the pelvis' tilt of a bow, a
+  // throw or a reach up (scripts/pelvis-tilt.py; docs/COVERAGE.md, thirteenth session). 0 = off.
+  double geometric_root_tilt_weight = 0.0;
   // Weight of the world joint-velocity term inside them (m/s errors against metre errors; 0.1 =
   // the objective so far). Fast limbs (a kick's ankle, a throw's wrist) move far in few frames:
   // the position term sees those frames as a sliver of the clip, their velocity error as large.

@@ -213,6 +213,7 @@ void train_params_validate(const TrainParams& p) {
   check_weight("geometric_root_acceleration_weight", p.geometric_root_acceleration_weight);
   check_weight("geometric_root_path_weight", p.geometric_root_path_weight);
   check_weight("geometric_root_heading_weight", p.geometric_root_heading_weight);
+  check_weight("geometric_root_tilt_weight", p.geometric_root_tilt_weight);
   check_weight("geometric_velocity_weight", p.geometric_velocity_weight);
 }
 GenerateParams generate_params_default() { return GenerateParams(); }

@@ -141,6 +141,14 @@ torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::
     const auto upright = (nt > 0.3).to(pred.dtype()) * (np > 1e-3).to(pred.dtype());
     total = total + weights.root_heading * (angle * w_frames * upright).sum() / frames;
   }
+  if (weights.root_tilt > 0) {
+    // The angle between the decoded and the real pelvis' up axes (rest +Y, the second column):
+    // a bow's 34 deg forward tilt decoded upright costs 0.6 rad in every frame it lasts.
+    const auto up = [](const torch::Tensor& f) { return rotations_from_6d(f.narrow(-1, 3, 6)).select(-1, 1); };
+    const auto up_pred = up(pred), up_true = up(target);  // [B,T,3]
+    const auto angle = torch::atan2(torch::cross(up_pred, up_true, -1).norm(2, -1), (up_pred * up_true).sum(-1));
+    total = total + weights.root_tilt * (angle * w_frames).sum() / frames;
+  }
   if (weights.root_acceleration > 0 && T >= 3) {
     // The root's acceleration: the positions' L1 lets the pelvis reach each frame's height by
     // lurches (a squat that drops 15 cm in one frame); real pelvis paths are smooth.

@@ -103,7 +103,7 @@ LossSettings loss_settings_from(const TrainParams& p) {
   s.geometric_weight = p.geometric_weight;
   s.geometric_terms = {p.geometric_position_weight, p.geometric_foot_weight, p.geometric_height_weight,
                        p.geometric_root_acceleration_weight, p.geometric_root_path_weight,
-                       p.geometric_root_heading_weight, p.geometric_velocity_weight};
+                       p.geometric_root_heading_weight, p.geometric_velocity_weight, p.geometric_root_tilt_weight};
   s.hard_clip_gamma = p.hard_clip_gamma;
   s.hard_frame_gamma = p.hard_frame_gamma;
   return s;

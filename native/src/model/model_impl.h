@@ -261,6 +261,7 @@ struct GeometricWeights {
   double root_path = 0.0;  // L1 of the root's ground path from the first frame (m)
   double root_heading = 0.0;  // L1 of the root's heading on the ground (radians)
   double velocity = 0.1;      // L1 of world joint velocities (m/s)
+  double root_tilt = 0.0;     // L1 of the angle between the root's up axes (radians)
 };
 // The sums behind the denominators of a batch's means. One process: its own batch's. Data-parallel
 // ranks: the whole global batch's (an all-reduce over the ranks' shards, parallel_group.h), so
@@ -281,7 +282,8 @@ torch::Tensor batch_mean(const torch::Tensor& x, const BatchReduce* reduce);
 
 // weights.position x positions + weights.velocity x L1 of world joint velocities (m/s) + weights.foot x planted
 // feet + weights.height x joint heights + weights.root_acceleration x 0.01 x root acceleration +
-// weights.root_path x root path + weights.root_heading x root heading, masked means over valid frames. frame_weights [B,T] or [B,1]
+// weights.root_path x root path + weights.root_heading x root heading + weights.root_tilt x root
+// tilt, masked means over valid frames. frame_weights [B,T] or [B,1]
 // (optional) weigh each frame (TrainParams::hard_clip_gamma, hard_frame_gamma); a frame pair or
 // triple weighs as its last frame.
 torch::Tensor geometric_loss(const torch::Tensor& pred_normalised, const torch::Tensor& target_normalised,

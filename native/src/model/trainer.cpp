@@ -311,6 +311,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"geometric_root_acceleration_weight", params.geometric_root_acceleration_weight},
       {"geometric_root_path_weight", params.geometric_root_path_weight},
       {"geometric_root_heading_weight", params.geometric_root_heading_weight},
+      {"geometric_root_tilt_weight", params.geometric_root_tilt_weight},
       {"geometric_velocity_weight", params.geometric_velocity_weight}, {"hard_clip_gamma", params.hard_clip_gamma},
       {"augment_locomotion", params.augment_locomotion}, {"mirror", params.mirror},
       {"time_warp", params.time_warp}, {"time_warp_contents", params.time_warp_contents},

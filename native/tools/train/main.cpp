@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   app.add_option("--geometric-root-acceleration-weight", params.geometric_root_acceleration_weight, "A");
   app.add_option("--geometric-root-path-weight", params.geometric_root_path_weight, "R");
   app.add_option("--geometric-root-heading-weight", params.geometric_root_heading_weight, "W (per radian)");
+  app.add_option("--geometric-root-tilt-weight", params.geometric_root_tilt_weight,
+                 "W (per radian of the pelvis' up axis off the real one)");
   app.add_option("--geometric-velocity-weight", params.geometric_velocity_weight, "V (per m/s; 0.1 so far)");
   app.add_option("--hard-clip-gamma", params.hard_clip_gamma,
                  "G: a clip weighs (its reconstruction error / the batch's)^G (0: all alike)");
