@@ -1212,6 +1212,15 @@ sinc::detail::Geometry identity_heading_geometry() {
   identity.std.assign(sinc::kFeatureDim, 1.f - sinc::Normalizer::kEps);
   return sinc::detail::geometry_make(identity, 20.0, torch::kCPU, sinc::RootVelocityFrame::Heading);
 }
+// geometric_loss of `pred` against `real` (heading features [1,T,D]) with these weights: every
+// frame valid, no foot in contact, the identity normaliser.
+double heading_geometric_loss(const torch::Tensor& pred, const torch::Tensor& real,
+                              const sinc::detail::GeometricWeights& w) {
+  const int64_t T = real.size(1);
+  return sinc::detail::geometric_loss(pred, real, torch::zeros({1, T, sinc::kNumContacts}),
+                                      torch::ones({1, T}, torch::kBool), identity_heading_geometry(), w)
+      .item<double>();
+}
 
 // The root-heading term costs the angle between the decoded and the real forward axes: a
 // circle decoded straight pays its turn in radians (the 6D channels alone barely tell).
@@ -1219,13 +1228,10 @@ TEST_F(ModelTest, GeometricRootHeadingTermChargesATurnNotMade) {
   sinc::Dataset data = tiny_dataset();
   const sinc::Motion circle = sinc::bent_onto_circle(data.clips[0].motion, 80.0);  // the walking clip
   const auto turning = heading_features(circle), straight = heading_features(data.clips[0].motion);
-  const auto g = identity_heading_geometry();
-  auto valid = torch::ones({1, circle.frames()}, torch::kBool);
-  auto contacts = torch::zeros({1, circle.frames(), sinc::kNumContacts});
   sinc::detail::GeometricWeights without, with;
   with.root_heading = 1.0;
   auto loss = [&](const sinc::detail::GeometricWeights& w, const torch::Tensor& pred) {
-    return sinc::detail::geometric_loss(pred, turning, contacts, valid, g, w).item<double>();
+    return heading_geometric_loss(pred, turning, w);
   };
   EXPECT_NEAR(loss(with, turning), 0.0, 1e-6);
   // 80 deg/s over the clip: the mean heading error of the straight walk, in radians.
@@ -1245,13 +1251,10 @@ TEST_F(ModelTest, GeometricRootTiltTermChargesATiltNotMade) {
   for (int t = 0; t < tilted.frames(); ++t)  // about the world's X axis: up moves off +Z, heading kept
     tilted.set_rotation(t, 0, sinc::axis_rotation('X', tilt) * upright.rotation(t, 0));
   const auto real = heading_features(tilted), decoded = heading_features(upright);
-  const auto g = identity_heading_geometry();
-  auto valid = torch::ones({1, upright.frames()}, torch::kBool);
-  auto contacts = torch::zeros({1, upright.frames(), sinc::kNumContacts});
   sinc::detail::GeometricWeights without, with;
   with.root_tilt = 1.0;
   auto loss = [&](const sinc::detail::GeometricWeights& w, const torch::Tensor& pred) {
-    return sinc::detail::geometric_loss(pred, real, contacts, valid, g, w).item<double>();
+    return heading_geometric_loss(pred, real, w);
   };
   EXPECT_NEAR(loss(with, real), 0.0, 1e-5);
   EXPECT_NEAR(loss(with, decoded) - loss(without, decoded), tilt, 0.05 * tilt);
@@ -1266,13 +1269,10 @@ TEST_F(ModelTest, GeometricVelocityWeightScalesTheVelocityTerm) {
   const auto real = heading_features(m);
   auto flicked = real.clone();
   flicked.select(1, m.frames() / 2).narrow(-1, 3 + 6 * 4, 6).add_(0.5);  // one frame's knee
-  const auto g = identity_heading_geometry();
-  auto valid = torch::ones({1, m.frames()}, torch::kBool);
-  auto contacts = torch::zeros({1, m.frames(), sinc::kNumContacts});
   auto loss = [&](double velocity_weight) {
     sinc::detail::GeometricWeights w;
     w.velocity = velocity_weight;
-    return sinc::detail::geometric_loss(flicked, real, contacts, valid, g, w).item<double>();
+    return heading_geometric_loss(flicked, real, w);
   };
   const double base = loss(0.0), default_cost = loss(0.1) - base, tripled = loss(0.3) - base;
   EXPECT_GT(default_cost, 1e-4);

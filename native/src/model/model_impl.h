@@ -132,7 +132,8 @@ struct MotionDecoderImpl : torch::nn::Module {
   // padded frames 0. Reference path (training).
   torch::Tensor forward(const torch::Tensor& z, const torch::Tensor& valid, bool fast = true);
   // Inference, all samples the same length, eval mode: first self-attention block cached per
-  // length (it sees only positional encodings) plus the single-key cross-attention.
+  // length (it sees only positional encodings) plus, with one memory token, the single-key
+  // cross-attention.
   torch::Tensor forward_cached(const torch::Tensor& z, int64_t frames);
   // z [B,d] -> memory [B,K,d]: z itself for K = 1, z + memory_maps(z) split in K tokens else.
   torch::Tensor memory_of(const torch::Tensor& z);
