@@ -101,7 +101,8 @@ void bind_control(py::module_& mod) {
                            const py::object& pelvis_weight, const py::object& heading, const py::object& heading_weight,
                            const py::object& joint_frames, const py::object& joint_index,
                            const py::object& joint_positions, const py::object& joint_root_relative,
-                           const py::object& joint_weights, int iterations, double learning_rate, double prior_weight) {
+                           const py::object& joint_weights, int iterations, double learning_rate, double prior_weight,
+                           const py::object& motion, double motion_weight) {
     const auto z0 = require_array<float>(z0_in, "z0", {model.config().latent_dim});
     sinc::LatentFitConstraints c;
     if (!pelvis_xy.is_none()) {
@@ -126,6 +127,8 @@ void bind_control(py::module_& mod) {
       for (py::ssize_t i = 0; i < n; ++i)
         c.joints.push_back({f.at(i), j.at(i), sinc::Vec3(p.at(i, 0), p.at(i, 1), p.at(i, 2)), r.at(i), w.at(i)});
     }
+    if (!motion.is_none()) c.motion = motion.cast<sinc::Motion>();
+    c.motion_weight = motion_weight;
     sinc::LatentFitParams params;
     params.iterations = iterations;
     params.learning_rate = learning_rate;
@@ -149,11 +152,14 @@ void bind_control(py::module_& mod) {
      py::arg("joint_positions") = py::none(), py::arg("joint_root_relative") = py::none(),
      py::arg("joint_weights") = py::none(), py::arg("iterations") = sinc::LatentFitParams().iterations,
      py::arg("learning_rate") = sinc::LatentFitParams().learning_rate,
-     py::arg("prior_weight") = sinc::LatentFitParams().prior_weight,
+     py::arg("prior_weight") = sinc::LatentFitParams().prior_weight, py::arg("motion") = py::none(),
+     py::arg("motion_weight") = sinc::LatentFitConstraints().motion_weight,
      "Optimises a latent z0 (latent_dim,) through the decoder against constraints in the decoded motion's own\n"
      "frame (pelvis starting over the origin, Z up): pelvis_xy (frames, 2) with pelvis_weight (frames,), heading (frames,) radians with\n"
      "heading_weight, and joint\n"
-     "positions at frames (joint_frames, joint_index, joint_positions (J, 3), joint_root_relative, joint_weights).\n"
+     "positions at frames (joint_frames, joint_index, joint_positions (J, 3), joint_root_relative, joint_weights),\n"
+     "and a whole target motion (frames long, the model's fps) scored as training scores a reconstruction\n"
+     "(smooth-L1 of the normalised features) times motion_weight.\n"
      "Returns {motion (no foot lock), contacts (frames, 4), z, losses}.");
 }
 

@@ -192,6 +192,7 @@ void bind_model(py::module_& mod) {
       .def_readwrite("text_recon", &sinc::TrainParams::text_recon)
       .def_readwrite("motion_latent", &sinc::TrainParams::motion_latent)
       .def_readwrite("train_contents", &sinc::TrainParams::train_contents)
+      .def_readwrite("frozen", &sinc::TrainParams::frozen)
       .def_readwrite("normalizer_on_contents", &sinc::TrainParams::normalizer_on_contents)
       .def_readwrite("focus_contents", &sinc::TrainParams::focus_contents)
       .def_readwrite("focus_repeat", &sinc::TrainParams::focus_repeat)

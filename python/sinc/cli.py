@@ -277,6 +277,7 @@ TRAIN_OPTIONS = [
     ("--text-recon", "text_recon", "str", "full, encoder, off or latent (how the text reaches the decoder)"),
     ("--motion-latent", "motion_latent", "str", "the motion branch decodes a posterior sample or its mean"),
     ("--contents", "train_contents", "list", "train only on these content labels"),
+    ("--freeze", "frozen", "list", "leave these parts untrained: text_encoder, motion_encoder, decoder"),
     ("--normaliser-on-contents", "normalizer_on_contents", "flag", "fit the normaliser on --contents only"),
     ("--focus", "focus_contents", "list", "oversample these content labels (LABEL or LABEL:K)"),
     ("--focus-repeat", "focus_repeat", "int", "... this many times per epoch"),

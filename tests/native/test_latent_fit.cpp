@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "model/model_impl.h"
 #include "sinc/error.h"
 #include "sinc/features.h"
 #include "sinc/kinematics.h"
@@ -90,6 +91,41 @@ TEST_F(LatentFitTest, StepsMoveTheMotionOntoItsConstraintsAndRepeat) {
   EXPECT_EQ(sinc::fit_latent(model, z0, kFrames, c, p).z, fit.z);
 }
 
+// A whole target clip is scored as training scores a reconstruction (smooth-L1 of the
+// decoder's normalised output against the clip's normalised features), and the steps lower it.
+TEST_F(LatentFitTest, AWholeClipTargetIsTheTrainingsReconstructionLoss) {
+  sinc::Dataset data = tiny_dataset();
+  sinc::Motion clip = data.clips[0].motion;
+  ASSERT_GE(clip.frames(), kFrames);
+  clip = clip.slice(0, kFrames);
+  sinc::LatentFitParams p;
+  p.iterations = 0;
+  sinc::LatentFitConstraints real;
+  real.motion = clip;
+  const double start = sinc::fit_latent(model, z0, kFrames, real, p).losses[0];
+  {  // the same term by hand
+    torch::NoGradGuard no_grad;
+    auto& vae = *model.impl().vae;
+    vae.eval();
+    auto z = torch::from_blob(z0.data(), {1, static_cast<int64_t>(z0.size())}, torch::kFloat32).clone();
+    auto out = vae.decoder->forward(z, torch::ones({1, kFrames}, torch::kBool), true).narrow(-1, 0, sinc::kFeatureDim);
+    auto f = sinc::motion_to_features(clip, model.config().root_velocity);
+    model.normalizer().apply(f.data(), kFrames);
+    auto target = torch::from_blob(f.data(), {1, kFrames, sinc::kFeatureDim}, torch::kFloat32);
+    EXPECT_NEAR(start, torch::smooth_l1_loss(out, target, at::Reduction::Mean, 1.0).item<double>(), 1e-6);
+  }
+  real.motion_weight = 2.0;
+  EXPECT_NEAR(sinc::fit_latent(model, z0, kFrames, real, p).losses[0], 2.0 * start, 1e-5 * start);
+  real.motion_weight = 1.0;
+  p.iterations = 40;
+  p.learning_rate = 0.1;
+  p.prior_weight = 0;
+  const sinc::LatentFit fit = sinc::fit_latent(model, z0, kFrames, real, p);
+  EXPECT_NEAR(fit.losses.front(), start, 1e-6 * start);
+  EXPECT_LT(fit.losses.back(), 0.9 * start);
+  EXPECT_EQ(sinc::fit_latent(model, z0, kFrames, real, p).z, fit.z);
+}
+
 TEST_F(LatentFitTest, BadInputIsAnErrorNamingIt) {
   auto expect_error = [&](const std::vector<float>& z, int frames, const sinc::LatentFitConstraints& c,
                           const std::string& needle) {
@@ -124,6 +160,16 @@ TEST_F(LatentFitTest, BadInputIsAnErrorNamingIt) {
   bad_heading.heading = {0.0};
   bad_heading.heading_weight = {1.0};
   expect_error(z0, kFrames, bad_heading, "heading and heading_weight need one value per frame");
+  sinc::LatentFitConstraints short_motion;
+  short_motion.motion = sinc::Motion(kFrames - 1, 20.0);
+  expect_error(z0, kFrames, short_motion, "the target motion has 29 frames");
+  sinc::LatentFitConstraints other_fps;
+  other_fps.motion = sinc::Motion(kFrames, 30.0);
+  expect_error(z0, kFrames, other_fps, "must be at the model's");
+  sinc::LatentFitConstraints negative;
+  negative.motion = sinc::Motion(kFrames, 20.0);
+  negative.motion_weight = -1;
+  expect_error(z0, kFrames, negative, "motion_weight must be finite");
 }
 
 }  // namespace

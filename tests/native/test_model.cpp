@@ -312,7 +312,7 @@ TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
   sinc::Model model = fresh_model(6);
   sinc::Dataset data = tiny_dataset();
   const int ff = model.config().ff_size;
-  sinc::Model wide = sinc::widen_feedforward(model, 2 * ff, 1);
+  sinc::Model wide = sinc::grow_model(model, 2 * ff, model.config().memory_tokens, 1);
   EXPECT_EQ(wide.config().ff_size, 2 * ff);
   EXPECT_GT(wide.parameter_count(), model.parameter_count());
   std::vector<sinc::Motion> clips = {data.clips[0].motion, data.clips[1].motion};
@@ -333,13 +333,49 @@ TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
   double worst = 0;
   for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   EXPECT_LT(worst, 1e-4);
-  EXPECT_THROW(sinc::widen_feedforward(model, ff - 1), sinc::Error);
+  EXPECT_THROW(sinc::grow_model(model, ff - 1, model.config().memory_tokens), sinc::Error);
   // sinc-train --init-from a narrower checkpoint with a wider --config: grown, then trained
   sinc::ModelConfig config = tiny_config();
   config.ff_size = 2 * ff;
   sinc::Model trained = train_one_epoch_from(model, config, data, temp_dir("widen"));
   EXPECT_EQ(trained.config().ff_size, 2 * ff);
   EXPECT_EQ(trained.parameter_count(), wide.parameter_count());
+}
+
+// TrainParams::frozen: the named parts keep their weights bit for bit while the others train;
+// unknown parts and freezing everything are refused.
+TEST_F(ModelTest, FrozenPartsKeepTheirWeightsWhileTheOthersTrain) {
+  sinc::Model model = fresh_model(6);
+  sinc::Dataset data = tiny_dataset();
+  const std::string dir = temp_dir("frozen");
+  model.save(dir + "/start.sinc");
+  sinc::TrainParams tp = sinc::train_params_default();
+  tp.out_dir = dir + "/run";
+  tp.init_from = dir + "/start.sinc";
+  tp.epochs = 1;
+  tp.batch_size = 4;
+  tp.log_every_steps = 0;
+  tp.save_best = false;
+  tp.frozen = {"decoder"};
+  sinc::Model trained = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  auto weights = [](sinc::Model& m, const std::string& prefix) {
+    std::vector<torch::Tensor> out;
+    for (const auto& p : m.impl().vae->named_parameters())
+      if (p.key().rfind(prefix, 0) == 0) out.push_back(p.value().detach().clone());
+    return out;
+  };
+  for (const std::string part : {"decoder", "motion_encoder", "text_encoder"}) {
+    const auto before = weights(model, part), after = weights(trained, part);
+    ASSERT_EQ(before.size(), after.size());
+    ASSERT_FALSE(before.empty()) << part;
+    bool same = true;
+    for (size_t i = 0; i < before.size(); ++i) same = same && torch::equal(before[i], after[i]);
+    EXPECT_EQ(same, part == "decoder") << part;
+  }
+  tp.frozen = {"encoder"};
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
+  tp.frozen = {"decoder", "motion_encoder", "text_encoder"};
+  EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
 }
 
 // Decoder memory tokens (ModelConfig::memory_tokens): a one-token model grown to K tokens starts

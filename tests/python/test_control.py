@@ -214,3 +214,17 @@ def test_a_waypoint_can_say_which_way_the_body_faces(model):
     np.testing.assert_allclose(m.joints(22)[:int(2.4 * m.fps)], plain.joints(22)[:int(2.4 * m.fps)], atol=0.02)
     with pytest.raises(sinc.SincError, match="facing must be a number"):
         sinc.generate(["walk forward"], seconds=5.0, model=model, waypoints=[dict(w[1], facing="north")])
+
+
+def test_a_latent_fitted_to_a_whole_clip_lowers_the_trainings_reconstruction_loss(model):
+    """sinc._native.fit_latent(motion=...): encoding by optimisation (scripts/latent-headroom.py)."""
+    clip = sinc.generate(["walk forward", "wave with the right hand"], seconds=3.0, seed=2, model=model)[0]
+    z0 = model.encode_motion([clip])[0]
+    start = sinc._native.fit_latent(model, z0, clip.frames, motion=clip, iterations=0)["losses"]
+    fit = sinc._native.fit_latent(model, z0, clip.frames, motion=clip, iterations=30, prior_weight=0.0)
+    assert len(start) == 1 and fit["losses"][0] == pytest.approx(start[0], rel=1e-5)
+    assert fit["losses"][-1] < 0.9 * start[0], fit["losses"]
+    twice = sinc._native.fit_latent(model, z0, clip.frames, motion=clip, iterations=0, motion_weight=2.0)["losses"]
+    assert twice[0] == pytest.approx(2 * start[0], rel=1e-5)
+    with pytest.raises(sinc.SincError, match="the target motion has"):
+        sinc._native.fit_latent(model, z0, clip.frames - 1, motion=clip, iterations=0)

@@ -4,6 +4,7 @@
 // hands, instead of a warp or IK bending a motion made without them. Exact hits are left to
 // the control layer's warp and IK afterwards (sinc/control.h).
 #pragma once
+#include <optional>
 #include <vector>
 
 #include "sinc/model.h"
@@ -29,6 +30,12 @@ struct LatentFitConstraints {
     double weight = 1.0;
   };
   std::vector<Joint> joints;
+  // A whole clip to decode (frames long, the model's fps): the training's reconstruction term,
+  // smooth-L1 of the normalised features (sinc/features.h, the model's root velocity frame),
+  // times motion_weight. Encoding by optimisation: how far the encoder's latent is from the best
+  // the decoder can do on the loss it was trained with (scripts/latent-headroom.py).
+  std::optional<Motion> motion;
+  double motion_weight = 1.0;
 };
 
 struct LatentFitParams {

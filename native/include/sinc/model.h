@@ -108,6 +108,12 @@ struct TrainParams {
   int log_every_steps = 20;            // JSONL line every N steps
   uint64_t seed = 0;                   // data order, crops, pairing, text templates, torch init
   bool resume = false;                 // continue from out_dir/resume.* when present
+  // Parts of the VAE left as they are, not trained: any of "text_encoder", "motion_encoder",
+  // "decoder" (not all three). {"decoder"} trains the encoders on a fixed decoder: the motion
+  // encoder's means fall short of latents with which the same decoder does better on the
+  // training's own loss (scripts/latent-headroom.py), and a fixed decoder keeps what it makes of
+  // every latent while the encoder moves.
+  std::vector<std::string> frozen;
   std::string init_from;               // start from this checkpoint's weights and normaliser
                                        //   (fresh optimiser, step 0; config must match);
                                        //   ignored when resuming
@@ -393,15 +399,12 @@ class Model {
   std::unique_ptr<Impl> impl_;
 };
 
-// The model with every feed-forward block widened to ff_size hidden units (>= its own), computing
-// the same function: new linear1 rows freshly initialised (seeded), new linear2 columns zero.
-// The latent prior is dropped (it fits the VAE it was trained on). train_model widens an
-// --init-from model whose config asks only for a wider ff_size this way.
-Model widen_feedforward(const Model& model, int ff_size, uint64_t seed = 0);
-// Grows a one-memory-token model to `memory_tokens` > 1 (and its feed-forward to `ff_size`,
-// as widen_feedforward) so that it computes nearly the same function: each token starts as z
-// plus a small seeded map of z (the maps differ, or the tokens would stay alike forever).
-// train_model grows an --init-from model whose config asks for more tokens this way.
+// Grows a model's feed-forward blocks to ff_size hidden units (>= its own; new linear1 rows
+// freshly initialised, seeded; new linear2 columns zero) and a one-memory-token model to
+// `memory_tokens` > 1, so that it computes nearly the same function: each token starts as z plus a
+// small seeded map of z (the maps differ, or the tokens would stay alike forever). The latent prior
+// is dropped (it fits the VAE it was trained on). train_model grows an --init-from model whose
+// config asks for a wider ff_size or more tokens this way.
 Model grow_model(const Model& model, int ff_size, int memory_tokens, uint64_t seed = 0);
 
 // Trains on the dataset's "train" split (validation on "val"); writes checkpoints to

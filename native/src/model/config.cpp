@@ -1,5 +1,6 @@
 // Model configs (default / reference / file), parameter defaults and their text form.
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sinc/error.h"
@@ -165,6 +166,11 @@ void train_params_validate(const TrainParams& p) {
     throw Error("train: text_recon must be full, encoder, off or latent, got '" + p.text_recon + "'");
   if (!one_of(p.motion_latent, {"sample", "mean"}))
     throw Error("train: motion_latent must be sample or mean, got '" + p.motion_latent + "'");
+  for (const auto& part : p.frozen)
+    if (!one_of(part, {"text_encoder", "motion_encoder", "decoder"}))
+      throw Error("train: frozen parts must be text_encoder, motion_encoder or decoder, got '" + part + "'");
+  if (std::set<std::string>(p.frozen.begin(), p.frozen.end()).size() == 3)
+    throw Error("train: frozen names every part of the model: nothing would train");
   if (p.focus_repeat < 1 || p.focus_repeat > 100)
     throw Error("train: focus_repeat must be in [1, 100], got " + std::to_string(p.focus_repeat));
   (void)detail::focus_epoch_order({}, p.focus_contents, p.focus_repeat, p.content_floor);  // checks entries

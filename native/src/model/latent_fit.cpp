@@ -7,6 +7,7 @@
 
 #include "model_impl.h"
 #include "sinc/error.h"
+#include "sinc/features.h"
 #include "sinc/foot_contact.h"
 #include "sinc/skeleton.h"
 
@@ -38,6 +39,12 @@ void check_constraints(const LatentFitConstraints& c, int frames) {
                                                         " outside SMPL's 22 joints");
     check(j.position.allFinite() && std::isfinite(j.weight) && j.weight >= 0,
           "fit_latent: non-finite joint constraint or negative weight");
+  }
+  if (c.motion) {
+    check(c.motion->frames() == frames, "fit_latent: the target motion has " + std::to_string(c.motion->frames()) +
+                                            " frames, the fit " + std::to_string(frames));
+    check(std::isfinite(c.motion_weight) && c.motion_weight >= 0, "fit_latent: motion_weight must be finite and >= 0");
+    c.motion->validate("fit_latent: target motion");
   }
 }
 
@@ -96,6 +103,14 @@ LatentFit fit_latent(const Model& model, const std::vector<float>& z0, int frame
     heading_target = tensor_of(unit, {frames, 2}).to(device);
     heading_w = tensor_of(constraints.heading_weight, {frames}).to(device);
   }
+  torch::Tensor motion_target;  // normalised features [1,T,135]
+  if (constraints.motion) {
+    check(std::abs(constraints.motion->fps - cfg.fps) < 1e-6,
+          "fit_latent: the target motion must be at the model's " + std::to_string(cfg.fps) + " fps");
+    auto f = motion_to_features(*constraints.motion, cfg.root_velocity);
+    impl.normalizer.apply(f.data(), frames);
+    motion_target = torch::from_blob(f.data(), {1, frames, kFeatureDim}, torch::kFloat32).clone().to(device);
+  }
   std::vector<int64_t> jt_frame, jt_joint;
   std::vector<double> jt_pos, jt_rel, jt_w;
   for (const auto& j : constraints.joints) {
@@ -119,6 +134,9 @@ LatentFit fit_latent(const Model& model, const std::vector<float>& z0, int frame
   auto constraint_loss = [&](const torch::Tensor& out) {
     auto f = out.narrow(-1, 0, kFeatureDim) * g.scale + g.mean;  // [1,T,135]
     auto loss = torch::zeros({}, f.options());
+    if (motion_target.defined())
+      loss = loss + constraints.motion_weight *
+                        torch::smooth_l1_loss(out.narrow(-1, 0, kFeatureDim), motion_target, at::Reduction::Mean, 1.0);
     // The pelvis' ground track as features_to_motion integrates it: frame 0 at the origin.
     auto step = detail::root_ground_displacement(f, g).squeeze(0);              // [T,2]
     step = torch::cat({torch::zeros({1, 2}, step.options()), step.narrow(0, 1, frames - 1)}, 0);

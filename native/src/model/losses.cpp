@@ -114,9 +114,13 @@ namespace {
 // encoder) but not the decoder's weights.
 torch::Tensor decode_frozen(MotionDecoderImpl& decoder, const torch::Tensor& z, const torch::Tensor& valid) {
   std::vector<torch::Tensor> params = decoder.parameters();
-  for (auto& p : params) p.set_requires_grad(false);
+  std::vector<bool> trained;  // a decoder frozen for the whole run (TrainParams::frozen) stays so
+  for (auto& p : params) {
+    trained.push_back(p.requires_grad());
+    p.set_requires_grad(false);
+  }
   auto out = decoder.forward(z, valid, true);
-  for (auto& p : params) p.set_requires_grad(true);
+  for (size_t i = 0; i < params.size(); ++i) params[i].set_requires_grad(trained[i]);
   return out;
 }
 }  // namespace

@@ -256,6 +256,12 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   impl.vae->to(device);
   impl.device = device;
   impl.vae->decoder->clear_cache();
+  for (const auto& part : params.frozen) {  // no gradient, so AdamW leaves them (and their decay) alone
+    torch::nn::Module& module = part == "decoder"          ? static_cast<torch::nn::Module&>(*impl.vae->decoder)
+                                : part == "motion_encoder" ? static_cast<torch::nn::Module&>(*impl.vae->motion_encoder)
+                                                           : static_cast<torch::nn::Module&>(*impl.vae->text_encoder);
+    for (auto& p : module.parameters()) p.set_requires_grad(false);
+  }
   torch::optim::AdamW optimizer(impl.vae->parameters(),
                                 torch::optim::AdamWOptions(params.learning_rate).weight_decay(params.weight_decay));
   torch::manual_seed(mix(params.seed, 0xD0u));
@@ -303,6 +309,7 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
       {"val_clips", val_clips.size()}, {"p_synthetic", settings.p_synthetic}, {"random_compose", params.random_compose},
       {"crop_from_start", params.crop_from_start}, {"init_from", initialising ? params.init_from : ""},
       {"text_recon", params.text_recon}, {"motion_latent", params.motion_latent}, {"contents", params.train_contents},
+      {"frozen", params.frozen},
       {"focus_contents", params.focus_contents}, {"focus_repeat", params.focus_repeat},
       {"content_floor", params.content_floor}, {"geometric_weight", params.geometric_weight},
       {"geometric_position_weight", params.geometric_position_weight},
@@ -387,7 +394,9 @@ Model train_model(const Dataset& data, const ModelConfig& config, const TrainPar
   // Ranks stop together: a rank's wish to stop (its clock, its callback) is summed with the
   // gradients of the next step, and every rank stops after the step where the sum is positive.
   bool stop_asked = false;
-  const std::vector<torch::Tensor> trained_parameters = impl.vae->parameters();
+  std::vector<torch::Tensor> trained_parameters;
+  for (const auto& p : impl.vae->parameters())
+    if (p.requires_grad()) trained_parameters.push_back(p);
   impl.vae->train();
 
   for (; state.epoch < params.epochs && !stop; ++state.epoch) {

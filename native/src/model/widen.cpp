@@ -47,8 +47,4 @@ Model grow_model(const Model& source, int ff_size, int memory_tokens, uint64_t s
   return grown;
 }
 
-Model widen_feedforward(const Model& source, int ff_size, uint64_t seed) {
-  return grow_model(source, ff_size, source.config().memory_tokens, seed);
-}
-
 }  // namespace sinc

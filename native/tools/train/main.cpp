@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--motion-latent", params.motion_latent, "sample|mean")->capture_default_str();
   sinc_tools::add_list(app, "--contents", params.train_contents, "LABEL,... train on these content labels only");
+  sinc_tools::add_list(app, "--freeze", params.frozen, "PART,... leave these parts untrained: text_encoder, motion_encoder, decoder");
   app.add_flag("--normaliser-on-contents", params.normalizer_on_contents, "fit the normaliser on --contents only");
   app.add_option("--health-every", params.health_every_steps, "N: gait figures of probe motions in train.jsonl");
   app.add_option("--geometric-weight", params.geometric_weight, "W of the geometric loss");
