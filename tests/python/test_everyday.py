@@ -12,7 +12,7 @@ from sinc import coverage, everyday
 
 # The shipped model's rate on everyday.PROMPTS (scripts/everyday.py; docs/COVERAGE.md). A guard
 # against regressions: the target is 80 %.
-SHIPPED_MIN_PASSING = 26  # 27 of 29 pass with the 2026-12-21h default (24 with 2026-12-21c to 2026-12-21e)
+SHIPPED_MIN_PASSING = 26  # 28 of 29 pass with the 2026-12-25 default (27 with 2026-12-21h, 24 with 2026-12-21c to 2026-12-21e)
 
 
 @pytest.fixture(scope="module")
