@@ -294,7 +294,7 @@ TEST_F(ModelTest, FastDecodingEqualsReference) {
 
 // One epoch of sinc-train --init-from `start` (saved to DIR/start.sinc) with `config`.
 sinc::Model train_one_epoch_from(const sinc::Model& start, const sinc::ModelConfig& config, const sinc::Dataset& data,
-                                 const std::string& dir) {
+                                 const std::string& dir, const std::vector<std::string>& frozen = {}) {
   start.save(dir + "/start.sinc");
   sinc::TrainParams tp = sinc::train_params_default();
   tp.out_dir = dir + "/run";
@@ -303,6 +303,7 @@ sinc::Model train_one_epoch_from(const sinc::Model& start, const sinc::ModelConf
   tp.batch_size = 4;
   tp.log_every_steps = 0;
   tp.save_best = false;
+  tp.frozen = frozen;
   return sinc::train_model(data, config, tp, tiny_vectors());
 }
 
@@ -347,17 +348,7 @@ TEST_F(ModelTest, WidenedFeedForwardComputesTheSameAndTrains) {
 TEST_F(ModelTest, FrozenPartsKeepTheirWeightsWhileTheOthersTrain) {
   sinc::Model model = fresh_model(6);
   sinc::Dataset data = tiny_dataset();
-  const std::string dir = temp_dir("frozen");
-  model.save(dir + "/start.sinc");
-  sinc::TrainParams tp = sinc::train_params_default();
-  tp.out_dir = dir + "/run";
-  tp.init_from = dir + "/start.sinc";
-  tp.epochs = 1;
-  tp.batch_size = 4;
-  tp.log_every_steps = 0;
-  tp.save_best = false;
-  tp.frozen = {"decoder"};
-  sinc::Model trained = sinc::train_model(data, tiny_config(), tp, tiny_vectors());
+  sinc::Model trained = train_one_epoch_from(model, tiny_config(), data, temp_dir("frozen"), {"decoder"});
   auto weights = [](sinc::Model& m, const std::string& prefix) {
     std::vector<torch::Tensor> out;
     for (const auto& p : m.impl().vae->named_parameters())
@@ -372,6 +363,7 @@ TEST_F(ModelTest, FrozenPartsKeepTheirWeightsWhileTheOthersTrain) {
     for (size_t i = 0; i < before.size(); ++i) same = same && torch::equal(before[i], after[i]);
     EXPECT_EQ(same, part == "decoder") << part;
   }
+  sinc::TrainParams tp = sinc::train_params_default();
   tp.frozen = {"encoder"};
   EXPECT_THROW(sinc::train_params_validate(tp), sinc::Error);
   tp.frozen = {"decoder", "motion_encoder", "text_encoder"};
