@@ -27,12 +27,6 @@ from sinc import coverage
 MIN_JUDGED_CLIPS = 8
 
 
-def first_seconds(motion, fps, seconds):
-    if abs(motion.fps - fps) > 1e-6:
-        motion = sinc.resample(motion, fps)
-    return motion.slice(0, min(motion.frames, int(round(seconds * fps))))
-
-
 def generated_seconds(real_clips, args):
     """--length real: the content's real clips' median length (1 s to --seconds); fixed: --seconds."""
     if args.length == "fixed":
@@ -85,7 +79,7 @@ def main() -> int:
     by_content = collections.defaultdict(lambda: {"train": [], "test": []})
     for split, rows in clips.items():
         for c in rows:
-            c["short"] = first_seconds(c["motion"], fps, args.seconds)
+            c["short"] = coverage.first_seconds(c["motion"], fps, args.seconds)
             by_content[c["content"]][split].append(c)
     unknown = sorted((only or set()) - set(by_content))
     if unknown:

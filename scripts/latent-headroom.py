@@ -79,10 +79,7 @@ def main() -> int:
             per = {w: [] for w in ways}
             losses = {w: [] for w in ways[1:]}
             for c in picked:
-                m = c["motion"]
-                if abs(m.fps - model.fps) > 1e-6:
-                    m = sinc.resample(m, model.fps)
-                m = m.slice(0, min(m.frames, int(round(args.seconds * model.fps))))
+                m = coverage.first_seconds(c["motion"], model.fps, args.seconds)
                 z0 = model.encode_motion([m])[0]
                 made = {"real": _native.canonicalize(m), "encoder": model.decode(z0[None], m.frames)[0]}
                 zs = {"encoder": z0}

@@ -21,6 +21,7 @@ import sys
 import numpy as np
 
 import sinc
+from sinc import coverage
 
 
 def axis_angle_matrix(aa: np.ndarray) -> np.ndarray:
@@ -58,10 +59,7 @@ def main() -> int:
             clips = [c for c in sinc.dataset_clips(args.data, split=split) if c["content"] == content]
             real, recon = [], []
             for c in clips[:args.max_clips]:
-                m = c["motion"]
-                if abs(m.fps - model.fps) > 1e-6:
-                    m = sinc.resample(m, model.fps)
-                m = m.slice(0, min(m.frames, int(round(args.seconds * model.fps))))
+                m = coverage.first_seconds(c["motion"], model.fps, args.seconds)
                 real.append(largest_tilt_degrees(m))
                 recon.append(largest_tilt_degrees(sinc.reconstruct(m, model)))
             if not real:

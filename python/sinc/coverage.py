@@ -230,6 +230,14 @@ FAMILY = {
 }
 
 
+def first_seconds(motion, fps: float, seconds: float):
+    """The motion at ``fps`` (resampled when its own rate differs), cut to its first ``seconds``:
+    a real clip as the recogniser, the signatures and the autoencoder read it."""
+    if abs(motion.fps - fps) > 1e-6:
+        motion = motion.resample(fps)
+    return motion.slice(0, min(motion.frames, int(round(seconds * fps))))
+
+
 def positions(motion) -> np.ndarray:
     """(T, 22, 3) joint positions in metres of the canonicalised motion (start at the origin,
     facing +Y, Z up)."""

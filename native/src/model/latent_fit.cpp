@@ -14,7 +14,7 @@
 namespace sinc {
 
 namespace {
-void check_constraints(const LatentFitConstraints& c, int frames) {
+void check_constraints(const LatentFitConstraints& c, int frames, double fps) {
   if (!c.pelvis_xy.empty() || !c.pelvis_weight.empty()) {
     check(c.pelvis_xy.size() == static_cast<size_t>(frames) * 2,
           "fit_latent: pelvis_xy needs frames * 2 values (" + std::to_string(frames * 2) + "), got " +
@@ -43,6 +43,8 @@ void check_constraints(const LatentFitConstraints& c, int frames) {
   if (c.motion) {
     check(c.motion->frames() == frames, "fit_latent: the target motion has " + std::to_string(c.motion->frames()) +
                                             " frames, the fit " + std::to_string(frames));
+    check(std::abs(c.motion->fps - fps) < 1e-6,
+          "fit_latent: the target motion must be at the model's " + std::to_string(fps) + " fps");
     check(std::isfinite(c.motion_weight) && c.motion_weight >= 0, "fit_latent: motion_weight must be finite and >= 0");
     c.motion->validate("fit_latent: target motion");
   }
@@ -71,7 +73,7 @@ LatentFit fit_latent(const Model& model, const std::vector<float>& z0, int frame
   check(params.iterations >= 0 && params.iterations <= 10000, "fit_latent: iterations must be in [0, 10000]");
   check(std::isfinite(params.learning_rate) && params.learning_rate > 0, "fit_latent: learning_rate must be > 0");
   check(std::isfinite(params.prior_weight) && params.prior_weight >= 0, "fit_latent: prior_weight must be >= 0");
-  check_constraints(constraints, frames);
+  check_constraints(constraints, frames, cfg.fps);
   check(model.normalizer().valid(), "fit_latent: model has no normalisation statistics");
 
   // Generation is serialised by the model's mutex (eval mode, the decoder's cache); the
@@ -105,8 +107,6 @@ LatentFit fit_latent(const Model& model, const std::vector<float>& z0, int frame
   }
   torch::Tensor motion_target;  // normalised features [1,T,135]
   if (constraints.motion) {
-    check(std::abs(constraints.motion->fps - cfg.fps) < 1e-6,
-          "fit_latent: the target motion must be at the model's " + std::to_string(cfg.fps) + " fps");
     auto f = motion_to_features(*constraints.motion, cfg.root_velocity);
     impl.normalizer.apply(f.data(), frames);
     motion_target = torch::from_blob(f.data(), {1, frames, kFeatureDim}, torch::kFloat32).clone().to(device);
