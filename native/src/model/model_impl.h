@@ -321,6 +321,10 @@ struct VaeImpl : torch::nn::Module {
   MotionDecoder decoder{nullptr};
 };
 TORCH_MODULE(Vae);
+// Module initialisers draw from torch's process-wide generator: seeding it and building a module
+// hold this lock, so another thread doing the same (data-parallel ranks run as threads, Python
+// threads) cannot interleave its draws and give the same seed other weights.
+std::mutex& global_generator_mutex();
 
 // --- checkpoint.cpp ---
 struct CheckpointData {

@@ -168,8 +168,12 @@ void train_latent_prior(Model& model, const Dataset& data, const PriorTrainParam
   log_message(SINC_LOG_INFO, "train_latent_prior: pool of " + std::to_string(pool.size()) + " latents (" +
                                  std::to_string(val_pool.size()) + " val) in " + std::to_string(elapsed()) + " s");
 
-  torch::manual_seed(p.seed);
-  detail::LatentPrior prior(config);
+  detail::LatentPrior prior{nullptr};
+  {
+    std::lock_guard<std::mutex> lock(detail::global_generator_mutex());
+    torch::manual_seed(p.seed);
+    prior = detail::LatentPrior(config);
+  }
   {
     torch::NoGradGuard no_grad;
     prior->z_mean.copy_(pool.z.mean(0));

@@ -15,6 +15,11 @@ VaeImpl::VaeImpl(const ModelConfig& c) {
   motion_encoder = register_module("motion_encoder", MotionEncoder(c));
   decoder = register_module("decoder", MotionDecoder(c));
 }
+
+std::mutex& global_generator_mutex() {
+  static std::mutex m;
+  return m;
+}
 }  // namespace detail
 
 namespace {
@@ -49,6 +54,7 @@ Model::Model(const ModelConfig& config, std::shared_ptr<const WordVectors> vecto
   impl_->vectors = vectors;
   impl_->vectors_checksum = detail::word_vectors_checksum(*vectors);
   impl_->vectors_name = base_name(WordVectors::default_path());
+  std::lock_guard<std::mutex> lock(detail::global_generator_mutex());
   torch::manual_seed(seed);
   impl_->vae = detail::Vae(config);
   impl_->vae->eval();
