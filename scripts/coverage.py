@@ -9,6 +9,8 @@ A content passes when it is generated with recognition accuracy >= 0.7 x the rea
 (measured on 12 samples) and its signature in >= 2 of 3 samples, and its reconstructions keep the signature on >= 80 % of
 the test clips that show it (a real clip without the signature has none to keep; the rate over
 all test clips is reported beside it). Contents under 8 train clips are reported but not judged.
+Recognition counts a sample named as any content generated from the same sentence ("dance" is
+both Bandai's short dances and the other datasets' dances); --own-label-only counts its own label.
 
     PYTHONPATH=python /usr/bin/python3 scripts/coverage.py [--model M.sinc] [--samples 3] \
         [--label NAME --update docs/COVERAGE.md] [--json docs/results/coverage/NAME.json]
@@ -65,6 +67,9 @@ def main() -> int:
     ap.add_argument("--update", help="replace the table between the coverage markers of this file (docs/COVERAGE.md)")
     ap.add_argument("--label", default=None, help="the model's name in the table (default: its path)")
     ap.add_argument("--json", help="write every figure here")
+    ap.add_argument("--own-label-only", action="store_true",
+                    help="recognition counts only the content's own label (the reading before 2026-12-25), not "
+                         "the contents generated from the same sentence")
     ap.add_argument("--contents", help="comma-separated content labels: only their rows (a quick look while "
                                        "training; the recogniser still learns every content)")
     args = ap.parse_args()
@@ -98,10 +103,18 @@ def main() -> int:
         """What the recogniser calls each motion."""
         return list(recognizer.predict(np.array([coverage.clip_features(m) for m in motions]))) if motions else []
 
-    def accuracy(names, content):
+    # The sentence each content is generated from; contents asked for by one sentence (Bandai's
+    # "dance-short" and the others' "dance") count as one action for recognition: the model is
+    # given the same words for both. --own-label-only is the reading before (2026-12-25).
+    readable = lambda t: not model.repertoire_check(t)["outside"]  # noqa: E731
+    texts = {k: coverage.content_text(v["train"] or v["test"], readable) for k, v in by_content.items()}
+    groups = coverage.same_text_groups(texts)
+
+    def accuracy(names, content, own_label_only=args.own_label_only):
         if content not in trainable or not names:
             return None
-        return float(np.mean([n == content for n in names]))
+        accepted = {content} if own_label_only else set(groups[content])
+        return float(np.mean([n in accepted for n in names]))
 
     def signatures(motions, content):
         out = [coverage.signature(m, content) for m in motions]
@@ -116,7 +129,7 @@ def main() -> int:
         minutes = sum(c["motion"].seconds for c in v["train"] + v["test"]) / 60.0
         real = [c["short"] for c in v["test"]]
         recon = [sinc.reconstruct(m, model) for m in real]
-        text = coverage.content_text(v["train"] or v["test"], lambda t: not model.repertoire_check(t)["outside"])
+        text = texts[content]
         gen_seconds = generated_seconds([c["short"] for c in v["train"] or v["test"]], args)
         generated_all = sinc.generate(text, seconds=gen_seconds, samples=max(args.samples, args.recognition_samples),
                                       seed=args.seed, model=model, foot_lock=not args.no_foot_lock, allow_unknown=True)
@@ -125,11 +138,14 @@ def main() -> int:
         real_sig, real_vals = signatures(real, content)
         recon_sig, recon_vals = signatures(recon, content)
         gen_sig, gen_vals = signatures(generated, content)
-        acc_real, acc_recon = accuracy(named(real), content), accuracy(named(recon), content)
+        real_names = named(real)
+        acc_real, acc_recon = accuracy(real_names, content), accuracy(named(recon), content)
         # One pass of the recogniser over every generated sample (the first --samples are the signature's).
         gen_names = named(generated_all)
         acc_gen = accuracy(gen_names[:args.recognition_samples], content)
         acc_gen_signature_samples = accuracy(gen_names[:args.samples], content)
+        acc_gen_own_label = accuracy(gen_names[:args.recognition_samples], content, own_label_only=True)
+        acc_real_own_label = accuracy(real_names, content, own_label_only=True)
         judged = len(v["train"]) >= MIN_JUDGED_CLIPS
         family = coverage.FAMILY.get(content)
         ok_gen = (acc_gen is not None and acc_real is not None and acc_gen >= 0.7 * acc_real
@@ -151,6 +167,8 @@ def main() -> int:
             "figure_generated": gen_vals,
             "accuracy_real": acc_real, "accuracy_reconstructed": acc_recon, "accuracy_generated": acc_gen,
             "accuracy_generated_first_samples": acc_gen_signature_samples, "recognition_samples": args.recognition_samples,
+            "recognition_group": list(groups[content]), "accuracy_real_own_label": acc_real_own_label,
+            "accuracy_generated_own_label": acc_gen_own_label,
             "generated_recognised_as": dict(collections.Counter(gen_names[:args.recognition_samples]).most_common()),
             "judged": judged, "passes": bool(judged and ok_gen and ok_recon),
         })

@@ -268,6 +268,17 @@ def content_text(clips, readable=lambda text: True):
     return clips[0]["texts"][1 if len(clips[0]["texts"]) > 1 and clips[0]["style"] else 0]
 
 
+def same_text_groups(texts: dict) -> dict:
+    """Contents generated from one sentence are one action to the recogniser's judgement: each
+    content maps to the sorted contents that share its plain sentence (itself included). Bandai's
+    'dance-short' and the other datasets' 'dance' are both asked for as "dance"; a model given the
+    same words cannot be asked which dataset's dance it should make."""
+    by_text = collections.defaultdict(list)
+    for content, text in texts.items():
+        by_text[text.strip().lower()].append(content)
+    return {content: tuple(sorted(by_text[text.strip().lower()])) for content, text in texts.items()}
+
+
 def generation_seconds(real_seconds, longest: float, shortest: float = 1.0) -> float:
     """How long a content's generated samples are: the median length of its real clips (what the
     recogniser learned it from; HDM05's arm rotations last 0.8 s, and 5 s of them reads as raising

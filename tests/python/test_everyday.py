@@ -103,3 +103,11 @@ def test_a_content_is_generated_from_the_plain_text_the_model_can_read():
     assert coverage.content_text(clips[:4], readable) == "dance, attitude or arabesque, jete en tourant"
     # only styled clips: the plain second sentence of the first
     assert coverage.content_text(clips[6:], readable) == "dance"
+
+
+def test_contents_asked_for_by_one_sentence_are_one_recognition_group():
+    groups = coverage.same_text_groups({"dance": "dance", "dance-short": "Dance ", "bow": "bow",
+                                        "walk": "walk forward"})
+    assert groups["dance"] == groups["dance-short"] == ("dance", "dance-short")
+    assert groups["bow"] == ("bow",)
+    assert groups["walk"] == ("walk",)
