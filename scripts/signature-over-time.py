@@ -18,20 +18,7 @@ import sinc
 from sinc import coverage as cv
 
 
-def head_drop_curve(p, fps):
-    rel = p[:, cv.HEAD, 2] - p[:, cv.PELVIS, 2]
-    return rel[:3].mean() - rel
-
-
-def wrist_speed_curve(p, fps):
-    return cv._smooth_speed(p[:, [cv.L_WRIST, cv.R_WRIST]], fps).max(axis=1)
-
-
-def limb_speed_curve(p, fps):
-    return cv._smooth_speed(p[:, [cv.L_WRIST, cv.R_WRIST, cv.L_ANKLE, cv.R_ANKLE]], fps).mean(axis=1)
-
-
-CURVES = {"bow": head_drop_curve, "fast_wrist": wrist_speed_curve, "dance": limb_speed_curve}
+CURVES = {"bow": cv.head_drop_curve, "fast_wrist": cv.wrist_speed_curve, "dance": cv.limb_speed_curve}
 
 
 def main() -> int:

@@ -106,20 +106,37 @@ def head_below_pelvis(p, fps):
     return float((p[:, PELVIS, 2] - p[:, HEAD, 2]).max())
 
 
+# Per-frame curves of three figures below (scripts/signature-over-time.py shows where in a clip
+# a reconstruction loses them); each figure is its curve's reduction.
+def wrist_speed_curve(p, fps):
+    """(T-1,) the faster wrist's speed per frame (m/s, 3-frame smoothed)."""
+    return _smooth_speed(p[:, [L_WRIST, R_WRIST]], fps).max(axis=1)
+
+
+def head_drop_curve(p, fps):
+    """(T,) how far the head is below its starting height relative to the pelvis, per frame (m)."""
+    rel = p[:, HEAD, 2] - p[:, PELVIS, 2]
+    return rel[:3].mean() - rel
+
+
+def limb_speed_curve(p, fps):
+    """(T-1,) mean speed of wrists and ankles per frame (m/s, 3-frame smoothed)."""
+    return _smooth_speed(p[:, [L_WRIST, R_WRIST, L_ANKLE, R_ANKLE]], fps).mean(axis=1)
+
+
 def wrist_peak_speed(p, fps):
     """The fastest wrist (m/s, 3-frame smoothed)."""
-    return float(_smooth_speed(p[:, [L_WRIST, R_WRIST]], fps).max()) if len(p) > 1 else 0.0
+    return float(wrist_speed_curve(p, fps).max()) if len(p) > 1 else 0.0
 
 
 def head_drop(p, fps):
     """How far the head sinks relative to the pelvis (m): the upper body bends forward."""
-    rel = p[:, HEAD, 2] - p[:, PELVIS, 2]
-    return float(rel[:3].mean() - rel.min())
+    return float(head_drop_curve(p, fps).max())
 
 
 def limb_speed(p, fps):
     """Mean speed of wrists and ankles (m/s)."""
-    return float(_smooth_speed(p[:, [L_WRIST, R_WRIST, L_ANKLE, R_ANKLE]], fps).mean()) if len(p) > 1 else 0.0
+    return float(limb_speed_curve(p, fps).mean()) if len(p) > 1 else 0.0
 
 
 def turn_degrees(p, fps):
